@@ -1,0 +1,1 @@
+# Benchmarks (not tests): print figures with the device that produced them.

@@ -1,0 +1,13 @@
+// StrataCudaCheck: turns a CUDA error code into strata::Error naming the failed operation.
+#pragma once
+
+#include <cuda_runtime_api.h>
+
+#include <string>
+
+namespace strata {
+void ThrowCudaError(cudaError_t code, const char* what);
+inline void StrataCudaCheck(cudaError_t code, const char* what) {
+    if (code != cudaSuccess) ThrowCudaError(code, what);
+}
+}  // namespace strata

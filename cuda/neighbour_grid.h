@@ -1,0 +1,85 @@
+// Uniform grid of cells of edge h over the domain: cell keys, ranges of the cell-sorted
+// particle arrays, and the 27-cell neighbour loop (with optional periodic x/y).
+#pragma once
+
+#include <cstdint>
+
+#include "platform.h"
+
+namespace strata {
+
+/// Geometry of the neighbour grid. Cell edge >= support radius, so 27 cells hold every neighbour.
+struct GridSpec {
+    Vec3 origin;         ///< domain minimum corner
+    Vec3 extent;         ///< domain size (periodic length on periodic axes)
+    Vec3 cellSize;       ///< per axis, each >= h (periodic axes divide their period exactly)
+    int nx, ny, nz;      ///< cells per axis
+    bool periodicX, periodicY;
+
+    STRATA_HD uint32_t CellCount() const { return uint32_t(nx) * uint32_t(ny) * uint32_t(nz); }
+    /// Key of the sentinel "cell" that dissolved particles sort into (after every real cell).
+    STRATA_HD uint32_t SentinelKey() const { return CellCount(); }
+    STRATA_HD int Clamp(int c, int n) const { return c < 0 ? 0 : (c >= n ? n - 1 : c); }
+    STRATA_HD void CellOf(Vec3 x, int& cx, int& cy, int& cz) const {
+        cx = Clamp(int(floorf((x.x - origin.x) / cellSize.x)), nx);
+        cy = Clamp(int(floorf((x.y - origin.y) / cellSize.y)), ny);
+        cz = Clamp(int(floorf((x.z - origin.z) / cellSize.z)), nz);
+    }
+    /// x fastest, so the three cells of an x-row are adjacent in the sorted arrays.
+    STRATA_HD uint32_t Key(int cx, int cy, int cz) const {
+        return (uint32_t(cz) * uint32_t(ny) + uint32_t(cy)) * uint32_t(nx) + uint32_t(cx);
+    }
+    STRATA_HD uint32_t KeyOf(Vec3 x) const {
+        int cx, cy, cz;
+        CellOf(x, cx, cy, cz);
+        return Key(cx, cy, cz);
+    }
+};
+
+/// Grid plus the per-cell ranges [cellStart, cellEnd) into the sorted particle arrays.
+struct GridView {
+    GridSpec spec;
+    const uint32_t* cellStart;  ///< 0xffffffff for an empty cell
+    const uint32_t* cellEnd;
+};
+
+constexpr uint32_t kEmptyCell = 0xffffffffu;
+
+/// Calls f(j, shift) for every particle j in the 27 cells around x, where shift is added to
+/// pos[j] to bring it to x's periodic image. Includes the particle itself.
+template <class F>
+STRATA_HD inline void ForEachNeighbourCandidate(const GridView& g, Vec3 x, F&& f) {
+    const GridSpec& s = g.spec;
+    int cx, cy, cz;
+    s.CellOf(x, cx, cy, cz);
+    for (int dz = -1; dz <= 1; ++dz) {
+        const int z = cz + dz;
+        if (z < 0 || z >= s.nz) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+            int y = cy + dy;
+            float shiftY = 0.0f;
+            if (y < 0 || y >= s.ny) {
+                if (!s.periodicY) continue;
+                shiftY = y < 0 ? -s.extent.y : s.extent.y;
+                y = y < 0 ? y + s.ny : y - s.ny;
+            }
+            for (int dx = -1; dx <= 1; ++dx) {
+                int xc = cx + dx;
+                float shiftX = 0.0f;
+                if (xc < 0 || xc >= s.nx) {
+                    if (!s.periodicX) continue;
+                    shiftX = xc < 0 ? -s.extent.x : s.extent.x;
+                    xc = xc < 0 ? xc + s.nx : xc - s.nx;
+                }
+                const uint32_t key = s.Key(xc, y, z);
+                const uint32_t begin = g.cellStart[key];
+                if (begin == kEmptyCell) continue;
+                const uint32_t end = g.cellEnd[key];
+                const Vec3 shift{shiftX, shiftY, 0.0f};
+                for (uint32_t j = begin; j < end; ++j) f(j, shift);
+            }
+        }
+    }
+}
+
+}  // namespace strata

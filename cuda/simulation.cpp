@@ -1,0 +1,191 @@
+// Simulation: scene validation, the adaptive time step and the stability checks.
+#include "simulation.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "../src/common/error.h"
+#include "cuda_runtime.h"
+
+namespace strata {
+
+void HostParticles::SortById() {
+    std::vector<size_t> order(size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return id[a] < id[b]; });
+    auto apply = [&](auto& v) {
+        auto copy = v;
+        for (size_t i = 0; i < order.size(); ++i) v[i] = copy[order[i]];
+    };
+    apply(pos);
+    apply(vel);
+    apply(activation);
+    apply(energy);
+    apply(layer);
+    apply(dissolvedAt);
+    apply(id);
+}
+
+size_t AvailableMemory(Backend backend) {
+    if (backend == Backend::Cuda) return cuda_runtime::FreeMemory();
+    const long pages = sysconf(_SC_AVPHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+    return pages > 0 && pageSize > 0 ? size_t(pages) * size_t(pageSize) : 0;
+}
+
+GridSpec MakeGrid(const SphParams& sph, const HostParticles& particles) {
+    const float h = sph.supportRadius;
+    Vec3 lo = sph.domain.lo, hi = sph.domain.hi;
+    for (const Vec4& p : particles.pos) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    GridSpec g{};
+    auto axis = [&](float& o, float& e, float& cell, int& n, float l, float u, bool periodic,
+                    float dlo, float dhi, const char* name) {
+        if (periodic) {
+            if (l < dlo || u > dhi)
+                throw Error("scene", std::string("particles outside the periodic ") + name +
+                                         " range of the domain");
+            o = dlo;
+            e = dhi - dlo;
+            n = int(std::floor(e / h));
+            if (n < 3)
+                throw Error("scene", std::string("periodic ") + name +
+                                         " extent must be at least 3 support radii");
+            cell = e / float(n);
+        } else {
+            o = l - 0.5f * h;
+            e = (u - l) + h;
+            n = std::max(1, int(std::ceil(e / h)));
+            cell = h;
+        }
+    };
+    axis(g.origin.x, g.extent.x, g.cellSize.x, g.nx, lo.x, hi.x, sph.periodicX, sph.domain.lo.x,
+         sph.domain.hi.x, "x");
+    axis(g.origin.y, g.extent.y, g.cellSize.y, g.ny, lo.y, hi.y, sph.periodicY, sph.domain.lo.y,
+         sph.domain.hi.y, "y");
+    axis(g.origin.z, g.extent.z, g.cellSize.z, g.nz, lo.z, hi.z, false, 0, 0, "z");
+    g.periodicX = sph.periodicX;
+    g.periodicY = sph.periodicY;
+    const double cells = double(g.nx) * double(g.ny) * double(g.nz);
+    if (cells > double(1u << 28))
+        throw Error("scene", "neighbour grid of " + std::to_string(cells) +
+                                 " cells is too large: shrink the domain or coarsen the spacing");
+    return g;
+}
+
+namespace {
+std::string Megabytes(size_t bytes) {
+    std::ostringstream s;
+    s.precision(1);
+    s << std::fixed << double(bytes) / (1024.0 * 1024.0) << " MiB";
+    return s.str();
+}
+}  // namespace
+
+Simulation::Simulation(const SimulationConfig& config, const HostParticles& particles)
+    : config_(config) {
+    const SphParams& sph = config_.sph;
+    if (particles.size() == 0) throw Error("scene", "no particles");
+    if (particles.size() > size_t(std::numeric_limits<int>::max() / 2))
+        throw Error("scene", std::to_string(particles.size()) + " particles exceed the core's limit");
+    if (!(sph.supportRadius > 0.0f) || !(sph.spacing > 0.0f))
+        throw Error("scene", "particle spacing and support radius must be positive");
+    for (const Vec4& p : particles.pos) {
+        const int k = KindOf(p);
+        fluidCount_ += k == int(ParticleKind::Fluid);
+        solidCount_ += IsSolid(k);
+        dissolvedInitially_ += k == int(ParticleKind::Dissolved);
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            throw Error("scene", "a particle position is not finite");
+    }
+    grid_ = MakeGrid(sph, particles);
+    const size_t need = EngineBytes(particles.size(), grid_.CellCount());
+    const size_t have = config_.memoryLimitBytes ? config_.memoryLimitBytes
+                                                 : AvailableMemory(config_.backend);
+    if (have > 0 && need > have)
+        throw Error("scene", std::to_string(particles.size()) + " particles need " +
+                                 Megabytes(need) + " on the " + BackendName(config_.backend) +
+                                 " backend but only " + Megabytes(have) + " are available");
+
+    EngineConfig ec;
+    ec.constants.kernel = MakeKernelConstants(sph.supportRadius);
+    ec.constants.rho0 = sph.restDensity;
+    ec.constants.mass = sph.particleMass;
+    ec.constants.stiffness = sph.Stiffness();
+    ec.constants.gamma = sph.gamma;
+    ec.constants.c0 = sph.soundSpeed;
+    ec.constants.alpha = sph.viscosityAlpha;
+    ec.constants.gravity = sph.gravity;
+    ec.constants.domain = sph.domain;
+    ec.constants.periodicX = sph.periodicX;
+    ec.constants.periodicY = sph.periodicY;
+    ec.constants.forces = config_.forces;
+    ec.grid = grid_;
+    ec.dissolution = config_.dissolution;
+    engine_ = config_.backend == Backend::Cuda ? MakeCudaEngine(ec, particles)
+                                               : MakeCpuEngine(ec, particles);
+}
+
+std::string Simulation::Where() const {
+    std::ostringstream s;
+    s << "step " << stats_.steps << " (t = " << stats_.time << " s, " << fluidCount_
+      << " fluid + " << solidCount_ << " solid particles, " << BackendName(config_.backend)
+      << ")";
+    return s.str();
+}
+
+void Simulation::Step(double timeLimit) {
+    const SphParams& sph = config_.sph;
+    const StepProbe probe = engine_->PrepareStep(float(stats_.time), solidChanged_);
+    if (!std::isfinite(probe.maxSpeed2) || !std::isfinite(probe.maxAccel2))
+        throw Error("simulation", "non-finite velocity or acceleration at " + Where() +
+                                      ": the scene is unstable (reduce the time step limits or "
+                                      "raise the sound speed)");
+    const float vmax = std::sqrt(probe.maxSpeed2);
+    const float amax = std::sqrt(probe.maxAccel2);
+    const float runaway = sph.runawaySpeed > 0.0f ? sph.runawaySpeed : 2.0f * sph.soundSpeed;
+    if (vmax > runaway) {
+        std::ostringstream s;
+        s << "runaway velocity " << vmax << " m/s (limit " << runaway << ") at " << Where();
+        throw Error("simulation", s.str());
+    }
+    const float h = sph.supportRadius;
+    float dt = sph.cflNumber * h / (sph.soundSpeed + vmax);
+    if (amax > 0.0f) dt = std::min(dt, sph.forceNumber * std::sqrt(h / amax));
+    dt = std::min(dt, sph.dtMax);
+    if (dt < sph.dtMin) {
+        std::ostringstream s;
+        s << "time step collapsed to " << dt << " s (max |a| = " << amax << " m/s^2) at "
+          << Where();
+        throw Error("simulation", s.str());
+    }
+    const double remaining = timeLimit - stats_.time;
+    if (remaining > 0.0 && remaining < double(dt)) dt = float(remaining);
+    solidChanged_ = engine_->FinishStep(dt, float(stats_.time));
+    stats_.time += dt;
+    stats_.steps += 1;
+    stats_.lastDt = dt;
+    stats_.dtMin = stats_.steps == 1 ? dt : std::min(stats_.dtMin, dt);
+    stats_.dtMax = std::max(stats_.dtMax, dt);
+    stats_.maxSpeed = std::max(stats_.maxSpeed, vmax);
+}
+
+void Simulation::AdvanceTo(double time, const std::function<bool(const Simulation&)>& onStep) {
+    while (stats_.time < time - 1e-9) {
+        Step(time);
+        if (onStep && !onStep(*this)) break;
+    }
+}
+
+HostParticles Simulation::Snapshot() const {
+    HostParticles h = engine_->Download();
+    h.SortById();
+    return h;
+}
+
+}  // namespace strata

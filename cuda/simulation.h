@@ -1,0 +1,70 @@
+// Simulation: owns a backend engine and advances the particle system with adaptive steps.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "engine.h"
+
+namespace strata {
+
+struct SimulationConfig {
+    SphParams sph;
+    DissolutionParams dissolution;
+    DrivingForces forces;
+    Backend backend = Backend::Cpu;
+    size_t memoryLimitBytes = 0;  ///< 0: the backend's free memory
+};
+
+/// Running record of the adaptive time step.
+struct TimeStepStats {
+    long steps = 0;
+    double time = 0.0;
+    float dtMin = 0.0f, dtMax = 0.0f, lastDt = 0.0f;
+    float maxSpeed = 0.0f;  ///< largest |v| seen
+};
+
+class Simulation {
+public:
+    /// Validates the scene (counts, memory, grid size) before allocating anything.
+    Simulation(const SimulationConfig& config, const HostParticles& particles);
+
+    /// One adaptive step, never past `timeLimit`. Throws strata::Error on NaN/Inf, runaway
+    /// velocities or a collapsing time step, naming the step and the particle counts.
+    void Step(double timeLimit = 1e30);
+    /// Steps until `time`; `onStep` (may be empty) is called after each step and may return
+    /// false to stop early.
+    void AdvanceTo(double time, const std::function<bool(const Simulation&)>& onStep = {});
+
+    const TimeStepStats& stats() const { return stats_; }
+    double time() const { return stats_.time; }
+    /// All particles in creation order (dissolved ones carry their dissolution time).
+    HostParticles Snapshot() const;
+    int ActiveCount() const { return engine_->ActiveCount(); }
+    std::vector<int> NeighbourCounts() { return engine_->NeighbourCounts(); }
+    const SimulationConfig& config() const { return config_; }
+    const GridSpec& grid() const { return grid_; }
+    size_t fluidCount() const { return fluidCount_; }
+    size_t solidCount() const { return solidCount_; }
+    size_t totalCount() const { return fluidCount_ + solidCount_ + dissolvedInitially_; }
+
+private:
+    std::string Where() const;
+
+    SimulationConfig config_;
+    GridSpec grid_{};
+    std::unique_ptr<StepEngine> engine_;
+    TimeStepStats stats_;
+    bool solidChanged_ = true;
+    size_t fluidCount_ = 0, solidCount_ = 0, dissolvedInitially_ = 0;
+};
+
+/// The uniform grid a scene needs: covers every particle and the fluid domain; periodic axes
+/// span exactly the domain's period.
+GridSpec MakeGrid(const SphParams& sph, const HostParticles& particles);
+
+/// Free memory on the backend (bytes).
+size_t AvailableMemory(Backend backend);
+
+}  // namespace strata

@@ -1,0 +1,86 @@
+// Parameters of the weakly compressible SPH fluid, its boundary, and the driving forces.
+#pragma once
+
+#include "platform.h"
+#include "sph_kernels.h"
+
+namespace strata {
+
+/// Axis-aligned box in local coordinates.
+struct Box {
+    Vec3 lo, hi;
+    STRATA_HD bool Contains(Vec3 x) const {
+        return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z &&
+               x.z <= hi.z;
+    }
+};
+
+/// Constant acceleration in a region: a current. The push stops once the local flow reaches
+/// `targetSpeed` along the direction (a governor), so a current settles at a chosen speed
+/// instead of accelerating without bound in a periodic channel.
+struct CurrentForce {
+    bool enabled = false;
+    Box region{};
+    Vec3 acceleration{};  ///< m/s^2
+    float targetSpeed = 0.0f;  ///< m/s along acceleration; 0 = no governor
+};
+
+/// Waves as an oscillating horizontal acceleration a(t) = A sin(2 pi t / T) d in a region
+/// (a shaking-tank wave maker: water sloshes with period T).
+struct WaveForce {
+    bool enabled = false;
+    Box region{};
+    Vec3 direction{1, 0, 0};  ///< unit vector
+    float amplitude = 0.0f;   ///< m/s^2
+    float period = 1.0f;      ///< s
+};
+
+/// An inflow/outflow pair that keeps a river running: fluid crossing the outflow plane along
+/// `axis` re-enters at the inflow plane with the inflow velocity (mass is conserved).
+struct RiverRecycle {
+    bool enabled = false;
+    int axis = 0;             ///< 0 = x, 1 = y
+    float inflowPlane = 0.0f;
+    float outflowPlane = 0.0f;
+    Vec3 inflowVelocity{};
+};
+
+struct DrivingForces {
+    CurrentForce current;
+    WaveForce waves;
+    RiverRecycle river;
+};
+
+/// WCSPH with the Tait equation of state (Becker & Teschner 2007), Monaghan's artificial
+/// viscosity, Akinci et al. 2012 boundary particles.
+struct SphParams {
+    float spacing = 0.1f;          ///< fluid particle spacing d (m)
+    float supportRadius = 0.2f;    ///< h = 2 d
+    float restDensity = 1000.0f;   ///< rho0 (kg/m^3)
+    float particleMass = 1.0f;     ///< rho0 d^3
+    float soundSpeed = 20.0f;      ///< c0, >= 10 x the largest expected flow speed
+    float gamma = 7.0f;            ///< Tait exponent
+    float viscosityAlpha = 0.02f;  ///< Monaghan alpha (fluid-fluid and fluid-boundary)
+    Vec3 gravity{0.0f, 0.0f, -9.81f};
+    Box domain{};                  ///< particles are kept inside (box walls, safety clamp)
+    bool periodicX = false, periodicY = false;
+    float cflNumber = 0.4f;        ///< dt <= C h / (c0 + vmax)
+    float forceNumber = 0.25f;     ///< dt <= C sqrt(h / amax)
+    float dtMax = 5e-3f;
+    float dtMin = 1e-7f;           ///< below this the run is declared unstable
+    float runawaySpeed = 0.0f;     ///< |v| above this stops the run; 0 = 2 c0
+
+    float Stiffness() const { return restDensity * soundSpeed * soundSpeed / gamma; }
+};
+
+/// Everything a step kernel needs, by value (POD, identical on host and device).
+struct StepConstants {
+    KernelConstants kernel;
+    float rho0, mass, stiffness, gamma, c0, alpha;
+    Vec3 gravity;
+    Box domain;
+    bool periodicX, periodicY;
+    DrivingForces forces;
+};
+
+}  // namespace strata

@@ -1,0 +1,231 @@
+// Per-particle work of one simulation step, written once for both compilers. Each function
+// computes one particle's result from a gather over its neighbours (no scatter, no atomics), so
+// the outcome does not depend on thread scheduling: same input, same bits.
+#pragma once
+
+#include "dissolution_params.h"
+#include "neighbour_grid.h"
+#include "particles.h"
+#include "sph_params.h"
+
+namespace strata {
+
+/// Keys for the per-step counting/radix sort: the cell, or the sentinel for dissolved ones.
+STRATA_HD inline uint32_t SortKeyAt(int i, const ParticleView& p, const GridSpec& g) {
+    const Vec4 x = p.pos[i];
+    return KindOf(x) == int(ParticleKind::Dissolved) ? g.SentinelKey() : g.KeyOf(Xyz(x));
+}
+
+/// Marks the start and end of every occupied cell in the sorted key array.
+STRATA_HD inline void CellRangeAt(int i, int n, const uint32_t* keys, uint32_t sentinel,
+                                  uint32_t* cellStart, uint32_t* cellEnd, int* activeCount) {
+    const uint32_t k = keys[i];
+    const bool first = (i == 0) || keys[i - 1] != k;
+    const bool last = (i == n - 1) || keys[i + 1] != k;
+    if (k == sentinel) {
+        if (first) *activeCount = i;  // only one i satisfies this
+        return;
+    }
+    if (first) cellStart[k] = uint32_t(i);
+    if (last) {
+        cellEnd[k] = uint32_t(i + 1);
+        if (i == n - 1) *activeCount = n;
+    }
+}
+
+/// Solid particles: Akinci et al. 2012 boundary volume V_b = 1 / sum_k W_bk over solid
+/// neighbours (Psi_b = rho0 V_b stored in rhoP.x), and the Eq. 2 volume-mass ratio
+/// phi_s = (V/N) sum_{j in solute} W_sj (1 inside the rock, about 1/2 on a flat face).
+STRATA_HD inline void SolidVolumeAt(int i, const ParticleView& p, const GridView& g,
+                                    const StepConstants& c, float soluteCellVolume) {
+    const Vec4 xi4 = p.pos[i];
+    const int kind = KindOf(xi4);
+    if (!IsSolid(kind)) return;
+    const Vec3 xi = Xyz(xi4);
+    float sumSolid = 0.0f, sumSolute = 0.0f;
+    ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
+        const Vec4 xj4 = p.pos[j];
+        const int kj = KindOf(xj4);
+        if (!IsSolid(kj)) return;
+        const float r = sqrtf(Norm2(xi - (Xyz(xj4) + shift)));
+        const float w = CubicW(r, c.kernel);
+        sumSolid += w;
+        if (kj == int(ParticleKind::Solute)) sumSolute += w;
+    });
+    p.rhoP[i] = {c.rho0 / sumSolid, 0.0f};
+    p.solidFraction[i] = soluteCellVolume * sumSolute;
+}
+
+/// Fluid density rho_i = sum_j m W_ij + sum_b Psi_b W_ib, Tait pressure
+/// p = B ((rho/rho0)^gamma - 1) clamped at 0 (no tensile pull at the free surface).
+STRATA_HD inline void DensityAt(int i, const ParticleView& p, const GridView& g,
+                                const StepConstants& c) {
+    const Vec4 xi4 = p.pos[i];
+    if (KindOf(xi4) != int(ParticleKind::Fluid)) return;
+    const Vec3 xi = Xyz(xi4);
+    float rhoFluid = 0.0f, rhoSolid = 0.0f;
+    ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
+        const Vec4 xj4 = p.pos[j];
+        const int kj = KindOf(xj4);
+        const float r = sqrtf(Norm2(xi - (Xyz(xj4) + shift)));
+        const float w = CubicW(r, c.kernel);
+        if (kj == int(ParticleKind::Fluid)) {
+            rhoFluid += w;
+        } else if (IsSolid(kj)) {
+            rhoSolid += p.rhoP[j].x * w;
+        }
+    });
+    const float rho = c.mass * rhoFluid + rhoSolid;
+    const float ratio = rho / c.rho0;
+    float pressure = c.stiffness * (powf(ratio, c.gamma) - 1.0f);
+    pressure = pressure > 0.0f ? pressure : 0.0f;
+    p.rhoP[i] = {rho, pressure / (rho * rho)};
+}
+
+/// External acceleration from the scene's driving forces at x and time t.
+STRATA_HD inline Vec3 DrivingAcceleration(Vec3 x, Vec3 v, float t, const DrivingForces& f) {
+    Vec3 a{0.0f, 0.0f, 0.0f};
+    if (f.current.enabled && f.current.region.Contains(x)) {
+        const CurrentForce& cur = f.current;
+        bool push = true;
+        if (cur.targetSpeed > 0.0f) {
+            const float amag = sqrtf(Norm2(cur.acceleration));
+            push = amag > 0.0f && Dot(v, cur.acceleration) / amag < cur.targetSpeed;
+        }
+        if (push) a += cur.acceleration;
+    }
+    if (f.waves.enabled && f.waves.region.Contains(x)) {
+        const float s = sinf(6.28318530718f * t / f.waves.period);
+        a += (f.waves.amplitude * s) * f.waves.direction;
+    }
+    return a;
+}
+
+/// Fluid acceleration: symmetric pressure gradient, Monaghan artificial viscosity, boundary
+/// pressure with mirroring (p_b = p_i, rho_b = rho_i: the term Akinci 2012 Eq. 10 gives, doubled
+/// so that a uniform pressure next to a wall exerts no net force, as it does inside the fluid),
+/// gravity and driving forces. Also stores |v|^2 and |a|^2 for the adaptive time step
+/// (non-finite values become +inf so the host sees them).
+STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridView& g,
+                                     const StepConstants& c, float t, Vec2* stats) {
+    const Vec4 xi4 = p.pos[i];
+    if (KindOf(xi4) != int(ParticleKind::Fluid)) {
+        stats[i] = {0.0f, 0.0f};
+        return;
+    }
+    const Vec3 xi = Xyz(xi4);
+    const Vec3 vi = Xyz(p.vel[i]);
+    const Vec2 rpi = p.rhoP[i];
+    const float h = c.kernel.h;
+    const float eta2 = 0.01f * h * h;
+    Vec3 a = c.gravity + DrivingAcceleration(xi, vi, t, c.forces);
+    ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
+        if (j == uint32_t(i)) return;
+        const Vec4 xj4 = p.pos[j];
+        const int kj = KindOf(xj4);
+        if (kj == int(ParticleKind::Dissolved)) return;
+        const Vec3 rij = xi - (Xyz(xj4) + shift);
+        const float r2 = Norm2(rij);
+        if (r2 >= c.kernel.h2) return;
+        const float r = sqrtf(r2);
+        const Vec3 gradW = CubicGradW(rij, r, c.kernel);
+        const Vec3 vij = vi - Xyz(p.vel[j]);
+        const float vr = Dot(vij, rij);
+        const Vec2 rpj = p.rhoP[j];
+        if (kj == int(ParticleKind::Fluid)) {
+            float coef = c.mass * (rpi.y + rpj.y);
+            if (vr < 0.0f) {  // approaching: Monaghan 1992 Pi_ij
+                const float nu = 2.0f * c.alpha * h * c.c0 / (rpi.x + rpj.x);
+                coef += c.mass * (-nu * vr / (r2 + eta2));
+            }
+            a += (-coef) * gradW;
+        } else {
+            const float psi = rpj.x;
+            float coef = psi * 2.0f * rpi.y;
+            if (vr < 0.0f) {
+                const float nu = 2.0f * c.alpha * h * c.c0 / (rpi.x + c.rho0);
+                coef += psi * (-nu * vr / (r2 + eta2));
+            }
+            a += (-coef) * gradW;
+        }
+    });
+    p.acc[i] = MakeVec4(a, 0.0f);
+    float v2 = Norm2(vi), a2 = Norm2(a);
+    if (!(v2 <= 3e38f)) v2 = 3.4e38f * 10.0f;  // NaN or inf -> +inf
+    if (!(a2 <= 3e38f)) a2 = 3.4e38f * 10.0f;
+    stats[i] = {v2, a2};
+}
+
+/// Semi-implicit Euler for fluid particles, then the river's outflow-to-inflow recycling,
+/// periodic wrapping and the box walls' safety clamp.
+STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConstants& c, float dt) {
+    Vec4 x4 = p.pos[i];
+    if (KindOf(x4) != int(ParticleKind::Fluid)) return;
+    Vec3 v = Xyz(p.vel[i]) + dt * Xyz(p.acc[i]);
+    Vec3 x = Xyz(x4) + dt * v;
+    const RiverRecycle& river = c.forces.river;
+    if (river.enabled) {
+        float& coord = river.axis == 0 ? x.x : x.y;
+        if (coord > river.outflowPlane) {
+            coord -= river.outflowPlane - river.inflowPlane;
+            v = river.inflowVelocity;
+        }
+    }
+    const Box& d = c.domain;
+    auto keepInside = [](float& xc, float& vc, float lo, float hi, bool periodic) {
+        if (periodic) {
+            const float len = hi - lo;
+            if (xc < lo) xc += len;
+            if (xc >= hi) xc -= len;
+            return;
+        }
+        if (xc < lo) {
+            xc = lo;
+            vc = vc < 0.0f ? 0.0f : vc;
+        }
+        if (xc > hi) {
+            xc = hi;
+            vc = vc > 0.0f ? 0.0f : vc;
+        }
+    };
+    keepInside(x.x, v.x, d.lo.x, d.hi.x, c.periodicX);
+    keepInside(x.y, v.y, d.lo.y, d.hi.y, c.periodicY);
+    keepInside(x.z, v.z, d.lo.z, d.hi.z, false);
+    p.pos[i] = MakeVec4(x, x4.w);
+    p.vel[i] = MakeVec4(v, 0.0f);
+}
+
+/// Eq. 3-4: a solute particle's excitation grows at
+///   dE/dt = 1/2 phi_s sum_f V_f (v_l + eps)^2 W_poly6(x_s - x_f),
+///   v_l = max((v_f - v_s) . (x_s - x_f) / |x_s - x_f|, 0)   (unit direction: a velocity),
+/// and the particle leaves the solid once E >= E0. The solid is static here (v_s = 0, no
+/// rotation term: v_w = w x r enters only with rotating bodies, which this core has none of).
+STRATA_HD inline void DissolveAt(int i, const ParticleView& p, const GridView& g,
+                                 const StepConstants& c, const DissolutionParams& d, float dt,
+                                 float t, int* anyDissolved) {
+    const Vec4 xs4 = p.pos[i];
+    if (KindOf(xs4) != int(ParticleKind::Solute)) return;
+    const Vec3 xs = Xyz(xs4);
+    float sum = 0.0f;
+    ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
+        const Vec4 xf4 = p.pos[j];
+        if (KindOf(xf4) != int(ParticleKind::Fluid)) return;
+        const Vec3 rsf = xs - (Xyz(xf4) + shift);
+        const float r2 = Norm2(rsf);
+        if (r2 >= c.kernel.h2 || r2 <= 0.0f) return;
+        const float vn = Dot(Xyz(p.vel[j]), rsf) / sqrtf(r2);
+        const float vl = vn > 0.0f ? vn : 0.0f;
+        const float s = vl + d.epsilon;
+        sum += (c.mass / p.rhoP[j].x) * s * s * Poly6W(r2, c.kernel);
+    });
+    if (sum <= 0.0f) return;
+    const float e = p.energy[i] + dt * 0.5f * p.solidFraction[i] * sum;
+    p.energy[i] = e;
+    if (e >= p.activation[i]) {
+        p.pos[i].w = float(int(ParticleKind::Dissolved));
+        p.dissolvedAt[i] = t + dt;
+        *anyDissolved = 1;  // every writer writes the same value
+    }
+}
+
+}  // namespace strata
