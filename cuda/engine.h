@@ -29,7 +29,7 @@ public:
     virtual bool FinishStep(float dt, float time) = 0;
     virtual HostParticles Download() const = 0;
     virtual int ActiveCount() const = 0;
-    /// Neighbour counts per active particle (within h), for the benchmark and tests.
+    /// Neighbours within h of each particle, indexed by creation id (-1 for dissolved ones).
     virtual std::vector<int> NeighbourCounts() = 0;
 };
 

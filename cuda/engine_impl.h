@@ -154,6 +154,9 @@ public:
         h.dissolvedAt = cur_.dissolvedAt.Download(n_);
         h.layer = cur_.layer.Download(n_);
         h.id = cur_.id.Download(n_);
+        const std::vector<Vec2> rhoP = cur_.rhoP.Download(n_);
+        h.density.resize(size_t(n_));
+        for (int i = 0; i < n_; ++i) h.density[i] = rhoP[i].x;
         return h;
     }
 
@@ -163,7 +166,11 @@ public:
         SortByCell();
         DeviceBuffer<int> counts(Exec::kBackend, size_t(std::max(active_, 1)));
         RunNeighbourCount(ex_, active_, View(), Grid(), cfg_.constants.kernel.h2, counts.data());
-        return counts.Download(size_t(active_));
+        const std::vector<int> inCellOrder = counts.Download(size_t(active_));
+        const std::vector<uint32_t> ids = cur_.id.Download(size_t(active_));
+        std::vector<int> byId(size_t(n_), -1);
+        for (size_t i = 0; i < ids.size(); ++i) byId[ids[i]] = inCellOrder[i];
+        return byId;
     }
 
 private:

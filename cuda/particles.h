@@ -29,6 +29,7 @@ struct HostParticles {
     std::vector<int32_t> layer;       ///< stratum index for solute/boundary, -1 for fluid
     std::vector<float> dissolvedAt;   ///< simulated time of dissolution, -1 while solid
     std::vector<uint32_t> id;         ///< creation index: stable across the per-step re-sorting
+    std::vector<float> density;       ///< fluid density (output only; empty on input)
 
     size_t size() const { return pos.size(); }
     void Add(Vec3 x, ParticleKind kind, int32_t layerId = -1, float e0 = 0.0f) {

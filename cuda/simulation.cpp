@@ -28,6 +28,7 @@ void HostParticles::SortById() {
     apply(layer);
     apply(dissolvedAt);
     apply(id);
+    if (density.size() == order.size()) apply(density);
 }
 
 size_t AvailableMemory(Backend backend) {
@@ -120,6 +121,8 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     ec.constants.gamma = sph.gamma;
     ec.constants.c0 = sph.soundSpeed;
     ec.constants.alpha = sph.viscosityAlpha;
+    ec.constants.wallFriction = sph.wallFriction;
+    ec.constants.boundaryVolume = sph.spacing * sph.spacing * sph.spacing;
     ec.constants.gravity = sph.gravity;
     ec.constants.domain = sph.domain;
     ec.constants.periodicX = sph.periodicX;

@@ -60,7 +60,8 @@ struct SphParams {
     float particleMass = 1.0f;     ///< rho0 d^3
     float soundSpeed = 20.0f;      ///< c0, >= 10 x the largest expected flow speed
     float gamma = 7.0f;            ///< Tait exponent
-    float viscosityAlpha = 0.02f;  ///< Monaghan alpha (fluid-fluid and fluid-boundary)
+    float viscosityAlpha = 0.02f;  ///< Monaghan alpha (fluid-fluid)
+    float wallFriction = 0.1f;     ///< alpha_b: no-slip friction against solids (0 = free slip)
     Vec3 gravity{0.0f, 0.0f, -9.81f};
     Box domain{};                  ///< particles are kept inside (box walls, safety clamp)
     bool periodicX = false, periodicY = false;
@@ -77,6 +78,8 @@ struct SphParams {
 struct StepConstants {
     KernelConstants kernel;
     float rho0, mass, stiffness, gamma, c0, alpha;
+    float wallFriction;    ///< alpha_b of the no-slip wall friction term
+    float boundaryVolume;  ///< volume of a wall particle, d^3 (walls use the fluid lattice)
     Vec3 gravity;
     Box domain;
     bool periodicX, periodicY;

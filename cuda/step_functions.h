@@ -33,26 +33,29 @@ STRATA_HD inline void CellRangeAt(int i, int n, const uint32_t* keys, uint32_t s
     }
 }
 
-/// Solid particles: Akinci et al. 2012 boundary volume V_b = 1 / sum_k W_bk over solid
-/// neighbours (Psi_b = rho0 V_b stored in rhoP.x), and the Eq. 2 volume-mass ratio
-/// phi_s = (V/N) sum_{j in solute} W_sj (1 inside the rock, about 1/2 on a flat face).
+/// Solid particles: the Akinci et al. 2012 boundary weight Psi_b = rho0 V_b (stored in rhoP.x),
+/// and the Eq. 2 volume-mass ratio phi_s = (V/N) sum_{j in solute} W_sj (1 inside the rock,
+/// about 1/2 on a flat face). Akinci's V_b = 1 / sum_k W_bk is meant for boundaries sampled
+/// only on their surface; strata samples solids through (rock volumes, walls two layers deep,
+/// enough for the support h = 2d), so the sum is taken over the complete lattice, giving
+/// V_b = d_b^3 (lattice sum 0.99997 / d^3 for this kernel). Summing over the truncated lattice
+/// would double the volume of every surface particle and over-count the density of water
+/// next to walls (the hydrostatic validation showed pressure errors above 10 %).
 STRATA_HD inline void SolidVolumeAt(int i, const ParticleView& p, const GridView& g,
                                     const StepConstants& c, float soluteCellVolume) {
     const Vec4 xi4 = p.pos[i];
     const int kind = KindOf(xi4);
     if (!IsSolid(kind)) return;
+    const bool solute = kind == int(ParticleKind::Solute);
+    p.rhoP[i] = {c.rho0 * (solute ? soluteCellVolume : c.boundaryVolume), 0.0f};
+    if (!solute) return;
     const Vec3 xi = Xyz(xi4);
-    float sumSolid = 0.0f, sumSolute = 0.0f;
+    float sumSolute = 0.0f;
     ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
         const Vec4 xj4 = p.pos[j];
-        const int kj = KindOf(xj4);
-        if (!IsSolid(kj)) return;
-        const float r = sqrtf(Norm2(xi - (Xyz(xj4) + shift)));
-        const float w = CubicW(r, c.kernel);
-        sumSolid += w;
-        if (kj == int(ParticleKind::Solute)) sumSolute += w;
+        if (KindOf(xj4) != int(ParticleKind::Solute)) return;
+        sumSolute += CubicW(sqrtf(Norm2(xi - (Xyz(xj4) + shift))), c.kernel);
     });
-    p.rhoP[i] = {c.rho0 / sumSolid, 0.0f};
     p.solidFraction[i] = soluteCellVolume * sumSolute;
 }
 
@@ -141,12 +144,12 @@ STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridVie
             a += (-coef) * gradW;
         } else {
             const float psi = rpj.x;
-            float coef = psi * 2.0f * rpi.y;
-            if (vr < 0.0f) {
-                const float nu = 2.0f * c.alpha * h * c.c0 / (rpi.x + c.rho0);
-                coef += psi * (-nu * vr / (r2 + eta2));
-            }
-            a += (-coef) * gradW;
+            a += (-psi * 2.0f * rpi.y) * gradW;
+            // Wall friction: Morris et al. 1997 laminar form with nu_b = alpha_b h c0 / 8,
+            // acting on the full relative velocity (the walls are no-slip).
+            const float nub = c.wallFriction * h * c.c0 * 0.125f;
+            const float lap = 2.0f * 5.0f * nub * (psi / rpi.x) * Dot(rij, gradW) / (r2 + eta2);
+            a += lap * vij;
         }
     });
     p.acc[i] = MakeVec4(a, 0.0f);

@@ -1,1 +1,9 @@
-# placeholder
+# Export: solid topology (always built) and the OpenVDB level-set export (full build only).
+add_library(strata_topology STATIC occupancy_grid.cpp solid_topology.cpp)
+target_include_directories(strata_topology PUBLIC ${PROJECT_SOURCE_DIR})
+
+if(NOT STRATA_CORE_ONLY)
+  add_library(strata_vdb STATIC vdb_solid.cpp)
+  target_include_directories(strata_vdb PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(strata_vdb PUBLIC OpenVDB::openvdb)
+endif()

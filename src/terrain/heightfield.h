@@ -18,6 +18,13 @@ struct GeoReference {
     bool geographic = false;   ///< CRS units are degrees
 };
 
+/// Why cells were masked out (valid = 0) when the heightfield was read.
+struct MaskedCellCounts {
+    size_t nodata = 0;     ///< the raster's nodata value or mask
+    size_t notFinite = 0;  ///< NaN or infinite
+    size_t absurd = 0;     ///< |z| above the reader's absurd-height limit
+};
+
 /// Heights in metres on a regular grid. Row 0 is the first raster row (north for north-up
 /// rasters), as GDAL stores it. Local simulation coordinates are x = col * cellSizeX,
 /// y = (height - 1 - row) * cellSizeY, relative to the grid's own lower-left cell centre, so
@@ -33,6 +40,7 @@ struct Heightfield {
     std::optional<double> nodata;  ///< the input's nodata value, written back unchanged
     std::string sourcePath;        ///< for messages; empty for generated terrains
     std::string sourceDataType;    ///< GDAL data type name of the source band ("Float32", ...)
+    MaskedCellCounts masked;       ///< reasons for the invalid cells, as found by the reader
 
     size_t Index(int col, int row) const { return size_t(row) * size_t(width) + size_t(col); }
     float At(int col, int row) const { return z[Index(col, row)]; }

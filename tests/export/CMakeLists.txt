@@ -1,1 +1,11 @@
-# placeholder
+# Export tests: topology always, the OpenVDB export only in the full build.
+set(STRATA_EXPORT_TEST_SOURCES topology_test.cpp)
+if(NOT STRATA_CORE_ONLY)
+  list(APPEND STRATA_EXPORT_TEST_SOURCES vdb_solid_test.cpp)
+endif()
+add_executable(strata_export_tests ${STRATA_EXPORT_TEST_SOURCES})
+target_link_libraries(strata_export_tests PRIVATE strata_topology GTest::gtest_main)
+if(NOT STRATA_CORE_ONLY)
+  target_link_libraries(strata_export_tests PRIVATE strata_vdb)
+endif()
+gtest_discover_tests(strata_export_tests)

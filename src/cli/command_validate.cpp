@@ -1,0 +1,51 @@
+// `strata validate NAME`: runs a validation scene, prints its table and a PASS|FAIL line.
+#include <iostream>
+
+#include "src/cli/commands.h"
+#include "src/common/error.h"
+#include "src/validation/validation.h"
+
+namespace strata::cli {
+
+namespace {
+/// Thrown after a FAIL verdict was printed: exit code 1 without another message.
+struct ValidationFailed : Error {
+    ValidationFailed() : Error("", "validation failed") {}
+};
+}  // namespace
+
+void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
+    struct Options {
+        std::string name, device = "auto", csv;
+        int resolution = 0;
+        bool list = false;
+    };
+    auto opts = std::make_shared<Options>();
+    CLI::App* sub = app.add_subcommand("validate", "Run a physics validation scene");
+    sub->add_option("name", opts->name, "Validation scene (see --list)");
+    sub->add_option("--device", opts->device, "auto|cpu|cuda")->capture_default_str();
+    sub->add_option("--csv", opts->csv, "Write the simulated series to this CSV file");
+    sub->add_option("--resolution", opts->resolution,
+                    "Particles across the scene's reference length (0 = default)");
+    sub->add_flag("--list", opts->list, "List the validation scenes");
+    sub->callback([opts, &global] {
+        if (opts->list || opts->name.empty()) {
+            for (const ValidationScene& s : ValidationScenes())
+                std::cout << s.name << "  (default resolution " << s.defaultResolution << ")  "
+                          << s.description << "\n";
+            if (opts->name.empty() && !opts->list)
+                throw UsageError("validate", "give a validation name");
+            return;
+        }
+        ValidationOptions vo;
+        vo.backend = ResolveBackend(opts->device);
+        vo.resolution = opts->resolution;
+        vo.csvPath = opts->csv;
+        vo.quiet = global.quiet;
+        const ValidationResult r = RunValidation(opts->name, vo);
+        std::cout << r.table << r.Verdict() << std::endl;
+        if (!r.pass) throw ValidationFailed();
+    });
+}
+
+}  // namespace strata::cli

@@ -1,0 +1,152 @@
+// Narrow-band level sets of the solid and fluid particles, written atomically to a .vdb file.
+#include "src/export/vdb_solid.h"
+
+#include <openvdb/io/File.h>
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/ParticlesToLevelSet.h>
+#include <openvdb/tools/TopologyToLevelSet.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+
+#include "src/common/error.h"
+
+namespace strata {
+namespace {
+
+using Points = std::vector<std::array<float, 3>>;
+
+// Fluid particles as OpenVDB's ParticlesToLevelSet reads them.
+struct ParticleList {
+    using PosType = openvdb::Vec3R;
+    const Points& points;
+    size_t size() const { return points.size(); }
+    void getPos(size_t n, openvdb::Vec3R& xyz) const {
+        xyz = openvdb::Vec3R(points[n][0], points[n][1], points[n][2]);
+    }
+};
+
+void InitializeOpenVdb() {
+    static std::once_flag once;
+    std::call_once(once, [] { openvdb::initialize(); });
+}
+
+void AddMetadata(openvdb::GridBase& grid, const std::string& description, double spacing,
+                 const VdbExportOptions& opts) {
+    grid.insertMeta("units", openvdb::StringMetadata("m"));
+    grid.insertMeta("description", openvdb::StringMetadata(description));
+    grid.insertMeta("particle_spacing", openvdb::DoubleMetadata(spacing));
+    for (const auto& [key, value] : opts.metadata) {
+        grid.removeMeta(key);
+        grid.insertMeta(key, openvdb::StringMetadata(value));
+    }
+}
+
+// The solid is voxelised rather than splatted: every lattice particle owns the cube of side
+// `spacing` around it, split into sub^3 level-set voxels, and topologyToLevelSet puts the zero
+// crossing on the boundary of that voxel set. The surface is thus exactly half a spacing outside
+// the outermost particle centres, watertight for any lattice, and no narrow passage is closed
+// (closingSteps = 0), unlike sphere splatting, whose surface bulges and dips between particles
+// and whose radius must be tuned against the voxel size.
+openvdb::FloatGrid::Ptr SolidLevelSet(const Points& points, double spacing, int sub, int halfWidth,
+                                      const openvdb::math::Transform& xform) {
+    openvdb::BoolGrid::Ptr mask = openvdb::BoolGrid::create(false);
+    mask->setTransform(xform.copy());
+    auto acc = mask->getAccessor();
+    const std::array<float, 3>& anchor = points.front();
+    for (const auto& p : points) {
+        openvdb::Coord base;
+        for (int a = 0; a < 3; ++a) {
+            base[a] = static_cast<openvdb::Int32>(std::lround((p[a] - anchor[a]) / spacing)) * sub;
+        }
+        for (int dz = 0; dz < sub; ++dz)
+            for (int dy = 0; dy < sub; ++dy)
+                for (int dx = 0; dx < sub; ++dx) acc.setValueOn(base.offsetBy(dx, dy, dz), true);
+    }
+    return openvdb::tools::topologyToLevelSet(*mask, halfWidth, /*closingSteps=*/0,
+                                              /*dilation=*/0, /*smoothingSteps=*/0);
+}
+
+// Fluid particles move freely, so they are splatted as overlapping spheres (radius 0.75 spacing,
+// at least the 1.5 voxels OpenVDB needs to rasterise a particle).
+openvdb::FloatGrid::Ptr FluidLevelSet(const Points& points, double spacing, double voxel,
+                                      int halfWidth, const openvdb::math::Transform& xform) {
+    openvdb::FloatGrid::Ptr grid =
+        openvdb::FloatGrid::create(static_cast<float>(voxel * halfWidth));
+    grid->setTransform(xform.copy());
+    grid->setGridClass(openvdb::GRID_LEVEL_SET);
+    const double radius = std::max(0.75 * spacing, 1.5 * voxel);
+    openvdb::tools::particlesToSdf(ParticleList{points}, *grid, radius);
+    return grid;
+}
+
+bool Finite(const Points& points) {
+    return std::all_of(points.begin(), points.end(), [](const std::array<float, 3>& p) {
+        return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+    });
+}
+
+}  // namespace
+
+void WriteSolidVdb(const std::string& path, const Points& solidPoints, double spacing,
+                   const Points* fluidPoints, const VdbExportOptions& opts) {
+    if (!(spacing > 0) || !std::isfinite(spacing)) throw Error(path, "spacing must be > 0");
+    if (solidPoints.empty()) throw Error(path, "no solid particles to export");
+    if (!Finite(solidPoints) || (fluidPoints && !Finite(*fluidPoints))) {
+        throw Error(path, "particle positions must be finite");
+    }
+    if (!(opts.voxel >= 0) || !(opts.halfBandVoxels > 0)) {
+        throw Error(path, "voxel must be >= 0 and halfBandVoxels > 0");
+    }
+    const int sub = opts.voxel == 0 ? 2 : static_cast<int>(std::lround(spacing / opts.voxel));
+    if (sub < 1 || sub > 8) {
+        throw Error(path, "voxel must lie between spacing / 8 and spacing (got " +
+                              std::to_string(opts.voxel) + " m for spacing " +
+                              std::to_string(spacing) + " m)");
+    }
+    const double voxel = spacing / sub;
+    const int halfWidth = std::max(1, static_cast<int>(std::ceil(opts.halfBandVoxels)));
+    InitializeOpenVdb();
+
+    // Index (0,0,0) is the lowest sub-voxel of the first particle's cube.
+    openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(voxel);
+    const std::array<float, 3>& anchor = solidPoints.front();
+    xform->postTranslate(openvdb::Vec3d(anchor[0], anchor[1], anchor[2]) -
+                         openvdb::Vec3d(0.5 * spacing - 0.5 * voxel));
+
+    openvdb::GridPtrVec grids;
+    openvdb::FloatGrid::Ptr solid = SolidLevelSet(solidPoints, spacing, sub, halfWidth, *xform);
+    solid->setName("solid");
+    solid->setGridClass(openvdb::GRID_LEVEL_SET);
+    AddMetadata(*solid, "strata solid rock: signed distance in metres, negative inside", spacing,
+                opts);
+    grids.push_back(solid);
+    if (fluidPoints && !fluidPoints->empty()) {
+        openvdb::FloatGrid::Ptr fluid =
+            FluidLevelSet(*fluidPoints, spacing, voxel, halfWidth, *xform);
+        fluid->setName("fluid");
+        AddMetadata(*fluid, "strata fluid: signed distance in metres, negative inside", spacing,
+                    opts);
+        grids.push_back(fluid);
+    }
+
+    static std::atomic<unsigned> counter{0};
+    const std::string tmp =
+        path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+    try {
+        openvdb::io::File file(tmp);
+        file.write(grids);
+        file.close();
+        std::filesystem::rename(tmp, path);
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw Error(path, std::string("cannot write OpenVDB file: ") + e.what());
+    }
+}
+
+}  // namespace strata

@@ -1,0 +1,453 @@
+// Heightfield import/export through GDAL: masking, windows, metric cell sizes, atomic writes.
+#include "src/terrain/gdal_heightfield.h"
+
+#include <cpl_conv.h>
+#include <cpl_error.h>
+#include <cpl_string.h>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+#include <tuple>
+
+#include "src/common/error.h"
+#include "src/terrain/atomic_file.h"
+#include "src/terrain/raw_heightfield.h"
+
+namespace strata {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct DatasetCloser {
+    void operator()(GDALDataset* ds) const { GDALClose(GDALDataset::ToHandle(ds)); }
+};
+using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+void RegisterGdal() {
+    static std::once_flag once;
+    std::call_once(once, [] { GDALAllRegister(); });
+}
+
+/// Routes GDAL errors on this thread away from stderr while alive, keeping the first failure.
+class GdalErrorCapture {
+  public:
+    GdalErrorCapture() {
+        CPLPushErrorHandlerEx(&Handler, this);
+        CPLErrorReset();
+    }
+    ~GdalErrorCapture() { CPLPopErrorHandler(); }
+    GdalErrorCapture(const GdalErrorCapture&) = delete;
+    GdalErrorCapture& operator=(const GdalErrorCapture&) = delete;
+
+    bool Failed() const { return !failure_.empty(); }
+    /// The first failure message, else GDAL's last error message.
+    std::string Message() const {
+        if (!failure_.empty()) return failure_;
+        const std::string last = CPLGetLastErrorMsg();
+        return last.empty() ? "GDAL gave no reason" : last;
+    }
+
+  private:
+    static void CPL_STDCALL Handler(CPLErr level, CPLErrorNum, const char* message) {
+        auto* self = static_cast<GdalErrorCapture*>(CPLGetErrorHandlerUserData());
+        if (level >= CE_Failure && self->failure_.empty()) self->failure_ = message;
+    }
+    std::string failure_;
+};
+
+std::string FormatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", value);
+    return text;
+}
+
+std::string LowerExtension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    if (!ext.empty()) ext.erase(0, 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+/// True when the space-separated `list` holds `word` (case-insensitive).
+bool ListHas(const char* list, const std::string& word) {
+    if (list == nullptr) return false;
+    std::istringstream words(list);
+    for (std::string item; words >> item;) {
+        if (EQUAL(item.c_str(), word.c_str())) return true;
+    }
+    return false;
+}
+
+struct Window {
+    int xoff = 0, yoff = 0, width = 0, height = 0;
+};
+
+/// Checks a pixel window lies inside the raster; `field` names the option it came from.
+Window CheckWindow(double xoff, double yoff, double width, double height, int rasterWidth,
+                   int rasterHeight, const std::string& field, const std::string& path) {
+    if (!(xoff >= 0 && yoff >= 0 && width >= 1 && height >= 1 && xoff + width <= rasterWidth &&
+          yoff + height <= rasterHeight)) {
+        throw Error(path, field + " gives the pixel window xoff " + FormatNumber(xoff) + " yoff " +
+                              FormatNumber(yoff) + " xsize " + FormatNumber(width) + " ysize " +
+                              FormatNumber(height) + ", which is not inside the " +
+                              std::to_string(rasterWidth) + " x " + std::to_string(rasterHeight) +
+                              " raster");
+    }
+    return {int(xoff), int(yoff), int(width), int(height)};
+}
+
+/// The pixel window of the read: the whole raster, srcWin, or projWin rounded like
+/// gdal_translate rounds it for nearest-neighbour sampling.
+Window ReadWindow(const HeightfieldReadOptions& options, const GeoReference& geo, int rasterWidth,
+                  int rasterHeight, const std::string& path) {
+    if (options.srcWin && options.projWin) throw Error(path, "give srcWin or projWin, not both");
+    if (options.srcWin) {
+        const auto [xoff, yoff, width, height] = *options.srcWin;
+        return CheckWindow(xoff, yoff, width, height, rasterWidth, rasterHeight, "srcWin", path);
+    }
+    if (options.projWin) {
+        const auto& gt = geo.geotransform;
+        if (!geo.hasGeotransform)
+            throw Error(path, "projWin needs a geotransform; this raster has none");
+        if (gt[2] != 0.0 || gt[4] != 0.0) {
+            throw Error(path, "projWin needs a north-up geotransform (no rotation); use srcWin");
+        }
+        const auto [ulx, uly, lrx, lry] = *options.projWin;
+        return CheckWindow(
+            std::floor((ulx - gt[0]) / gt[1] + 0.001), std::floor((uly - gt[3]) / gt[5] + 0.001),
+            std::floor((lrx - ulx) / gt[1] + 0.5), std::floor((lry - uly) / gt[5] + 0.5),
+            rasterWidth, rasterHeight, "projWin", path);
+    }
+    return {0, 0, rasterWidth, rasterHeight};
+}
+
+/// Sets hf.cellSizeX/Y in metres from the geotransform (converting degrees at the centre
+/// latitude for a geographic CRS), or from the cellSize option.
+void SetCellSize(Heightfield& hf, const OGRSpatialReference* srs,
+                 const HeightfieldReadOptions& options, const std::string& path) {
+    const auto& gt = hf.geo.geotransform;
+    if (options.cellSize || !hf.geo.hasGeotransform) {
+        hf.cellSizeX = hf.cellSizeY = options.cellSize.value_or(1.0);
+        CheckCellSize(hf.cellSizeX, "cellSize", path);
+        return;
+    }
+    double metresX = 1.0, metresY = 1.0;  // metres per CRS unit along x and y
+    if (srs != nullptr && hf.geo.geographic) {
+        const double degreesPerUnit = srs->GetAngularUnits() * 180.0 / std::numbers::pi;
+        const double latitude =
+            (gt[3] + 0.5 * hf.width * gt[4] + 0.5 * hf.height * gt[5]) * degreesPerUnit;
+        if (!(std::abs(latitude) <= 90.0)) {
+            throw Error(path, "geotransform puts the centre latitude at " + FormatNumber(latitude) +
+                                  " degrees, outside +-90");
+        }
+        const double phi = latitude * std::numbers::pi / 180.0;
+        double perDegreeLat, perDegreeLon;
+        if (options.metresPerDegree) {
+            perDegreeLat = *options.metresPerDegree;
+            if (!(perDegreeLat > 0.0 && std::isfinite(perDegreeLat))) {
+                throw Error(path, "metresPerDegree " + FormatNumber(perDegreeLat) + " must be > 0");
+            }
+            perDegreeLon = perDegreeLat * std::cos(phi);
+        } else {
+            const double a = srs->GetSemiMajor();
+            const double inverseFlattening = srs->GetInvFlattening();
+            const double f = inverseFlattening > 0.0 ? 1.0 / inverseFlattening : 0.0;
+            const double e2 = f * (2.0 - f);
+            const double w = 1.0 - e2 * std::sin(phi) * std::sin(phi);
+            const double radiansPerDegree = std::numbers::pi / 180.0;
+            perDegreeLat = a * (1.0 - e2) / std::pow(w, 1.5) * radiansPerDegree;
+            perDegreeLon = a / std::sqrt(w) * std::cos(phi) * radiansPerDegree;
+        }
+        metresX = perDegreeLon * degreesPerUnit;
+        metresY = perDegreeLat * degreesPerUnit;
+    } else if (srs != nullptr) {
+        metresX = metresY = srs->GetLinearUnits();
+    }
+    hf.cellSizeX = std::hypot(gt[1] * metresX, gt[4] * metresY);
+    hf.cellSizeY = std::hypot(gt[2] * metresX, gt[5] * metresY);
+    CheckCellSize(hf.cellSizeX, "geotransform cell size x", path);
+    CheckCellSize(hf.cellSizeY, "geotransform cell size y", path);
+}
+
+/// Writes one band of `type` samples with hf's size and georeferencing through `driver`,
+/// atomically, after refusing to overwrite hf.sourcePath.
+void WriteBand(const Heightfield& hf, GDALDriver* driver, GDALDataType type, void* data,
+               std::optional<double> nodata, const CPLStringList& creationOptions,
+               const std::string& path) {
+    RefuseToOverwriteInput(path, hf.sourcePath);
+    GdalErrorCapture errors;
+    GDALDriver* memDriver = GetGDALDriverManager()->GetDriverByName("MEM");
+    DatasetPtr mem(memDriver->Create("", hf.width, hf.height, 1, type, nullptr));
+    if (!mem) throw Error(path, "cannot create an in-memory raster: " + errors.Message());
+    if (hf.geo.hasGeotransform) {
+        std::array<double, 6> gt = hf.geo.geotransform;
+        mem->SetGeoTransform(gt.data());
+    }
+    if (!hf.geo.crsWkt.empty() && mem->SetProjection(hf.geo.crsWkt.c_str()) != CE_None) {
+        throw Error(path, "the heightfield's CRS WKT is not usable: " + errors.Message());
+    }
+    GDALRasterBand* band = mem->GetRasterBand(1);
+    if (nodata) band->SetNoDataValue(*nodata);
+    if (band->RasterIO(GF_Write, 0, 0, hf.width, hf.height, data, hf.width, hf.height, type, 0, 0,
+                       nullptr) != CE_None) {
+        throw Error(path, "cannot fill the in-memory raster: " + errors.Message());
+    }
+
+    AtomicOutput output(path);
+    DatasetPtr written(driver->CreateCopy(output.TempPath().c_str(), mem.get(), FALSE,
+                                          creationOptions.List(), nullptr, nullptr));
+    if (!written) {
+        throw Error(path, std::string("cannot write as ") + driver->GetDescription() + ": " +
+                              errors.Message());
+    }
+    written.reset();  // closes and flushes
+    if (errors.Failed()) {
+        throw Error(path, std::string("writing as ") + driver->GetDescription() +
+                              " failed: " + errors.Message());
+    }
+    std::error_code ec;
+    const bool newAuxXml = fs::exists(output.TempPath() + ".aux.xml", ec);
+    output.Commit();
+    if (!newAuxXml) fs::remove(path + ".aux.xml", ec);  // a stale sidecar would override
+}
+
+/// The driver for `format`, else the first writable raster driver claiming the extension,
+/// else GTiff.
+GDALDriver* ChooseDriver(const std::string& path, const std::string& format) {
+    GDALDriverManager* drivers = GetGDALDriverManager();
+    GDALDriver* driver = nullptr;
+    if (!format.empty()) {
+        driver = drivers->GetDriverByName(format.c_str());
+        if (driver == nullptr) throw Error(path, "format '" + format + "' is no GDAL driver");
+    } else {
+        const std::string ext = LowerExtension(path);
+        for (int i = 0; i < drivers->GetDriverCount() && driver == nullptr && !ext.empty(); ++i) {
+            GDALDriver* candidate = drivers->GetDriver(i);
+            if (candidate->GetMetadataItem(GDAL_DCAP_RASTER) &&
+                (candidate->GetMetadataItem(GDAL_DCAP_CREATE) ||
+                 candidate->GetMetadataItem(GDAL_DCAP_CREATECOPY)) &&
+                (ListHas(candidate->GetMetadataItem(GDAL_DMD_EXTENSIONS), ext) ||
+                 ListHas(candidate->GetMetadataItem(GDAL_DMD_EXTENSION), ext))) {
+                driver = candidate;
+            }
+        }
+        if (driver == nullptr) driver = drivers->GetDriverByName("GTiff");
+    }
+    if (!driver->GetMetadataItem(GDAL_DCAP_RASTER) ||
+        (!driver->GetMetadataItem(GDAL_DCAP_CREATE) &&
+         !driver->GetMetadataItem(GDAL_DCAP_CREATECOPY))) {
+        throw Error(path,
+                    std::string("format '") + driver->GetDescription() + "' cannot write rasters");
+    }
+    return driver;
+}
+
+/// GTiff defaults (DEFLATE, float predictor, tiles) overridden by the NAME=VALUE options.
+CPLStringList CreationOptions(GDALDriver* driver, const std::vector<std::string>& options,
+                              const std::string& path) {
+    CPLStringList list;
+    if (EQUAL(driver->GetDescription(), "GTiff")) {
+        list.SetNameValue("COMPRESS", "DEFLATE");
+        list.SetNameValue("PREDICTOR", "3");
+        list.SetNameValue("TILED", "YES");
+    }
+    for (const std::string& option : options) {
+        const size_t equals = option.find('=');
+        if (equals == std::string::npos || equals == 0) {
+            throw Error(path, "creation option '" + option + "' is not NAME=VALUE");
+        }
+        list.SetNameValue(option.substr(0, equals).c_str(), option.substr(equals + 1).c_str());
+    }
+    return list;
+}
+
+}  // namespace
+
+Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOptions& options) {
+    const std::string ext = LowerExtension(path);
+    if (ext == "r16" || ext == "r32") {
+        if (options.srcWin || options.projWin) {
+            throw Error(path, "srcWin/projWin are not supported for raw heightfields");
+        }
+        return ReadRawHeightfield(path, options.rawWidth, options.rawHeight, options.rawCellSize,
+                                  options.verticalRange, options.absurdHeight);
+    }
+    std::error_code ec;
+    if (path.rfind("/vsi", 0) != 0 && !fs::exists(path, ec)) throw Error(path, "file not found");
+
+    RegisterGdal();
+    GdalErrorCapture errors;
+    DatasetPtr ds(
+        GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
+    if (!ds) throw Error(path, "cannot read as a raster: " + errors.Message());
+    const int rasterWidth = ds->GetRasterXSize(), rasterHeight = ds->GetRasterYSize();
+    if (rasterWidth <= 0 || rasterHeight <= 0) {
+        throw Error(path, "raster size " + std::to_string(rasterWidth) + " x " +
+                              std::to_string(rasterHeight) + " is empty");
+    }
+    if (options.band < 1 || options.band > ds->GetRasterCount()) {
+        throw Error(path, "band " + std::to_string(options.band) +
+                              " does not exist (the raster has " +
+                              std::to_string(ds->GetRasterCount()) + " band(s))");
+    }
+    GDALRasterBand* band = ds->GetRasterBand(options.band);
+    const GDALDataType type = band->GetRasterDataType();
+    const std::string typeName = GDALGetDataTypeName(type);
+    if (GDALDataTypeIsComplex(type)) {
+        throw Error(path, "band " + std::to_string(options.band) + " holds complex numbers (" +
+                              typeName + "), not heights");
+    }
+
+    // Vertical scaling: verticalRange for 8/16-bit samples (required for PNG), else the band's
+    // own scale/offset.
+    double scale = band->GetScale(), offset = band->GetOffset();
+    if (options.verticalRange) {
+        if (type != GDT_Byte && type != GDT_UInt16) {
+            throw Error(path, "verticalRange applies to 8/16-bit unsigned rasters; band " +
+                                  std::to_string(options.band) + " is " + typeName);
+        }
+        CheckHeightRange(*options.verticalRange, "verticalRange", path);
+        const double maxValue = type == GDT_Byte ? 255.0 : 65535.0;
+        scale = (options.verticalRange->second - options.verticalRange->first) / maxValue;
+        offset = options.verticalRange->first;
+    } else if (EQUAL(ds->GetDriverName(), "PNG")) {
+        throw Error(path,
+                    "verticalRange (min, max height in metres) is required: a PNG has no vertical "
+                    "units");
+    }
+
+    Heightfield hf;
+    hf.sourcePath = path;
+    hf.sourceDataType = typeName;
+    hf.geo.hasGeotransform = ds->GetGeoTransform(hf.geo.geotransform.data()) == CE_None;
+    if (!hf.geo.hasGeotransform) hf.geo.geotransform = GeoReference{}.geotransform;
+    const OGRSpatialReference* srs = ds->GetSpatialRef();
+    if (srs != nullptr) {
+        char* wkt = nullptr;
+        const char* wktOptions[] = {"FORMAT=WKT2_2019", nullptr};
+        if (srs->exportToWkt(&wkt, wktOptions) == OGRERR_NONE) hf.geo.crsWkt = wkt;
+        CPLFree(wkt);
+        hf.geo.geographic = srs->IsGeographic();
+    }
+
+    const Window win = ReadWindow(options, hf.geo, rasterWidth, rasterHeight, path);
+    hf.width = win.width;
+    hf.height = win.height;
+    if (hf.geo.hasGeotransform) {
+        auto& gt = hf.geo.geotransform;
+        gt[0] += win.xoff * gt[1] + win.yoff * gt[2];
+        gt[3] += win.xoff * gt[4] + win.yoff * gt[5];
+    }
+    SetCellSize(hf, srs, options, path);
+
+    hf.z.resize(hf.CellCount());
+    if (band->RasterIO(GF_Read, win.xoff, win.yoff, win.width, win.height, hf.z.data(), win.width,
+                       win.height, GDT_Float32, 0, 0, nullptr) != CE_None) {
+        throw Error(path,
+                    "cannot read band " + std::to_string(options.band) + ": " + errors.Message());
+    }
+    hf.valid.assign(hf.CellCount(), 1);
+    if (!(band->GetMaskFlags() & GMF_ALL_VALID)) {
+        if (band->GetMaskBand()->RasterIO(GF_Read, win.xoff, win.yoff, win.width, win.height,
+                                          hf.valid.data(), win.width, win.height, GDT_Byte, 0, 0,
+                                          nullptr) != CE_None) {
+            throw Error(path, "cannot read the nodata mask of band " +
+                                  std::to_string(options.band) + ": " + errors.Message());
+        }
+        for (uint8_t& v : hf.valid) {
+            v = v != 0;
+            hf.masked.nodata += v == 0;
+        }
+    }
+    int hasNodata = 0;
+    const double nodata = band->GetNoDataValue(&hasNodata);
+    if (hasNodata) hf.nodata = nodata;
+    ConvertAndMaskHeights(hf, scale, offset, options.absurdHeight);
+    return hf;
+}
+
+HeightfieldWriteReport WriteHeightfield(const Heightfield& hf, const std::string& path,
+                                        const HeightfieldWriteOptions& options) {
+    CheckHeightfieldShape(hf, path);
+    HeightfieldWriteReport report;
+    report.path = path;
+    const std::string ext = LowerExtension(path);
+    if (options.format.empty() && (ext == "r16" || ext == "r32")) {
+        report.format = ext;
+        report.quantised = ext == "r16";
+        if (report.quantised) {
+            const HeightRange range = ResolveQuantisationRange(hf, options.range, 65535, path);
+            std::tie(report.rangeMin, report.rangeMax) = range;
+            QuantiseHeights(hf, range, 65535, &report.clampedCells);
+            WriteRawHeightfield(hf, path, range);
+        } else {
+            std::tie(report.rangeMin, report.rangeMax) = ValidHeightRange(hf, path);
+            WriteRawHeightfield(hf, path);
+        }
+        return report;
+    }
+
+    RegisterGdal();
+    GDALDriver* driver = ChooseDriver(path, options.format);
+    report.format = driver->GetDescription();
+    const CPLStringList creationOptions = CreationOptions(driver, options.creationOptions, path);
+    const char* types = driver->GetMetadataItem(GDAL_DMD_CREATIONDATATYPES);
+    const bool floats = types == nullptr || ListHas(types, "Float32");
+    if (floats) {
+        std::tie(report.rangeMin, report.rangeMax) = ValidHeightRange(hf, path);
+        report.nodata = hf.nodata;
+        std::vector<float> data = hf.z;
+        WriteBand(hf, driver, GDT_Float32, data.data(), report.nodata, creationOptions, path);
+        return report;
+    }
+    const bool sixteen = ListHas(types, "UInt16");
+    if (!sixteen && !ListHas(types, "Byte")) {
+        throw Error(path, "format " + report.format + " writes none of Float32, UInt16, Byte");
+    }
+    const unsigned maxValue = sixteen ? 65535 : 255;
+    const HeightRange range = ResolveQuantisationRange(hf, options.range, maxValue, path);
+    report.quantised = true;
+    std::tie(report.rangeMin, report.rangeMax) = range;
+    std::vector<uint16_t> values = QuantiseHeights(hf, range, maxValue, &report.clampedCells);
+    if (std::find(hf.valid.begin(), hf.valid.end(), uint8_t{0}) != hf.valid.end()) {
+        report.nodata = 0.0;
+    }
+    if (sixteen) {
+        WriteBand(hf, driver, GDT_UInt16, values.data(), report.nodata, creationOptions, path);
+    } else {
+        std::vector<uint8_t> bytes(values.begin(), values.end());
+        WriteBand(hf, driver, GDT_Byte, bytes.data(), report.nodata, creationOptions, path);
+    }
+    return report;
+}
+
+void WriteFloatMask(const Heightfield& like, const std::vector<float>& values,
+                    const std::string& path, float nodata) {
+    CheckHeightfieldShape(like, path);
+    if (values.size() != like.CellCount()) {
+        throw Error(path, "mask has " + std::to_string(values.size()) + " values for " +
+                              std::to_string(like.width) + " x " + std::to_string(like.height) +
+                              " cells");
+    }
+    RegisterGdal();
+    GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+    std::vector<float> data(values);
+    for (size_t i = 0; i < data.size(); ++i) {
+        if (!like.valid[i]) data[i] = nodata;
+    }
+    WriteBand(like, gtiff, GDT_Float32, data.data(), double(nodata),
+              CreationOptions(gtiff, {}, path), path);
+}
+
+}  // namespace strata

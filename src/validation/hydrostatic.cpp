@@ -1,0 +1,99 @@
+// `hydrostatic`: water settles in a walled tank; density error and pressure against rho g d.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "cuda/simulation.h"
+#include "src/scene/lattice.h"
+#include "src/validation/validation.h"
+
+namespace strata {
+
+ValidationResult RunHydrostatic(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 16;
+    const float depth = 1.0f, width = 1.0f;
+    const float d = depth / float(res);
+    const Box water{{0, 0, 0}, {width, width, depth}};
+    const Box domain{{0, 0, 0}, {width, width, 2.0f * depth}};
+    HostParticles particles;
+    AddLattice(particles, water, d, ParticleKind::Fluid);
+    AddBoxWalls(particles, domain, d, 2, WallFaces{});
+
+    SimulationConfig config;
+    config.backend = options.backend;
+    config.sph = MakeSphParams(d, std::sqrt(2.0f * 9.81f * depth), domain);
+    config.sph.viscosityAlpha = 0.1f;  // damps the settling oscillation; a static test
+    config.dissolution.enabled = false;
+    Simulation sim(config, particles);
+
+    const double settle = 3.0, average = 0.5;
+    const int samples = 5;
+    const float h = config.sph.supportRadius;
+    const float rho0 = config.sph.restDensity, g = 9.81f;
+    const float checkDepths[3] = {0.25f * depth, 0.5f * depth, 0.75f * depth};
+    double pressureSum[3] = {0, 0, 0}, pressureCount[3] = {0, 0, 0};
+    double densityErrSum = 0.0, densityCount = 0.0, surfaceSum = 0.0;
+    for (int s = 0; s < samples; ++s) {
+        sim.AdvanceTo(settle - average + average * s / double(samples - 1));
+        const HostParticles snap = sim.Snapshot();
+        // The free surface: the highest interior fluid particle plus half a spacing.
+        float top = 0.0f;
+        for (size_t i = 0; i < snap.size(); ++i) {
+            const Vec4 x = snap.pos[i];
+            if (KindOf(x) == int(ParticleKind::Fluid) && x.x > h && x.x < width - h &&
+                x.y > h && x.y < width - h)
+                top = std::max(top, x.z + 0.5f * d);
+        }
+        surfaceSum += top;
+        for (size_t i = 0; i < snap.size(); ++i) {
+            if (KindOf(snap.pos[i]) != int(ParticleKind::Fluid)) continue;
+            const Vec4 x = snap.pos[i];
+            // Interior only: the kernel is truncated within h of the free surface and walls.
+            if (x.x < h || x.x > width - h || x.y < h || x.y > width - h) continue;
+            const float rho = snap.density[i];
+            const float p = config.sph.Stiffness() * (std::pow(rho / rho0, 7.0f) - 1.0f);
+            if (x.z < top - h && x.z > h) {
+                densityErrSum += std::fabs(rho - rho0) / rho0;
+                densityCount += 1;
+            }
+            for (int k = 0; k < 3; ++k) {
+                if (std::fabs((top - x.z) - checkDepths[k]) <= 0.5f * d) {
+                    pressureSum[k] += p;
+                    pressureCount[k] += 1;
+                }
+            }
+        }
+    }
+    ValidationResult r;
+    r.name = "hydrostatic";
+    const double densityErr = densityCount > 0 ? densityErrSum / densityCount : 1.0;
+    std::ostringstream t;
+    t << "hydrostatic: " << sim.fluidCount() << " fluid + " << sim.solidCount()
+      << " wall particles, spacing " << d << " m, " << sim.stats().steps << " steps, dt "
+      << sim.stats().dtMin << ".." << sim.stats().dtMax << " s, device "
+      << DeviceDescription(options.backend) << "\n";
+    t << "  depth_m  p_sim_Pa  p_ref_Pa  rel_error\n";
+    double worst = 0.0;
+    std::vector<std::vector<double>> rows;
+    for (int k = 0; k < 3; ++k) {
+        const double ref = rho0 * g * checkDepths[k];
+        const double sim_p = pressureCount[k] > 0 ? pressureSum[k] / pressureCount[k] : 0.0;
+        const double err = std::fabs(sim_p - ref) / ref;
+        worst = std::max(worst, err);
+        rows.push_back({checkDepths[k], sim_p, ref});
+        t.precision(4);
+        t << "  " << checkDepths[k] << "  " << sim_p << "  " << ref << "  " << err << "\n";
+    }
+    t << "  free surface at z = " << surfaceSum / samples << " m (filled to " << depth
+      << " m); depth is measured from it\n";
+    t << "  mean interior density error " << densityErr << " (target < 0.01)\n";
+    r.table = t.str();
+    r.metric = "pressure_error";
+    r.value = worst;
+    r.target = "<=0.05 and density_error<0.01";
+    r.pass = worst <= 0.05 && densityErr < 0.01;
+    if (!options.csvPath.empty()) WriteCsv(options.csvPath, "depth,p_sim,p_ref", rows);
+    return r;
+}
+
+}  // namespace strata

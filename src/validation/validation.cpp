@@ -1,0 +1,61 @@
+// The validation registry, verdict lines and CSV output.
+#include "src/validation/validation.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "src/common/error.h"
+
+namespace strata {
+
+std::string ValidationResult::Verdict() const {
+    std::ostringstream s;
+    s << (pass ? "PASS " : "FAIL ") << name << ": " << metric << "=" << value
+      << " target=" << target;
+    return s.str();
+}
+
+const std::vector<ValidationScene>& ValidationScenes() {
+    static const std::vector<ValidationScene> scenes = {
+        {"hydrostatic", "water at rest in a tank: density error and pressure against rho g d", 20,
+         16, &RunHydrostatic},
+        {"dam-break", "collapsing water column (L wide, 2L high) against Martin & Moyce 1952", 40,
+         20, &RunDamBreak},
+    };
+    return scenes;
+}
+
+ValidationResult RunValidation(const std::string& name, const ValidationOptions& options) {
+    std::string names;
+    for (const ValidationScene& s : ValidationScenes()) {
+        if (name == s.name) return s.run(options);
+        names += std::string(names.empty() ? "" : ", ") + s.name;
+    }
+    throw UsageError("validate", "unknown validation '" + name + "' (known: " + names + ")");
+}
+
+void WriteCsv(const std::string& path, const std::string& header,
+              const std::vector<std::vector<double>>& rows) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp);
+        if (!out) throw Error(path, "cannot write CSV file");
+        out << header << "\n";
+        out.precision(9);
+        for (const auto& row : rows) {
+            for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
+            out << "\n";
+        }
+        if (!out) throw Error(path, "write failed");
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::filesystem::remove(tmp);
+        throw Error(path, "cannot move CSV into place: " + ec.message());
+    }
+}
+
+}  // namespace strata

@@ -1,0 +1,50 @@
+// Validation scenes: physics checks shared by `strata validate NAME` and the test suite.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cuda/platform.h"
+
+namespace strata {
+
+struct ValidationOptions {
+    Backend backend = Backend::Cpu;
+    /// Resolution: particles across the scene's reference length (0 = the scene's default).
+    int resolution = 0;
+    std::string csvPath;  ///< where to write the simulated series ("" = none)
+    bool quiet = false;
+};
+
+struct ValidationResult {
+    std::string name;
+    bool pass = false;
+    std::string metric;  ///< e.g. "max_rel_error"
+    double value = 0.0;
+    std::string target;  ///< e.g. "<= 0.10"
+    std::string table;   ///< the comparison table, printed before the verdict
+    std::string Verdict() const;  ///< "PASS|FAIL NAME: metric=value target=..."
+};
+
+struct ValidationScene {
+    const char* name;
+    const char* description;
+    int defaultResolution;  ///< finishes within a few minutes on a 2-core machine
+    int ciResolution;       ///< the size the test suite runs
+    ValidationResult (*run)(const ValidationOptions&);
+};
+
+/// Every validation scene, in a fixed order.
+const std::vector<ValidationScene>& ValidationScenes();
+/// Runs the named scene; throws strata::UsageError for an unknown name (listing valid ones).
+ValidationResult RunValidation(const std::string& name, const ValidationOptions& options);
+
+ValidationResult RunHydrostatic(const ValidationOptions& options);
+ValidationResult RunDamBreak(const ValidationOptions& options);
+
+/// Writes rows to a CSV file atomically (temp + rename); throws strata::Error on failure.
+void WriteCsv(const std::string& path, const std::string& header,
+              const std::vector<std::vector<double>>& rows);
+
+}  // namespace strata

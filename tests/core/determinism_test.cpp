@@ -1,0 +1,90 @@
+// Same scene, same device: bitwise-identical particles. CPU vs CUDA within a stated tolerance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <algorithm>
+
+#include "cuda/simulation.h"
+#include "src/scene/lattice.h"
+
+namespace strata {
+namespace {
+
+/// A small dam break with a dissolving block: exercises every pass of the step.
+SimulationConfig SmallScene(Backend backend, HostParticles& particles) {
+    const float d = 0.05f;
+    const Box domain{{0, 0, 0}, {2.0f, 0.4f, 1.0f}};
+    AddLattice(particles, Box{{0, 0, 0}, {0.6f, 0.4f, 0.8f}}, d, ParticleKind::Fluid);
+    AddLattice(particles, Box{{0.7f, 0.1f, 0}, {1.0f, 0.3f, 0.3f}}, d, ParticleKind::Solute, 0,
+               0.0005f);
+    WallFaces faces;
+    faces.yLo = faces.yHi = false;
+    AddBoxWalls(particles, domain, d, 2, faces);
+    SimulationConfig c;
+    c.backend = backend;
+    c.sph = MakeSphParams(d, 4.0f, domain);
+    c.sph.periodicY = true;
+    c.dissolution.soluteSpacing = d;
+    return c;
+}
+
+HostParticles RunSteps(Backend backend, int steps) {
+    HostParticles p;
+    const SimulationConfig c = SmallScene(backend, p);
+    Simulation sim(c, p);
+    for (int i = 0; i < steps; ++i) sim.Step();
+    return sim.Snapshot();
+}
+
+template <class T>
+bool BitwiseEqual(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Determinism, SameSceneSameBitsOnCpu) {
+    const HostParticles a = RunSteps(Backend::Cpu, 300);
+    const HostParticles b = RunSteps(Backend::Cpu, 300);
+    EXPECT_TRUE(BitwiseEqual(a.pos, b.pos));
+    EXPECT_TRUE(BitwiseEqual(a.vel, b.vel));
+    EXPECT_TRUE(BitwiseEqual(a.energy, b.energy));
+    EXPECT_TRUE(BitwiseEqual(a.dissolvedAt, b.dissolvedAt));
+    size_t dissolved = 0;
+    for (float t : a.dissolvedAt) dissolved += t >= 0.0f;
+    EXPECT_GT(dissolved, 0u) << "the scene should exercise dissolution; max energy "
+                             << *std::max_element(a.energy.begin(), a.energy.end());
+}
+
+TEST(Determinism, SameSceneSameBitsOnCuda) {
+    if (!CudaUsable()) GTEST_SKIP() << "no usable CUDA device: GPU determinism not checked here";
+    const HostParticles a = RunSteps(Backend::Cuda, 300);
+    const HostParticles b = RunSteps(Backend::Cuda, 300);
+    EXPECT_TRUE(BitwiseEqual(a.pos, b.pos));
+    EXPECT_TRUE(BitwiseEqual(a.vel, b.vel));
+    EXPECT_TRUE(BitwiseEqual(a.energy, b.energy));
+}
+
+/// CPU and CUDA agree after 100 steps: positions within 1e-4 of the spacing (RMS) and 1e-2
+/// (max). They differ only by float rounding (nvcc contracts to FMA), which SPH amplifies.
+TEST(Determinism, CpuAndCudaAgree) {
+    if (!CudaUsable()) GTEST_SKIP() << "no usable CUDA device: CPU/GPU agreement not checked here";
+    const int steps = 100;
+    const HostParticles a = RunSteps(Backend::Cpu, steps);
+    const HostParticles b = RunSteps(Backend::Cuda, steps);
+    ASSERT_EQ(a.size(), b.size());
+    const float d = 0.05f;
+    double sum2 = 0.0, worst = 0.0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        const double e = std::sqrt(Norm2(Xyz(a.pos[i]) - Xyz(b.pos[i])));
+        sum2 += e * e;
+        worst = std::max(worst, e);
+    }
+    const double rms = std::sqrt(sum2 / a.size());
+    std::printf("CPU vs CUDA after %d steps: RMS %.3g m, max %.3g m (spacing %.3g m)\n", steps,
+                rms, worst, d);
+    EXPECT_LT(rms, 1e-4 * d);
+    EXPECT_LT(worst, 1e-2 * d);
+}
+
+}  // namespace
+}  // namespace strata
