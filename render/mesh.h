@@ -1,0 +1,56 @@
+// Mesh: an indexed triangle mesh with per-vertex normals (and optional colours) plus bounds.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "render/image.h"
+
+namespace strata::render {
+
+using Vec3f = std::array<float, 3>;
+
+/// An axis-aligned box; empty until extended.
+struct Bounds {
+    Vec3f min{1e30f, 1e30f, 1e30f};
+    Vec3f max{-1e30f, -1e30f, -1e30f};
+
+    bool Empty() const { return min[0] > max[0]; }
+    void Extend(const Vec3f& p);
+    void Extend(const Bounds& other);
+    Vec3f Center() const;
+    Vec3f Extent() const;
+};
+
+/// Triangles in local metres (z up). `normals` has one unit normal per vertex; `colors` is
+/// either empty (colour comes from a ColorVolume or grey) or one colour per vertex.
+struct Mesh {
+    std::vector<Vec3f> positions;
+    std::vector<Vec3f> normals;
+    std::vector<Color3> colors;
+    std::vector<std::array<uint32_t, 3>> triangles;
+
+    bool Empty() const { return triangles.empty(); }
+    /// Bounds of the vertices referenced by triangles.
+    Bounds ComputeBounds() const;
+};
+
+/// Sets `mesh.normals` to area-weighted averages of the adjacent triangle normals
+/// (counter-clockwise winding faces outward).
+void ComputeVertexNormals(Mesh& mesh);
+
+/// Signed volume enclosed by the mesh (positive when a closed mesh winds outward).
+double SignedVolume(const Mesh& mesh);
+
+/// Adds vertical walls from every boundary edge (an edge of exactly one triangle: the grid
+/// border and the rims of nodata holes) down to z = baseZ, so a heightfield reads as a solid
+/// block and nothing below its surface shows through. Walls get their own vertices (shared
+/// along the outline, with averaged horizontal outward normals); existing vertices keep
+/// their indices.
+void AddSkirt(Mesh& mesh, float baseZ);
+
+/// Reverses the winding of every triangle and negates the normals.
+void FlipWinding(Mesh& mesh);
+
+}  // namespace strata::render
