@@ -72,6 +72,8 @@ if(NOT STRATA_CORE_ONLY)
   find_package(OpenVDB REQUIRED)
 endif()
 
+# Find modules above may set BUILD_SHARED_LIBS; strata's own libraries are static.
+set(BUILD_SHARED_LIBS OFF)
 enable_testing()
 add_subdirectory(cuda)
 add_subdirectory(src)

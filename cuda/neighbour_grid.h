@@ -46,7 +46,9 @@ struct GridView {
 constexpr uint32_t kEmptyCell = 0xffffffffu;
 
 /// Calls f(j, shift) for every particle j in the 27 cells around x, where shift is added to
-/// pos[j] to bring it to x's periodic image. Includes the particle itself.
+/// pos[j] to bring it to x's periodic image. Includes the particle itself. Cells are keyed x
+/// fastest, so the (up to) three cells of an x-row are one contiguous range of the sorted arrays:
+/// 9 ranges are walked instead of 27 cells (a row wrapping across a periodic x boundary is split).
 template <class F>
 STRATA_HD inline void ForEachNeighbourCandidate(const GridView& g, Vec3 x, F&& f) {
     const GridSpec& s = g.spec;
@@ -63,20 +65,30 @@ STRATA_HD inline void ForEachNeighbourCandidate(const GridView& g, Vec3 x, F&& f
                 shiftY = y < 0 ? -s.extent.y : s.extent.y;
                 y = y < 0 ? y + s.ny : y - s.ny;
             }
-            for (int dx = -1; dx <= 1; ++dx) {
-                int xc = cx + dx;
-                float shiftX = 0.0f;
-                if (xc < 0 || xc >= s.nx) {
-                    if (!s.periodicX) continue;
-                    shiftX = xc < 0 ? -s.extent.x : s.extent.x;
-                    xc = xc < 0 ? xc + s.nx : xc - s.nx;
-                }
+            // The in-range part of the row: one contiguous run of cells.
+            const int x0 = cx > 0 ? cx - 1 : 0;
+            const int x1 = cx < s.nx - 1 ? cx + 1 : s.nx - 1;
+            uint32_t begin = kEmptyCell, end = 0;
+            for (int xc = x0; xc <= x1; ++xc) {
                 const uint32_t key = s.Key(xc, y, z);
-                const uint32_t begin = g.cellStart[key];
-                if (begin == kEmptyCell) continue;
-                const uint32_t end = g.cellEnd[key];
-                const Vec3 shift{shiftX, shiftY, 0.0f};
+                const uint32_t b = g.cellStart[key];
+                if (b == kEmptyCell) continue;
+                if (begin == kEmptyCell) begin = b;
+                end = g.cellEnd[key];
+            }
+            const Vec3 shift{0.0f, shiftY, 0.0f};
+            if (begin != kEmptyCell)
                 for (uint32_t j = begin; j < end; ++j) f(j, shift);
+            // Periodic images across x (only when the row was clipped).
+            if (s.periodicX && (cx == 0 || cx == s.nx - 1)) {
+                const int xc = cx == 0 ? s.nx - 1 : 0;
+                const uint32_t key = s.Key(xc, y, z);
+                const uint32_t b = g.cellStart[key];
+                if (b != kEmptyCell) {
+                    const Vec3 wrap{cx == 0 ? -s.extent.x : s.extent.x, shiftY, 0.0f};
+                    const uint32_t e = g.cellEnd[key];
+                    for (uint32_t j = b; j < e; ++j) f(j, wrap);
+                }
             }
         }
     }

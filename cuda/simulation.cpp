@@ -167,14 +167,15 @@ void Simulation::Step(double timeLimit) {
           << Where();
         throw Error("simulation", s.str());
     }
+    // The adaptive dt is recorded before a step is shortened to land on timeLimit.
+    stats_.dtMin = stats_.steps == 0 ? dt : std::min(stats_.dtMin, dt);
+    stats_.dtMax = std::max(stats_.dtMax, dt);
     const double remaining = timeLimit - stats_.time;
     if (remaining > 0.0 && remaining < double(dt)) dt = float(remaining);
     solidChanged_ = engine_->FinishStep(dt, float(stats_.time));
     stats_.time += dt;
     stats_.steps += 1;
     stats_.lastDt = dt;
-    stats_.dtMin = stats_.steps == 1 ? dt : std::min(stats_.dtMin, dt);
-    stats_.dtMax = std::max(stats_.dtMax, dt);
     stats_.maxSpeed = std::max(stats_.maxSpeed, vmax);
 }
 

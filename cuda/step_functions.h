@@ -54,7 +54,8 @@ STRATA_HD inline void SolidVolumeAt(int i, const ParticleView& p, const GridView
     ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
         const Vec4 xj4 = p.pos[j];
         if (KindOf(xj4) != int(ParticleKind::Solute)) return;
-        sumSolute += CubicW(sqrtf(Norm2(xi - (Xyz(xj4) + shift))), c.kernel);
+        const float r2 = Norm2(xi - (Xyz(xj4) + shift));
+        if (r2 < c.kernel.h2) sumSolute += CubicW(sqrtf(r2), c.kernel);
     });
     p.solidFraction[i] = soluteCellVolume * sumSolute;
 }
@@ -69,9 +70,10 @@ STRATA_HD inline void DensityAt(int i, const ParticleView& p, const GridView& g,
     float rhoFluid = 0.0f, rhoSolid = 0.0f;
     ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
         const Vec4 xj4 = p.pos[j];
+        const float r2 = Norm2(xi - (Xyz(xj4) + shift));
+        if (r2 >= c.kernel.h2) return;
         const int kj = KindOf(xj4);
-        const float r = sqrtf(Norm2(xi - (Xyz(xj4) + shift)));
-        const float w = CubicW(r, c.kernel);
+        const float w = CubicW(sqrtf(r2), c.kernel);
         if (kj == int(ParticleKind::Fluid)) {
             rhoFluid += w;
         } else if (IsSolid(kj)) {

@@ -2,6 +2,8 @@
 include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(export)
+add_subdirectory(params)
+add_subdirectory(cli)
 if(NOT STRATA_CORE_ONLY)
   add_subdirectory(terrain)
   add_subdirectory(render)

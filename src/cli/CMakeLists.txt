@@ -1,7 +1,12 @@
 # The strata executable: a thin main over the libraries.
-add_executable(strata main.cpp command_validate.cpp)
+add_executable(strata main.cpp command_validate.cpp command_presets.cpp command_erode.cpp
+  progress_bar.cpp)
 target_include_directories(strata PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(strata PRIVATE strata_validation CLI11::CLI11)
+target_link_libraries(strata PRIVATE strata_validation strata_erode strata_params CLI11::CLI11)
+if(NOT STRATA_CORE_ONLY)
+  target_sources(strata PRIVATE command_info.cpp command_render.cpp)
+  target_link_libraries(strata PRIVATE strata_terrain strata_render)
+endif()
 if(STRATA_CORE_ONLY)
   target_compile_definitions(strata PRIVATE STRATA_CORE_ONLY=1)
 endif()

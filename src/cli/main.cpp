@@ -1,8 +1,24 @@
 // strata command line: parses, dispatches to a subcommand, maps errors to exit codes.
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "src/cli/commands.h"
 #include "src/common/error.h"
+
+namespace {
+/// GDAL's single-dash long options (-of, -co, -srcwin, -projwin) are spelled with two dashes
+/// for CLI11; users may type either.
+std::vector<std::string> GdalStyleArguments(int argc, char** argv) {
+    std::vector<std::string> args;
+    for (int i = argc - 1; i >= 1; --i) {  // CLI11 takes the arguments in reverse order
+        std::string a = argv[i];
+        if (a == "-of" || a == "-co" || a == "-srcwin" || a == "-projwin") a = "-" + a;
+        args.push_back(a);
+    }
+    return args;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"strata: erosion of layered rock strata by SPH water (collision-energy dissolution)"};
@@ -10,8 +26,15 @@ int main(int argc, char** argv) {
     strata::cli::GlobalOptions global;
     app.add_flag("-q,--quiet", global.quiet, "No progress output");
     strata::cli::AddValidateCommand(app, global);
+    strata::cli::AddErodeCommand(app, global);
+    strata::cli::AddPresetsCommand(app, global);
+#if !defined(STRATA_CORE_ONLY)
+    strata::cli::AddInfoCommand(app, global);
+    strata::cli::AddRenderCommand(app, global);
+#endif
     try {
-        app.parse(argc, argv);
+        std::vector<std::string> args = GdalStyleArguments(argc, argv);
+        app.parse(args);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? strata::kExitOk : strata::kExitUsage;
     } catch (const strata::UsageError& e) {

@@ -7,3 +7,8 @@ if(NOT STRATA_CORE_ONLY)
   target_include_directories(strata_vdb PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(strata_vdb PUBLIC OpenVDB::openvdb)
 endif()
+
+# The eroded surface: final particles back into rock columns and a voxel solid (no GDAL).
+add_library(strata_eroded STATIC eroded_surface.cpp)
+target_include_directories(strata_eroded PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_eroded PUBLIC strata_scene strata_topology)

@@ -1,4 +1,5 @@
-# Scenes: particle sampling of boxes, walls, strata and terrains (no GDAL).
-add_library(strata_scene lattice.cpp)
+# Scenes: lattice sampling, built-in terrains, strata and water into particles (no GDAL).
+add_library(strata_scene lattice.cpp terrain_generators.cpp scene_builder.cpp
+  ../strata/strata_model.cpp)
 target_include_directories(strata_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_scene PUBLIC strata_core)

@@ -1,0 +1,63 @@
+// `strata erode IN OUT` / `strata erode --preset NAME OUTDIR`: the main job.
+#include <iostream>
+
+#include "src/cli/commands.h"
+#include "src/cli/progress_bar.h"
+#include "src/common/error.h"
+#include "src/erode/erode_run.h"
+
+namespace strata::cli {
+
+void AddErodeCommand(CLI::App& app, GlobalOptions& global) {
+    auto o = std::make_shared<ErodeOptions>();
+    auto positional = std::make_shared<std::vector<std::string>>();
+    auto seed = std::make_shared<int64_t>(-1);
+    auto srcwin = std::make_shared<std::vector<int>>();
+    auto projwin = std::make_shared<std::vector<double>>();
+    CLI::App* sub = app.add_subcommand(
+        "erode", "Erode a heightfield (IN OUT), or a preset's built-in terrain (OUTDIR)");
+    sub->add_option("paths", *positional, "IN OUT (heightfield in, eroded heightmap out) or OUTDIR")
+        ->required()
+        ->expected(1, 2);
+    sub->add_option("--preset", o->preset, "Preset name (strata presets list) or TOML file")
+        ->capture_default_str();
+    sub->add_option("--set", o->overrides, "Override a preset key: --set water.level=3.5")
+        ->allow_extra_args(false);
+    sub->add_option("--of", o->format, "Output format (GDAL driver short name)");
+    sub->add_option("--co", o->creationOptions, "Creation option NAME=VALUE (repeatable)")
+        ->allow_extra_args(false);
+    sub->add_option("--masks", o->masksDir, "Write masks (erosion depth, exposed layer, ...) here");
+    sub->add_option("--vdb", o->vdbPath, "Write the eroded solid as an OpenVDB level set");
+    sub->add_option("--render", o->renderDir, "Write PNG renders here");
+    sub->add_option("--device", o->device, "auto|cpu|cuda")->capture_default_str();
+    sub->add_option("--seed", *seed, "Random seed (strata noise)");
+    sub->add_option("--srcwin", *srcwin, "Pixel window: xoff yoff xsize ysize")->expected(4);
+    sub->add_option("--projwin", *projwin, "Georeferenced window: ulx uly lrx lry")->expected(4);
+    sub->add_flag("--no-dissolution", o->noDissolution,
+                  "Run the whole pipeline with dissolution off (output = input)");
+    sub->callback([o, positional, seed, srcwin, projwin, &global] {
+        if (positional->size() == 2) {
+            o->input = (*positional)[0];
+            o->output = (*positional)[1];
+        } else {
+            o->output = (*positional)[0];
+        }
+        if (*seed >= 0) o->seed = uint32_t(*seed);
+        if (srcwin->size() == 4) o->srcWin = {(*srcwin)[0], (*srcwin)[1], (*srcwin)[2], (*srcwin)[3]};
+        if (projwin->size() == 4)
+            o->projWin = {(*projwin)[0], (*projwin)[1], (*projwin)[2], (*projwin)[3]};
+        ProgressBar bar(global.quiet);
+        const ErodeSummary s = RunErode(
+            *o, [&](const ProgressInfo& p) { return bar.Update(p); },
+            [&](const std::string& m) {
+                if (!global.quiet) {
+                    bar.Finish();
+                    std::cerr << "strata: " << m << "\n";
+                }
+            });
+        bar.Finish();
+        std::cout << s.Text();
+    });
+}
+
+}  // namespace strata::cli

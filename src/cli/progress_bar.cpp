@@ -1,0 +1,55 @@
+// The terminal progress bar.
+#include "src/cli/progress_bar.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace strata::cli {
+
+ProgressBar::ProgressBar(bool quiet)
+    : quiet_(quiet), terminal_(isatty(fileno(stderr)) != 0),
+      start_(std::chrono::steady_clock::now()), lastDraw_(start_) {}
+
+ProgressBar::~ProgressBar() { Finish(); }
+
+bool ProgressBar::Update(const ProgressInfo& info) {
+    if (quiet_) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (info.phase != phase_) {
+        if (drawn_) std::fputc('\n', stderr);
+        drawn_ = false;
+        phase_ = info.phase;
+        start_ = now;
+        if (!terminal_) std::fprintf(stderr, "strata: %s\n", info.phase.c_str());
+    }
+    if (!terminal_) return true;
+    if (drawn_ && now - lastDraw_ < std::chrono::milliseconds(200) && info.fraction < 1.0)
+        return true;
+    lastDraw_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const int width = 30;
+    const int filled = int(info.fraction * width + 0.5);
+    char bar[width + 1];
+    for (int i = 0; i < width; ++i) bar[i] = i < filled ? '#' : '-';
+    bar[width] = 0;
+    std::fprintf(stderr, "\r%-10s [%s] %3.0f%%", info.phase.c_str(), bar, 100.0 * info.fraction);
+    if (info.simDuration > 0)
+        std::fprintf(stderr, "  t=%.1f/%.1f s  %.0f steps/s", info.simTime, info.simDuration,
+                     elapsed > 0 ? info.steps / elapsed : 0.0);
+    if (info.fraction > 0.01 && info.fraction < 1.0) {
+        const int eta = int(elapsed * (1.0 - info.fraction) / info.fraction);
+        std::fprintf(stderr, "  ETA %d:%02d", eta / 60, eta % 60);
+    }
+    std::fprintf(stderr, "   ");
+    std::fflush(stderr);
+    drawn_ = true;
+    return true;
+}
+
+void ProgressBar::Finish() {
+    if (drawn_ && terminal_ && !quiet_) std::fputc('\n', stderr);
+    drawn_ = false;
+}
+
+}  // namespace strata::cli

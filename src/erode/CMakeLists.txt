@@ -1,0 +1,11 @@
+# The erode job as a library (the CLI and the tests call RunErode).
+add_library(strata_erode STATIC erode_run.cpp)
+target_include_directories(strata_erode PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_erode PUBLIC strata_eroded strata_scene strata_params
+  strata_terrain_raw strata_topology)
+if(STRATA_CORE_ONLY)
+  target_compile_definitions(strata_erode PUBLIC STRATA_CORE_ONLY=1)
+else()
+  target_sources(strata_erode PRIVATE erode_renders.cpp)
+  target_link_libraries(strata_erode PUBLIC strata_terrain strata_vdb strata_render)
+endif()

@@ -1,0 +1,26 @@
+// The documented set of PNGs `strata erode --render DIR` writes (full build only).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/color_volume.h"
+#include "src/terrain/heightfield.h"
+
+namespace strata {
+
+struct ErodeRenderInputs {
+    const Heightfield* before = nullptr;
+    const Heightfield* after = nullptr;
+    std::vector<float> erosionDepth;  ///< per input cell (m)
+    render::ColorFn strataColour;     ///< layer colour at a 3-D point
+    std::string vdbPath;              ///< eroded solid ("" = no solid render)
+    double waterLevel = 0.0;
+};
+
+/// Writes DIR/after.png, before_after.png, hillshade.png, erosion_depth.png and, with a VDB,
+/// solid.png (the solid's mesh: arches and overhangs). Appends each path to `written`.
+void WriteErodeRenders(const std::string& dir, const ErodeRenderInputs& in,
+                       std::vector<std::string>& written);
+
+}  // namespace strata

@@ -1,0 +1,277 @@
+// Sampling a scene: classify the rock lattice, keep rock within reach of the water, fill the
+// water, add the box walls, and map the preset's forces onto the core's driving forces.
+#include "src/scene/scene_builder.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <deque>
+#include <sstream>
+
+#include "src/common/error.h"
+#include "src/scene/lattice.h"
+
+namespace strata {
+
+double SampleHeight(const Heightfield& hf, double x, double y) {
+    const double fc = x / hf.cellSizeX, fr = (hf.height - 1) - y / hf.cellSizeY;
+    if (fc < 0 || fr < 0 || fc > hf.width - 1 || fr > hf.height - 1) return NAN;
+    const int c0 = std::min(int(fc), hf.width - 2), r0 = std::min(int(fr), hf.height - 2);
+    const double tc = fc - c0, tr = fr - r0;
+    for (int dr = 0; dr < 2; ++dr)
+        for (int dc = 0; dc < 2; ++dc)
+            if (!hf.IsValid(c0 + dc, r0 + dr)) return NAN;
+    const double a = hf.At(c0, r0), b = hf.At(c0 + 1, r0);
+    const double c = hf.At(c0, r0 + 1), d = hf.At(c0 + 1, r0 + 1);
+    return (a * (1 - tc) + b * tc) * (1 - tr) + (c * (1 - tc) + d * tc) * tr;
+}
+
+namespace {
+
+constexpr uint8_t kFar = 255;
+
+/// The lattice, and for every simulated voxel its (26-connected, Chebyshev) distance in voxels:
+/// for rock, to the nearest open voxel; for open voxels, to the nearest rock.
+struct Classified {
+    RockLattice lattice;
+    std::vector<uint8_t> distance;  ///< nx * ny * simTopK
+    int erodeVoxels = 0;            ///< erosion depth in voxels
+};
+
+Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
+    Classified c;
+    RockLattice& L = c.lattice;
+    const double d = config.SoluteSpacing();
+    if (!(d > 0)) throw UsageError("sim.spacing", "particle spacing must be positive");
+    if (!(config.sim.erosionDepth > 0))
+        throw UsageError("sim.erosion_depth", "must be positive");
+    const double sizeX = (terrain.width - 1) * terrain.cellSizeX;
+    const double sizeY = (terrain.height - 1) * terrain.cellSizeY;
+    L.spacing = d;
+    L.nx = int(std::floor(sizeX / d));
+    L.ny = int(std::floor(sizeY / d));
+    if (L.nx < 4 || L.ny < 4)
+        throw UsageError("sim.spacing", "the terrain spans fewer than 4 particles: spacing " +
+                                            std::to_string(d) + " m is too coarse");
+    L.surface.resize(size_t(L.nx) * L.ny);
+    double lo = 1e30, hi = -1e30;
+    for (int j = 0; j < L.ny; ++j)
+        for (int i = 0; i < L.nx; ++i) {
+            const double s = SampleHeight(terrain, L.X(i), L.Y(j)) + config.input.heightOffset;
+            L.surface[L.Column(i, j)] = float(s);
+            if (s == s) lo = std::min(lo, s), hi = std::max(hi, s);
+        }
+    if (lo > hi) throw Error(terrain.sourcePath, "the terrain has no valid heights to sample");
+    const double ceiling = config.water.level + config.water.splashHeight;
+    L.zLow = std::min(lo, config.water.level) - config.sim.erosionDepth - 3 * d;
+    L.nz = int(std::ceil((std::max(hi, ceiling) - L.zLow) / d)) + 1;
+    L.simTopK = std::clamp(int(std::ceil((ceiling - L.zLow) / d)), 0, L.nz);
+    c.erodeVoxels = int(std::ceil(config.sim.erosionDepth / d - 1e-6));
+    const double voxels = double(L.nx) * L.ny * L.simTopK;
+    if (voxels > 2e9) throw Error("sim.spacing", "the rock lattice is too large: coarsen spacing");
+
+    // Multi-source BFS from every open (non-rock) simulated voxel into the rock: a rock voxel's
+    // distance is its 26-connected (Chebyshev) step count to the nearest open voxel, which
+    // never exceeds the Euclidean distance, so at least erosion_depth of rock is sampled.
+    const int nz = L.simTopK;
+    c.distance.assign(size_t(voxels), kFar);
+    std::deque<size_t> queue;
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < L.ny; ++j)
+            for (int i = 0; i < L.nx; ++i) {
+                const float s = L.surface[L.Column(i, j)];
+                if (s != s || L.Rock(i, j, k)) continue;
+                c.distance[L.Voxel(i, j, k)] = 0;
+                queue.push_back(L.Voxel(i, j, k));
+            }
+    const int maxLevel = c.erodeVoxels + 2;
+    while (!queue.empty()) {
+        const size_t v = queue.front();
+        queue.pop_front();
+        const int dv = c.distance[v];
+        if (dv >= maxLevel) continue;
+        const int i = int(v % L.nx), j = int((v / L.nx) % L.ny), k = int(v / (size_t(L.nx) * L.ny));
+        for (int dk = -1; dk <= 1; ++dk)
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di) {
+                    const int a = i + di, b = j + dj, e = k + dk;
+                    if (a < 0 || b < 0 || e < 0 || a >= L.nx || b >= L.ny || e >= nz) continue;
+                    const size_t w = L.Voxel(a, b, e);
+                    if (c.distance[w] != kFar || !L.Rock(a, b, e)) continue;
+                    c.distance[w] = uint8_t(dv + 1);
+                    queue.push_back(w);
+                }
+    }
+    return c;
+}
+
+/// True when no rock voxel centre lies closer than `clearance` to x (fluid keeps one fluid
+/// spacing from the rock, as it does from the walls).
+bool ClearOfRock(const RockLattice& L, Vec3 x, double clearance) {
+    const int r = int(std::ceil(clearance / L.spacing));
+    const int ci = int(std::floor(x.x / L.spacing)), cj = int(std::floor(x.y / L.spacing));
+    const int ck = int(std::floor((x.z - L.zLow) / L.spacing));
+    for (int k = ck - r; k <= ck + r; ++k)
+        for (int j = cj - r; j <= cj + r; ++j)
+            for (int i = ci - r; i <= ci + r; ++i) {
+                if (i < 0 || j < 0 || k < 0 || i >= L.nx || j >= L.ny || k >= L.nz) continue;
+                if (!L.Rock(i, j, k)) continue;
+                const double dx = L.X(i) - x.x, dy = L.Y(j) - x.y, dz = L.Z(k) - x.z;
+                if (dx * dx + dy * dy + dz * dz < clearance * clearance * 0.999) return false;
+            }
+    return true;
+}
+
+Vec3 Direction(double degreesFromY) {
+    const double a = degreesFromY * M_PI / 180.0;
+    return {float(std::sin(a)), float(std::cos(a)), 0.0f};
+}
+
+/// Walks the scene once; with `out` set it also makes the particles.
+SceneEstimate Sample(const SceneConfig& config, const Classified& c, const StrataModel& strata,
+                     BuiltScene* out) {
+    const RockLattice& L = c.lattice;
+    SceneEstimate e;
+    HostParticles* p = out ? &out->particles : nullptr;
+    std::vector<int>* voxelOf = out ? &out->lattice.voxelOfParticle : nullptr;
+    // Rock.
+    for (int k = 0; k < L.simTopK; ++k)
+        for (int j = 0; j < L.ny; ++j)
+            for (int i = 0; i < L.nx; ++i) {
+                if (!L.Rock(i, j, k)) continue;
+                const int dist = c.distance[L.Voxel(i, j, k)];
+                if (dist == kFar) continue;
+                const float s = L.surface[L.Column(i, j)];
+                const int layer = strata.LayerAt(L.X(i), L.Y(j), L.Z(k), s);
+                const LayerSpec& spec = strata.layers()[size_t(layer)];
+                const bool active = spec.erodible && dist <= c.erodeVoxels;
+                const bool shell = !active && dist <= (spec.erodible ? c.erodeVoxels + 2 : 2);
+                if (!active && !shell) continue;
+                (active ? e.solute : e.shell) += 1;
+                if (!p) continue;
+                // Shell particles are rock that never dissolves (E0 = FLT_MAX): they close
+                // the sampled band from below with the same volume weighting as the solute.
+                p->Add({float(L.X(i)), float(L.Y(j)), float(L.Z(k))}, ParticleKind::Solute,
+                       layer, active ? float(spec.activationEnergy) : FLT_MAX);
+                voxelOf->push_back(int(L.Voxel(i, j, k)));
+            }
+    // Water: the fluid lattice below the water level, clear of rock.
+    const double df = config.sim.spacing;
+    const double sizeX = L.nx * L.spacing, sizeY = L.ny * L.spacing;
+    const Box water{{0.0f, 0.0f, float(L.zLow)},
+                    {float(sizeX), float(sizeY), float(config.water.level)}};
+    const int fx = int(std::floor(sizeX / df)), fy = int(std::floor(sizeY / df));
+    const int fz = std::max(0, int(std::floor((config.water.level - L.zLow) / df)));
+    for (int k = 0; k < fz; ++k)
+        for (int j = 0; j < fy; ++j)
+            for (int i = 0; i < fx; ++i) {
+                const Vec3 x{float((i + 0.5) * df), float((j + 0.5) * df),
+                             float(L.zLow + (k + 0.5) * df)};
+                const int ci = std::min(int(x.x / L.spacing), L.nx - 1);
+                const int cj = std::min(int(x.y / L.spacing), L.ny - 1);
+                const float s = L.surface[L.Column(ci, cj)];
+                if (s != s || x.z < s || !ClearOfRock(L, x, df)) continue;
+                e.fluid += 1;
+                if (!p) continue;
+                p->Add(x, ParticleKind::Fluid);
+                voxelOf->push_back(-1);
+            }
+    (void)water;
+    // Box walls, two fluid spacings thick, open at the top and along periodic axes.
+    const Vec3 dir = Direction(config.forces.currentDirection);
+    const bool periodicX = config.forces.periodic && std::fabs(dir.x) > 0.5f;
+    const bool periodicY = config.forces.periodic && std::fabs(dir.y) > 0.5f;
+    const double ceiling = L.zLow + L.simTopK * L.spacing;
+    const Box domain{{0.0f, 0.0f, float(L.zLow)},
+                     {float(fx * df), float(fy * df), float(ceiling)}};
+    WallFaces faces;
+    faces.xLo = faces.xHi = !periodicX;
+    faces.yLo = faces.yHi = !periodicY;
+    HostParticles walls;
+    AddBoxWalls(walls, domain, float(df), 2, faces);
+    e.boundary = walls.size();
+    if (p) {
+        for (size_t w = 0; w < walls.size(); ++w) {
+            p->Add(Xyz(walls.pos[w]), ParticleKind::Boundary);
+            voxelOf->push_back(-1);
+        }
+        SimulationConfig& sc = out->sim;
+        sc.sph = MakeSphParams(float(df), float(config.sim.maxSpeed), domain);
+        sc.sph.viscosityAlpha = float(config.sim.viscosity);
+        sc.sph.wallFriction = float(config.sim.wallFriction);
+        sc.sph.periodicX = periodicX;
+        sc.sph.periodicY = periodicY;
+        sc.dissolution.enabled = config.sim.dissolution;
+        sc.dissolution.soluteSpacing = float(L.spacing);
+        sc.dissolution.epsilon = float(config.sim.epsilon);
+        if (config.forces.waveAmplitude > 0) {
+            sc.forces.waves.enabled = true;
+            sc.forces.waves.region = domain;
+            sc.forces.waves.direction = Direction(config.forces.waveDirection);
+            sc.forces.waves.amplitude = float(config.forces.waveAmplitude);
+            sc.forces.waves.period = float(config.forces.wavePeriod);
+        }
+        if (config.forces.currentAcceleration > 0) {
+            sc.forces.current.enabled = true;
+            sc.forces.current.region = domain;
+            sc.forces.current.acceleration = float(config.forces.currentAcceleration) * dir;
+            sc.forces.current.targetSpeed = float(config.forces.currentSpeed);
+        }
+    }
+    const size_t cells = [&] {
+        const double h = 2.0 * df;
+        return size_t(std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) *
+                      std::ceil((ceiling - L.zLow) / h + 2));
+    }();
+    e.bytes = EngineBytes(e.Total(), cells);
+    return e;
+}
+
+StrataModel MakeStrata(const SceneConfig& config) {
+    return StrataModel(config.layers, config.seed);
+}
+
+}  // namespace
+
+SceneEstimate EstimateScene(const SceneConfig& config, const Heightfield& terrain) {
+    const Classified c = Classify(config, terrain);
+    return Sample(config, c, MakeStrata(config), nullptr);
+}
+
+BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Backend backend,
+                      size_t memoryLimit) {
+    Classified c = Classify(config, terrain);
+    BuiltScene scene;
+    scene.strata = MakeStrata(config);
+    const RockLattice& L = c.lattice;
+    auto surfaceAt = [&](double x, double y) {
+        const int i = std::clamp(int(x / L.spacing), 0, L.nx - 1);
+        const int j = std::clamp(int(y / L.spacing), 0, L.ny - 1);
+        const float s = L.surface[L.Column(i, j)];
+        return s == s ? double(s) : 0.0;
+    };
+    const double sizeX = L.nx * L.spacing, sizeY = L.ny * L.spacing;
+    const double step = std::max(L.spacing, std::max(sizeX, sizeY) / 64.0);
+    scene.strata.CheckOrdering(surfaceAt, sizeX, sizeY, step);
+    scene.thinLayers = scene.strata.ThinLayers(surfaceAt, sizeX, sizeY, step, L.spacing);
+
+    scene.counts = Sample(config, c, scene.strata, nullptr);
+    const size_t have = memoryLimit ? memoryLimit : AvailableMemory(backend);
+    if (scene.counts.fluid == 0 && config.sim.dissolution)
+        throw Error("water.level", "no water below the water level over this terrain: nothing "
+                                   "would erode (raise water.level or check input.height_offset)");
+    if (have > 0 && scene.counts.bytes + scene.counts.Total() * 64 > have) {
+        std::ostringstream m;
+        m << "the scene needs " << scene.counts.Total() << " particles ("
+          << scene.counts.bytes / (1 << 20) << " MiB) but " << have / (1 << 20)
+          << " MiB are available on the " << BackendName(backend)
+          << " backend: coarsen sim.spacing or lower sim.erosion_depth";
+        throw Error("scene", m.str());
+    }
+    scene.lattice = L;
+    Sample(config, c, scene.strata, &scene);
+    scene.sim.backend = backend;
+    return scene;
+}
+
+}  // namespace strata

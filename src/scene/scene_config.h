@@ -1,0 +1,72 @@
+// SceneConfig: everything a run needs (terrain source, strata, water, forces, resolution).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "src/strata/strata_model.h"
+
+namespace strata {
+
+/// A built-in terrain, so presets run with no input file.
+struct TerrainGenerator {
+    std::string kind;         ///< "" (input file) | headland | sea-stacks | mesa | canyon | river-bed
+    double sizeX = 24.0;      ///< m
+    double sizeY = 16.0;      ///< m
+    double cellSize = 0.25;   ///< m
+    double base = 1.0;        ///< seabed / valley floor height (m)
+    double height = 8.0;      ///< land / feature top height (m)
+    double width = 4.0;       ///< feature width (m): headland tip, mesa, canyon
+    double neck = 2.4;        ///< narrowest width of a headland (m)
+};
+
+struct WaterSettings {
+    double level = 4.0;        ///< m, local heights
+    double splashHeight = 2.0; ///< rock above level + splash is never reached: not simulated
+};
+
+struct ForceSettings {
+    double waveAmplitude = 0.0;   ///< m/s^2 (0 = no waves)
+    double wavePeriod = 4.0;      ///< s
+    double waveDirection = 90.0;  ///< degrees clockwise from +y (90 = along +x)
+    double currentAcceleration = 0.0;  ///< m/s^2 (0 = no current)
+    double currentSpeed = 1.0;         ///< m/s the current settles at
+    double currentDirection = 90.0;    ///< degrees clockwise from +y
+    bool periodic = false;             ///< periodic x/y along the current (a river channel)
+};
+
+struct SimSettings {
+    double spacing = 0.3;        ///< fluid particle spacing (m)
+    double soluteSpacing = 0.0;  ///< rock lattice spacing (m); 0 = spacing
+    double duration = 30.0;      ///< simulated seconds
+    double erosionDepth = 1.5;   ///< rock sampled this deep below any reachable surface (m)
+    double maxSpeed = 3.0;       ///< expected largest flow speed (m/s): sets the sound speed
+    double viscosity = 0.02;     ///< Monaghan alpha
+    double wallFriction = 0.1;   ///< no-slip friction against rock and walls
+    double frameInterval = 0.0;  ///< s between time-lapse frames (0 = none)
+    bool dissolution = true;
+    double epsilon = 1e-5;       ///< thermal term of Eq. 3 (m/s)
+};
+
+struct InputSettings {
+    int band = 1;
+    double verticalMin = 0.0, verticalMax = 0.0;  ///< for PNG / integer rasters (both 0 = unset)
+    double heightOffset = 0.0;  ///< added to input heights so water.level applies (m)
+};
+
+struct SceneConfig {
+    std::string name;
+    std::string description;
+    TerrainGenerator terrain;
+    WaterSettings water;
+    ForceSettings forces;
+    SimSettings sim;
+    InputSettings input;
+    std::vector<LayerSpec> layers;
+    uint32_t seed = 1;
+
+    double SoluteSpacing() const { return sim.soluteSpacing > 0 ? sim.soluteSpacing : sim.spacing; }
+};
+
+}  // namespace strata

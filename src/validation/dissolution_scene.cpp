@@ -1,0 +1,253 @@
+// The stirred tank, the rock shapes of Fig. 4 and the dissolved-volume record of a run.
+#include "src/validation/dissolution_scene.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "cuda/simulation.h"
+#include "src/common/error.h"
+#include "src/scene/lattice.h"
+
+namespace strata {
+
+namespace {
+constexpr float kPi = 3.14159265358979f;
+
+// The water's motion. The current runs at kFlowSpeed (governed, so it settles instead of
+// accelerating in the periodic tank); the wave's velocity amplitude is A T / (2 pi).
+constexpr float kFlowSpeed = 0.5f;        // m/s
+constexpr float kCurrentPush = 4.0f;      // m/s^2 while below kFlowSpeed
+constexpr float kWaveSpeed = 0.35f;       // m/s, cross-flow amplitude
+constexpr float kWavePeriod = 0.4f;       // s: two passes of the flow past the rock
+constexpr float kExpectedMaxSpeed = 1.0f; // m/s, flow accelerated around the rock: c0 = 10 m/s
+
+// Spiky cube: a core cube of side c with a square spike (side s, length l) on every face,
+// scaled by k to unit volume: V = (c^3 + 6 s^2 l) k^3 = 1, S = (6 c^2 + 24 s l) k^2.
+constexpr double kSpikyCore = 0.75, kSpikySide = 0.5, kSpikyLength = 0.375;
+double SpikyScale() {
+    const double v = std::pow(kSpikyCore, 3) + 6.0 * kSpikySide * kSpikySide * kSpikyLength;
+    return std::pow(v, -1.0 / 3.0);
+}
+const double kSphereRadius = std::cbrt(3.0 / (4.0 * kPi));
+const double kCylinderRadius = std::cbrt(1.0 / (2.0 * kPi));  // height = diameter
+
+/// Rounds a length in units of L to a whole number of fluid spacings (at least `minimum`).
+int Cells(float lengthL, int resolution, int minimum = 1) {
+    return std::max(minimum, int(std::lround(lengthL * float(resolution))));
+}
+}  // namespace
+
+double DissolutionRun::Volume() const {
+    return double(RockCount()) * double(soluteSpacing) * soluteSpacing * soluteSpacing;
+}
+
+double DissolutionRun::FractionAt(double t) const {
+    if (rockPos.empty()) return 0.0;
+    const auto end = std::upper_bound(sortedTimes.begin(), sortedTimes.end(), t);
+    return double(end - sortedTimes.begin()) / double(RockCount());
+}
+
+double DissolutionRun::TimeToFraction(double f) const {
+    const size_t k = size_t(std::ceil(f * double(RockCount()) - 1e-9));
+    if (k == 0) return 0.0;
+    if (k > sortedTimes.size()) return std::numeric_limits<double>::quiet_NaN();
+    return sortedTimes[k - 1];
+}
+
+std::string DissolutionRun::Describe() const {
+    std::ostringstream s;
+    s << RockCount() << " rock particles (spacing " << soluteSpacing << " m), " << fluidCount
+      << " fluid + " << boundaryCount << " wall particles (spacing " << fluidSpacing << " m), "
+      << steps << " steps to t = " << endTime << " s, dt " << dtMin << ".." << dtMax
+      << " s, max |v| " << maxSpeed << " m/s";
+    return s.str();
+}
+
+DissolutionRun SimulateTank(const TankSetup& tank, const RockSpec& rock, const RunLimits& limits) {
+    const int res = tank.resolution;
+    const float d = kRockLength / float(res);
+    const float ds = d / float(tank.soluteRefinement);
+    // Even cell counts put the centre on a lattice corner: symmetric shapes sample symmetrically.
+    const Box domain{{0, 0, 0},
+                     {2 * Cells(0.5f * tank.size.x, res, 2) * d,
+                      2 * Cells(0.5f * tank.size.y, res, 2) * d, 2 * Cells(0.5f * tank.size.z, res) * d}};
+    const Vec3 centre{Cells(rock.centre.x, res) * d, Cells(rock.centre.y, res) * d,
+                      Cells(rock.centre.z, res, 0) * d};
+    const float half = std::ceil(rock.radius * float(res)) * d;
+    const Box rockBox{{centre.x - half, centre.y - half, std::max(0.0f, centre.z - half)},
+                      {centre.x + half, centre.y + half, std::min(domain.hi.z, centre.z + half)}};
+    auto layerAt = [&](Vec3 x) {
+        if (!domain.Contains(x)) return -1;
+        return rock.layerAt((1.0f / kRockLength) * (x - centre));
+    };
+
+    HostParticles p;
+    AddLattice(p, rockBox, ds, ParticleKind::Solute, 0, 0.0f,
+               [&](Vec3 x) { return layerAt(x) >= 0; });
+    const size_t rockCount = p.size();
+    if (rockCount == 0) throw Error("dissolution scene", "the rock has no particles");
+    for (size_t i = 0; i < rockCount; ++i) {
+        p.layer[i] = layerAt(Xyz(p.pos[i]));
+        p.activation[i] = rock.activation.at(size_t(p.layer[i]));
+    }
+    const size_t fluidCount = AddLattice(p, domain, d, ParticleKind::Fluid, -1, 0.0f,
+                                         [&](Vec3 x) { return layerAt(x) < 0; });
+    WallFaces faces;
+    faces.xLo = faces.xHi = faces.yLo = faces.yHi = false;
+    faces.zHi = true;  // the lid: the tank is completely filled
+    const size_t boundaryCount = AddBoxWalls(p, domain, d, 2, faces);
+
+    const bool waves = tank.stirring == Stirring::CurrentAndWaves;
+    for (size_t i = rockCount; i < rockCount + fluidCount; ++i)
+        p.vel[i] = {kFlowSpeed, waves ? -kWaveSpeed : 0.0f, 0.0f, 0.0f};  // v_y = -U_w cos(2 pi t/T)
+
+    SimulationConfig config;
+    config.backend = tank.backend;
+    config.sph = MakeSphParams(d, kExpectedMaxSpeed, domain);
+    config.sph.periodicX = config.sph.periodicY = true;
+    config.sph.gravity = {0, 0, 0};
+    config.sph.cflNumber *= tank.dtScale;
+    config.sph.forceNumber *= tank.dtScale;
+    config.sph.dtMax *= tank.dtScale;
+    config.dissolution.enabled = true;
+    config.dissolution.soluteSpacing = ds;
+    const Box everywhere{{domain.lo.x - 1, domain.lo.y - 1, domain.lo.z - 1},
+                         {domain.hi.x + 1, domain.hi.y + 1, domain.hi.z + 1}};
+    config.forces.current = {true, everywhere, {kCurrentPush, 0, 0}, kFlowSpeed};
+    if (waves) {
+        config.forces.waves.enabled = true;
+        config.forces.waves.region = everywhere;
+        config.forces.waves.direction = {0, 1, 0};
+        config.forces.waves.amplitude = 2.0f * kPi * kWaveSpeed / kWavePeriod;
+        config.forces.waves.period = kWavePeriod;
+    }
+
+    Simulation sim(config, p);
+    const size_t total = sim.totalCount();
+    const size_t stopCount = size_t(std::ceil(limits.stopFraction * double(rockCount) - 1e-9));
+    sim.AdvanceTo(limits.maxTime, [&](const Simulation& s) {
+        if (std::getenv("DISS_DEBUG") && s.stats().steps % 200 == 0) fprintf(stderr, "DBG step %ld t=%.3f dissolved=%zu/%zu vmax=%.3f dt=%g\n", s.stats().steps, s.time(), total - size_t(s.ActiveCount()), rockCount, s.stats().maxSpeed, s.stats().lastDt);
+        return total - size_t(s.ActiveCount()) < stopCount;  // dissolved as of the last sort
+    });
+
+    const HostParticles snap = sim.Snapshot();
+    DissolutionRun run;
+    run.fluidSpacing = d;
+    run.soluteSpacing = ds;
+    run.fluidCount = fluidCount;
+    run.boundaryCount = boundaryCount;
+    for (size_t i = 0; i < rockCount; ++i) {
+        run.rockPos.push_back(Xyz(p.pos[i]));
+        run.rockLayer.push_back(p.layer[i]);
+        run.dissolvedAt.push_back(snap.dissolvedAt[i]);
+        if (snap.dissolvedAt[i] >= 0.0f) run.sortedTimes.push_back(snap.dissolvedAt[i]);
+    }
+    std::sort(run.sortedTimes.begin(), run.sortedTimes.end());
+    run.endTime = sim.time();
+    run.steps = sim.stats().steps;
+    run.dtMin = sim.stats().dtMin;
+    run.dtMax = sim.stats().dtMax;
+    run.maxSpeed = sim.stats().maxSpeed;
+    return run;
+}
+
+double MaxFractionDifference(const DissolutionRun& a, const DissolutionRun& b) {
+    // Both are right-continuous step functions: the largest gap opens at one of their steps.
+    const double end = std::min(a.endTime, b.endTime);
+    double worst = 0.0;
+    for (const DissolutionRun* r : {&a, &b})
+        for (double t : r->sortedTimes)
+            if (t <= end) worst = std::max(worst, std::fabs(a.FractionAt(t) - b.FractionAt(t)));
+    return worst;
+}
+
+std::vector<std::vector<double>> FractionSeries(const DissolutionRun& run, int samples) {
+    std::vector<std::vector<double>> rows;
+    for (int k = 0; k < samples; ++k) {
+        const double t = run.endTime * k / double(samples - 1);
+        rows.push_back({t, run.FractionAt(t)});
+    }
+    return rows;
+}
+
+const char* RockShapeName(RockShape shape) {
+    switch (shape) {
+        case RockShape::Sphere: return "sphere";
+        case RockShape::Cube: return "cube";
+        case RockShape::SpikyCube: return "spiky";
+        case RockShape::Cylinder: return "cylinder";
+    }
+    return "?";
+}
+
+RockShape ParseRockShape(const std::string& name) {
+    for (RockShape s : {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube,
+                        RockShape::Cylinder})
+        if (name == RockShapeName(s)) return s;
+    throw UsageError("shape", "unknown shape '" + name + "' (known: sphere, cube, spiky, cylinder)");
+}
+
+double UnitSurfaceArea(RockShape shape) {
+    switch (shape) {
+        case RockShape::Sphere: return 4.0 * kPi * kSphereRadius * kSphereRadius;
+        case RockShape::Cube: return 6.0;
+        case RockShape::SpikyCube: {
+            const double k = SpikyScale();
+            return (6.0 * kSpikyCore * kSpikyCore + 24.0 * kSpikySide * kSpikyLength) * k * k;
+        }
+        case RockShape::Cylinder: return 6.0 * kPi * kCylinderRadius * kCylinderRadius;
+    }
+    return 0.0;
+}
+
+bool InsideRockShape(RockShape shape, Vec3 u) {
+    const double ax = std::fabs(u.x), ay = std::fabs(u.y), az = std::fabs(u.z);
+    switch (shape) {
+        case RockShape::Sphere: return Norm2(u) <= kSphereRadius * kSphereRadius;
+        case RockShape::Cube: return std::max({ax, ay, az}) <= 0.5;
+        case RockShape::SpikyCube: {
+            const double k = SpikyScale();
+            const double core = 0.5 * kSpikyCore * k, side = 0.5 * kSpikySide * k;
+            const double tip = core + kSpikyLength * k;
+            if (std::max({ax, ay, az}) <= core) return true;
+            return (ax <= tip && ay <= side && az <= side) ||
+                   (ay <= tip && ax <= side && az <= side) ||
+                   (az <= tip && ax <= side && ay <= side);
+        }
+        case RockShape::Cylinder:
+            return u.x * u.x + u.y * u.y <= kCylinderRadius * kCylinderRadius &&
+                   az <= kCylinderRadius;
+    }
+    return false;
+}
+
+const DissolutionRun& SimulateShape(const ShapeCase& c) {
+    static std::mutex mutex;
+    static std::map<ShapeCase, DissolutionRun> done;
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        const auto it = done.find(c);
+        if (it != done.end()) return it->second;
+    }
+    TankSetup tank;
+    tank.resolution = c.resolution;
+    tank.soluteRefinement = c.soluteRefinement;
+    tank.dtScale = c.dtScale;
+    tank.backend = c.backend;
+    RockSpec rock;
+    rock.layerAt = [shape = c.shape](Vec3 u) { return InsideRockShape(shape, u) ? 0 : -1; };
+    rock.activation = {c.activation};
+    rock.centre = 0.5f * tank.size;
+    rock.radius = 0.8f;  // the spiky cube's tips reach 0.754 L
+    DissolutionRun run = SimulateTank(tank, rock, RunLimits{kDissolvedFraction, 20.0});
+    const std::lock_guard<std::mutex> lock(mutex);
+    return done.emplace(c, std::move(run)).first->second;
+}
+
+}  // namespace strata

@@ -1,0 +1,13 @@
+# Command-line tests: run the built strata executable, check exit codes and output.
+set(STRATA_CLI_TEST_SOURCES cli_test.cpp)
+if(NOT STRATA_CORE_ONLY)
+  list(APPEND STRATA_CLI_TEST_SOURCES info_test.cpp)
+endif()
+add_executable(strata_cli_tests ${STRATA_CLI_TEST_SOURCES})
+target_include_directories(strata_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(strata_cli_tests PRIVATE
+  STRATA_EXE="$<TARGET_FILE:strata>"
+  STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains")
+add_dependencies(strata_cli_tests strata)
+gtest_discover_tests(strata_cli_tests)

@@ -1,0 +1,37 @@
+// `strata info` on the sample terrains (full build: GDAL).
+#include <gtest/gtest.h>
+
+#include "tests/cli/run_strata.h"
+
+namespace strata::test {
+namespace {
+
+TEST(CliInfo, DescribesAGeoTiff) {
+    const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
+                                  "/kagwene_cameroon_30m_utm32n.tif' --preset coastal-arch");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("181 x 149"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("sim grid at sim.spacing 0.3 m"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("estimate: skipped"), std::string::npos) << r.output;
+}
+
+TEST(CliInfo, OverridesChangeTheSimGrid) {
+    const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
+                                  "/kagwene_cameroon_30m_utm32n.tif' --preset canyon "
+                                  "--set sim.spacing=61");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    // 180 x 148 cell spans of 30.70955 m.
+    EXPECT_NE(r.output.find("sim grid at sim.spacing 61 m: 90 x 74"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("particles: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("memory: "), std::string::npos) << r.output;
+}
+
+TEST(CliInfo, MissingFileFailsNamingIt) {
+    const RunResult r = RunStrata("info missing.tif");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("missing.tif"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace strata::test
