@@ -69,14 +69,15 @@ std::string DissolutionRun::Describe() const {
     return s.str();
 }
 
-DissolutionRun SimulateTank(const TankSetup& tank, const RockSpec& rock, const RunLimits& limits) {
+TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     const int res = tank.resolution;
     const float d = kRockLength / float(res);
     const float ds = d / float(tank.soluteRefinement);
     // Even cell counts put the centre on a lattice corner: symmetric shapes sample symmetrically.
     const Box domain{{0, 0, 0},
                      {2 * Cells(0.5f * tank.size.x, res, 2) * d,
-                      2 * Cells(0.5f * tank.size.y, res, 2) * d, 2 * Cells(0.5f * tank.size.z, res) * d}};
+                      2 * Cells(0.5f * tank.size.y, res, 2) * d,
+                      2 * Cells(0.5f * tank.size.z, res) * d}};
     const Vec3 centre{Cells(rock.centre.x, res) * d, Cells(rock.centre.y, res) * d,
                       Cells(rock.centre.z, res, 0) * d};
     const float half = std::ceil(rock.radius * float(res)) * d;
@@ -87,27 +88,29 @@ DissolutionRun SimulateTank(const TankSetup& tank, const RockSpec& rock, const R
         return rock.layerAt((1.0f / kRockLength) * (x - centre));
     };
 
-    HostParticles p;
+    TankScene scene;
+    HostParticles& p = scene.particles;
     AddLattice(p, rockBox, ds, ParticleKind::Solute, 0, 0.0f,
                [&](Vec3 x) { return layerAt(x) >= 0; });
-    const size_t rockCount = p.size();
-    if (rockCount == 0) throw Error("dissolution scene", "the rock has no particles");
-    for (size_t i = 0; i < rockCount; ++i) {
+    scene.rockCount = p.size();
+    if (scene.rockCount == 0) throw Error("dissolution scene", "the rock has no particles");
+    for (size_t i = 0; i < scene.rockCount; ++i) {
         p.layer[i] = layerAt(Xyz(p.pos[i]));
         p.activation[i] = rock.activation.at(size_t(p.layer[i]));
     }
-    const size_t fluidCount = AddLattice(p, domain, d, ParticleKind::Fluid, -1, 0.0f,
-                                         [&](Vec3 x) { return layerAt(x) < 0; });
+    scene.fluidCount = AddLattice(p, domain, d, ParticleKind::Fluid, -1, 0.0f,
+                                  [&](Vec3 x) { return layerAt(x) < 0; });
     WallFaces faces;
     faces.xLo = faces.xHi = faces.yLo = faces.yHi = false;
     faces.zHi = true;  // the lid: the tank is completely filled
-    const size_t boundaryCount = AddBoxWalls(p, domain, d, 2, faces);
+    scene.boundaryCount = AddBoxWalls(p, domain, d, 2, faces);
 
     const bool waves = tank.stirring == Stirring::CurrentAndWaves;
-    for (size_t i = rockCount; i < rockCount + fluidCount; ++i)
-        p.vel[i] = {kFlowSpeed, waves ? -kWaveSpeed : 0.0f, 0.0f, 0.0f};  // v_y = -U_w cos(2 pi t/T)
+    // v_y(0) = -U_w makes the wave's velocity -U_w cos(2 pi t / T): zero mean, no drift.
+    for (size_t i = scene.rockCount; i < scene.rockCount + scene.fluidCount; ++i)
+        p.vel[i] = {kFlowSpeed, waves ? -kWaveSpeed : 0.0f, 0.0f, 0.0f};
 
-    SimulationConfig config;
+    SimulationConfig& config = scene.config;
     config.backend = tank.backend;
     config.sph = MakeSphParams(d, kExpectedMaxSpeed, domain);
     config.sph.periodicX = config.sph.periodicY = true;
@@ -115,7 +118,6 @@ DissolutionRun SimulateTank(const TankSetup& tank, const RockSpec& rock, const R
     config.sph.cflNumber *= tank.dtScale;
     config.sph.forceNumber *= tank.dtScale;
     config.sph.dtMax *= tank.dtScale;
-    config.dissolution.enabled = true;
     config.dissolution.soluteSpacing = ds;
     const Box everywhere{{domain.lo.x - 1, domain.lo.y - 1, domain.lo.z - 1},
                          {domain.hi.x + 1, domain.hi.y + 1, domain.hi.z + 1}};
@@ -128,7 +130,22 @@ DissolutionRun SimulateTank(const TankSetup& tank, const RockSpec& rock, const R
         config.forces.waves.period = kWavePeriod;
     }
 
-    Simulation sim(config, p);
+    // Spin-up over one whole wave period, so the wave's phase runs on when time restarts at 0.
+    SimulationConfig still = config;
+    still.dissolution.enabled = false;
+    Simulation spin(still, p);
+    spin.AdvanceTo(kWavePeriod);
+    scene.spinUpTime = spin.time();
+    scene.spinUpSteps = spin.stats().steps;
+    p = spin.Snapshot();
+    p.density.clear();
+    config.dissolution.enabled = true;
+    return scene;
+}
+
+DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
+    Simulation sim(scene.config, scene.particles);
+    const size_t rockCount = scene.rockCount;
     const size_t total = sim.totalCount();
     const size_t stopCount = size_t(std::ceil(limits.stopFraction * double(rockCount) - 1e-9));
     sim.AdvanceTo(limits.maxTime, [&](const Simulation& s) {
@@ -138,13 +155,13 @@ DissolutionRun SimulateTank(const TankSetup& tank, const RockSpec& rock, const R
 
     const HostParticles snap = sim.Snapshot();
     DissolutionRun run;
-    run.fluidSpacing = d;
-    run.soluteSpacing = ds;
-    run.fluidCount = fluidCount;
-    run.boundaryCount = boundaryCount;
+    run.fluidSpacing = scene.config.sph.spacing;
+    run.soluteSpacing = scene.config.dissolution.soluteSpacing;
+    run.fluidCount = scene.fluidCount;
+    run.boundaryCount = scene.boundaryCount;
     for (size_t i = 0; i < rockCount; ++i) {
-        run.rockPos.push_back(Xyz(p.pos[i]));
-        run.rockLayer.push_back(p.layer[i]);
+        run.rockPos.push_back(Xyz(scene.particles.pos[i]));
+        run.rockLayer.push_back(scene.particles.layer[i]);
         run.dissolvedAt.push_back(snap.dissolvedAt[i]);
         if (snap.dissolvedAt[i] >= 0.0f) run.sortedTimes.push_back(snap.dissolvedAt[i]);
     }
@@ -229,23 +246,35 @@ bool InsideRockShape(RockShape shape, Vec3 u) {
 
 const DissolutionRun& SimulateShape(const ShapeCase& c) {
     static std::mutex mutex;
+    static std::map<ShapeCase, TankScene> built;  // keyed with activation 0: shared by all E0
     static std::map<ShapeCase, DissolutionRun> done;
+    ShapeCase flowCase = c;
+    flowCase.activation = 0.0f;
+    TankScene scene;
     {
         const std::lock_guard<std::mutex> lock(mutex);
         const auto it = done.find(c);
         if (it != done.end()) return it->second;
+        const auto b = built.find(flowCase);
+        if (b != built.end()) scene = b->second;
     }
-    TankSetup tank;
-    tank.resolution = c.resolution;
-    tank.soluteRefinement = c.soluteRefinement;
-    tank.dtScale = c.dtScale;
-    tank.backend = c.backend;
-    RockSpec rock;
-    rock.layerAt = [shape = c.shape](Vec3 u) { return InsideRockShape(shape, u) ? 0 : -1; };
-    rock.activation = {c.activation};
-    rock.centre = 0.5f * tank.size;
-    rock.radius = 0.8f;  // the spiky cube's tips reach 0.754 L
-    DissolutionRun run = SimulateTank(tank, rock, RunLimits{kDissolvedFraction, 20.0});
+    if (scene.rockCount == 0) {
+        TankSetup tank;
+        tank.resolution = c.resolution;
+        tank.soluteRefinement = c.soluteRefinement;
+        tank.dtScale = c.dtScale;
+        tank.backend = c.backend;
+        RockSpec rock;
+        rock.layerAt = [shape = c.shape](Vec3 u) { return InsideRockShape(shape, u) ? 0 : -1; };
+        rock.activation = {0.0f};
+        rock.centre = 0.5f * tank.size;
+        rock.radius = 0.8f;  // the spiky cube's tips reach 0.754 L
+        scene = BuildTank(tank, rock);
+        const std::lock_guard<std::mutex> lock(mutex);
+        built.emplace(flowCase, scene);
+    }
+    for (size_t i = 0; i < scene.rockCount; ++i) scene.particles.activation[i] = c.activation;
+    DissolutionRun run = DissolveTank(scene, RunLimits{kDissolvedFraction, 20.0});
     const std::lock_guard<std::mutex> lock(mutex);
     return done.emplace(c, std::move(run)).first->second;
 }

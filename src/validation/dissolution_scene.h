@@ -6,8 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cuda/particles.h"
-#include "cuda/platform.h"
+#include "cuda/simulation.h"
 
 namespace strata {
 
@@ -73,8 +72,22 @@ struct DissolutionRun {
     std::string Describe() const;
 };
 
-/// Builds the tank around the rock and runs it (deterministic: same input, same bits).
-DissolutionRun SimulateTank(const TankSetup& tank, const RockSpec& rock, const RunLimits& limits);
+/// A tank ready to dissolve: the water already moving around the rock.
+struct TankScene {
+    SimulationConfig config;
+    HostParticles particles;  ///< rock first (creation order), then fluid, then walls
+    size_t rockCount = 0, fluidCount = 0, boundaryCount = 0;
+    double spinUpTime = 0;    ///< s of flow before dissolution was switched on
+    long spinUpSteps = 0;
+};
+
+/// Samples the rock, the water and the walls, then runs the flow with dissolution off for one
+/// wave period, so that the rock meets developed flow instead of the impulsive start (whose
+/// impact would dissolve the first layer at a rate the stirred water never has again).
+TankScene BuildTank(const TankSetup& tank, const RockSpec& rock);
+
+/// Runs a built tank with dissolution on (deterministic: same input, same bits).
+DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits);
 
 /// Largest |fraction_a(t) - fraction_b(t)| over the time both runs cover (the sampling metric of
 /// the paper's Sec. 4.2, there 3.4 % of the sphere volume).

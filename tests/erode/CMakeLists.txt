@@ -1,0 +1,6 @@
+add_executable(strata_erode_tests erode_test.cpp)
+target_include_directories(strata_erode_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_erode_tests PRIVATE strata_erode GTest::gtest_main)
+target_compile_definitions(strata_erode_tests PRIVATE
+  STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains")
+gtest_discover_tests(strata_erode_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)

@@ -1,0 +1,86 @@
+// The erode job end to end: bit-exact round trip without dissolution on a real DEM, the
+// coastal-arch preset forming an arch, and the weak layer receding most.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "src/erode/erode_run.h"
+#include "src/terrain/gdal_heightfield.h"
+
+namespace strata {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+    const fs::path p = fs::temp_directory_path() / ("strata_erode_test_" + name);
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+TEST(Erode, NoDissolutionRoundTripIsBitExactOnARealDem) {
+    const fs::path dir = TempDir("roundtrip");
+    const std::string in = std::string(STRATA_TERRAINS_DIR) + "/kagwene_cameroon_30m_utm32n.tif";
+    ErodeOptions o;
+    o.input = in;
+    o.output = (dir / "out.tif").string();
+    o.preset = "river-bed";
+    o.device = "cpu";
+    o.noDissolution = true;
+    // Coarse and shallow: the pipeline runs whole, only the dissolution is off.
+    o.overrides = {"sim.spacing=60", "water.level=1400", "sim.erosion_depth=60"};
+    const ErodeSummary s = RunErode(o, {}, {});
+    EXPECT_GT(s.counts.Total(), 0u);
+    const Heightfield a = ReadHeightfield(in), b = ReadHeightfield(o.output);
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    EXPECT_EQ(0, std::memcmp(a.z.data(), b.z.data(), a.z.size() * sizeof(float)));
+    EXPECT_EQ(a.geo.geotransform, b.geo.geotransform);
+    EXPECT_EQ(a.geo.crsWkt, b.geo.crsWkt);
+    EXPECT_EQ(a.nodata, b.nodata);
+    EXPECT_EQ(a.valid, b.valid);
+}
+
+TEST(Erode, RefusesToOverwriteTheInput) {
+    const fs::path dir = TempDir("overwrite");
+    const fs::path in = dir / "in.tif";
+    fs::copy_file(std::string(STRATA_TERRAINS_DIR) + "/kagwene_cameroon_30m_utm32n.tif", in);
+    const auto before = fs::file_size(in);
+    ErodeOptions o;
+    o.input = in.string();
+    o.output = in.string();
+    o.preset = "river-bed";
+    EXPECT_THROW(RunErode(o, {}, {}), Error);
+    EXPECT_EQ(fs::file_size(in), before);
+}
+
+/// The README's demo, unchanged: the default coastal-arch preset on the CPU.
+TEST(Erode, CoastalArchFormsAnArchAndTheWeakLayerRecedesMost) {
+    const fs::path dir = TempDir("coastal_arch");
+    ErodeOptions o;
+    o.output = (dir / "out").string();
+    o.preset = "coastal-arch";
+    o.device = "cpu";
+    const ErodeSummary s = RunErode(o, {}, {});
+    std::printf("%s", s.Text().c_str());
+    EXPECT_TRUE(s.arch.found) << s.arch.summary;
+    EXPECT_GE(s.arch.tunnels, 1);
+    // Layers top to bottom: cap, shale (weak), limestone, bedrock.
+    ASSERT_EQ(s.eroded.layers.size(), 4u);
+    const double cap = s.eroded.layers[0].dissolvedVolume;
+    const double weak = s.eroded.layers[1].dissolvedVolume;
+    const double footing = s.eroded.layers[2].dissolvedVolume;
+    EXPECT_GT(weak, cap);
+    EXPECT_GT(weak, footing);
+    EXPECT_EQ(s.eroded.layers[3].dissolvedVolume, 0.0);  // bedrock never erodes
+    EXPECT_TRUE(fs::exists(dir / "out" / "heightmap.tif"));
+    EXPECT_TRUE(fs::exists(dir / "out" / "solid.vdb"));
+    EXPECT_TRUE(fs::exists(dir / "out" / "masks" / "erosion_depth.tif"));
+    EXPECT_TRUE(fs::exists(dir / "out" / "render" / "solid.png"));
+    EXPECT_TRUE(fs::exists(dir / "out" / "run.config.toml"));
+}
+
+}  // namespace
+}  // namespace strata
