@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "src/common/error.h"
 #include "src/erode/erode_run.h"
 #include "src/terrain/gdal_heightfield.h"
 
