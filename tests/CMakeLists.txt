@@ -2,6 +2,7 @@
 include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(export)
+add_subdirectory(scene)
 add_subdirectory(params)
 add_subdirectory(cli)
 if(NOT STRATA_CORE_ONLY)

@@ -2,6 +2,7 @@
 #include "src/erode/erode_run.h"
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <cmath>
 #include <filesystem>
@@ -150,7 +151,24 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     const Backend backend = ResolveBackend(o.device);
     summary.device = DeviceDescription(backend);
     if (progress) progress({"sampling", 0.0, 0.0, config.sim.duration, 0});
-    BuiltScene scene = BuildScene(config, terrain, backend);
+    RasterTopLoader rasterTops;
+#if !defined(STRATA_CORE_ONLY)
+    // A raster layer top is read like the terrain and must cover the same grid.
+    rasterTops = [&](const LayerSpec& l) -> std::function<double(double, double)> {
+        auto top = std::make_shared<Heightfield>(ReadHeightfield(l.rasterPath));
+        if (top->width != terrain.width || top->height != terrain.height)
+            throw Error(l.presetKey + ".top_raster",
+                        l.rasterPath + " is " + std::to_string(top->width) + " x " +
+                            std::to_string(top->height) + " but the terrain is " +
+                            std::to_string(terrain.width) + " x " +
+                            std::to_string(terrain.height));
+        top->cellSizeX = terrain.cellSizeX;
+        top->cellSizeY = terrain.cellSizeY;
+        const double offset = config.input.heightOffset;
+        return [top, offset](double x, double y) { return SampleHeight(*top, x, y) + offset; };
+    };
+#endif
+    BuiltScene scene = BuildScene(config, terrain, backend, 0, rasterTops);
     summary.counts = scene.counts;
     {
         std::ostringstream m;

@@ -227,22 +227,38 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     return e;
 }
 
-StrataModel MakeStrata(const SceneConfig& config) {
-    return StrataModel(config.layers, config.seed);
+/// With no loader, `approximate` stands raster tops in by the layer above's thickness (an
+/// estimate of counts needs no raster).
+StrataModel MakeStrata(const SceneConfig& config, const RasterTopLoader& rasterTops,
+                       bool approximate = false) {
+    std::vector<LayerSpec> layers = config.layers;
+    if (approximate && !rasterTops)
+        for (LayerSpec& l : layers)
+            if (l.topKind == LayerTopKind::Raster) l.topKind = LayerTopKind::FromAbove;
+    StrataModel m(layers, config.seed);
+    for (int i = 0; i < m.count(); ++i) {
+        const LayerSpec& l = m.layers()[size_t(i)];
+        if (l.topKind != LayerTopKind::Raster) continue;
+        if (!rasterTops)
+            throw Error(l.presetKey + ".top_raster",
+                        "raster layer tops need GDAL (this build is STRATA_CORE_ONLY)");
+        m.SetRasterTop(i, rasterTops(l));
+    }
+    return m;
 }
 
 }  // namespace
 
 SceneEstimate EstimateScene(const SceneConfig& config, const Heightfield& terrain) {
     const Classified c = Classify(config, terrain);
-    return Sample(config, c, MakeStrata(config), nullptr);
+    return Sample(config, c, MakeStrata(config, {}, true), nullptr);
 }
 
 BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Backend backend,
-                      size_t memoryLimit) {
+                      size_t memoryLimit, const RasterTopLoader& rasterTops) {
     Classified c = Classify(config, terrain);
     BuiltScene scene;
-    scene.strata = MakeStrata(config);
+    scene.strata = MakeStrata(config, rasterTops);
     const RockLattice& L = c.lattice;
     auto surfaceAt = [&](double x, double y) {
         const int i = std::clamp(int(x / L.spacing), 0, L.nx - 1);

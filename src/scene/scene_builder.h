@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,10 +52,14 @@ struct BuiltScene {
     std::vector<std::string> thinLayers;  ///< layers thinner than the rock spacing
 };
 
+/// Loads the heights of a layer whose top is a raster (`top_raster`), as a function of local
+/// (x, y). Supplied by callers that can read rasters (GDAL lives outside this library).
+using RasterTopLoader = std::function<std::function<double(double, double)>(const LayerSpec&)>;
+
 /// Samples the scene. Throws strata::Error before allocating particles when the scene cannot
 /// fit in `memoryLimit` bytes (0 = the backend's free memory) or exceeds the core's limits.
 BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Backend backend,
-                      size_t memoryLimit = 0);
+                      size_t memoryLimit = 0, const RasterTopLoader& rasterTops = {});
 
 /// Particle counts and memory the scene would need (no particles are made).
 SceneEstimate EstimateScene(const SceneConfig& config, const Heightfield& terrain);

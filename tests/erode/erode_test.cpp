@@ -7,6 +7,7 @@
 
 #include "src/common/error.h"
 #include "src/erode/erode_run.h"
+#include "src/params/preset_io.h"
 #include "src/terrain/gdal_heightfield.h"
 
 namespace strata {
@@ -55,6 +56,25 @@ TEST(Erode, RefusesToOverwriteTheInput) {
     o.preset = "river-bed";
     EXPECT_THROW(RunErode(o, {}, {}), Error);
     EXPECT_EQ(fs::file_size(in), before);
+}
+
+/// Every built-in preset builds its scene and runs a short stretch of simulation.
+TEST(Erode, EveryBuiltinPresetRuns) {
+    for (const std::string& name : BuiltinPresetNames()) {
+        const fs::path dir = TempDir("preset_" + name);
+        ErodeOptions o;
+        o.output = (dir / "out").string();
+        o.preset = name;
+        o.device = "cpu";
+        o.overrides = {"sim.duration=0.2"};
+        o.renderDir = (dir / "render").string();
+        ErodeSummary s;
+        ASSERT_NO_THROW(s = RunErode(o, {}, {})) << name;
+        EXPECT_GT(s.counts.fluid, 0u) << name;
+        EXPECT_GT(s.counts.solute, 0u) << name;
+        EXPECT_NEAR(s.steps.time, 0.2, 1e-6) << name;
+        EXPECT_TRUE(fs::exists(dir / "out" / "heightmap.tif")) << name;
+    }
 }
 
 /// The README's demo, unchanged: the default coastal-arch preset on the CPU.

@@ -1,0 +1,126 @@
+// Driving forces (current governor, waves, river recycling) and the stability stops.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cuda/simulation.h"
+#include "cuda/step_functions.h"
+#include "src/common/error.h"
+#include "src/scene/lattice.h"
+
+namespace strata {
+namespace {
+
+TEST(DrivingForces, CurrentPushesOnlyInsideItsRegionAndBelowItsSpeed) {
+    DrivingForces f;
+    f.current.enabled = true;
+    f.current.region = Box{{0, 0, 0}, {1, 1, 1}};
+    f.current.acceleration = {0.5f, 0, 0};
+    f.current.targetSpeed = 1.0f;
+    EXPECT_FLOAT_EQ(DrivingAcceleration({0.5f, 0.5f, 0.5f}, {0, 0, 0}, 0, f).x, 0.5f);
+    EXPECT_FLOAT_EQ(DrivingAcceleration({0.5f, 0.5f, 0.5f}, {1.2f, 0, 0}, 0, f).x, 0.0f);
+    EXPECT_FLOAT_EQ(DrivingAcceleration({2.0f, 0.5f, 0.5f}, {0, 0, 0}, 0, f).x, 0.0f);
+}
+
+TEST(DrivingForces, WavesOscillateWithTheirPeriodAndAmplitude) {
+    DrivingForces f;
+    f.waves.enabled = true;
+    f.waves.region = Box{{-10, -10, -10}, {10, 10, 10}};
+    f.waves.direction = {0, 1, 0};
+    f.waves.amplitude = 2.0f;
+    f.waves.period = 4.0f;
+    EXPECT_NEAR(DrivingAcceleration({0, 0, 0}, {0, 0, 0}, 1.0f, f).y, 2.0f, 1e-5f);
+    EXPECT_NEAR(DrivingAcceleration({0, 0, 0}, {0, 0, 0}, 3.0f, f).y, -2.0f, 1e-5f);
+    EXPECT_NEAR(DrivingAcceleration({0, 0, 0}, {0, 0, 0}, 4.0f, f).y, 0.0f, 1e-4f);
+}
+
+TEST(DrivingForces, RiverRecyclesOutflowToInflowWithTheInflowVelocity) {
+    Vec4 pos{9.95f, 0.5f, 0.5f, 0.0f}, vel{1.0f, 0.2f, 0, 0}, acc{0, 0, 0, 0};
+    ParticleView p{};
+    p.n = 1;
+    p.pos = &pos;
+    p.vel = &vel;
+    p.acc = &acc;
+    StepConstants c{};
+    c.domain = Box{{0, 0, 0}, {10, 1, 1}};
+    c.forces.river.enabled = true;
+    c.forces.river.axis = 0;
+    c.forces.river.inflowPlane = 0.5f;
+    c.forces.river.outflowPlane = 9.9f;
+    c.forces.river.inflowVelocity = {0.8f, 0, 0};
+    IntegrateAt(0, p, c, 0.1f);  // x = 9.95 + 0.1 = 10.05 > 9.9: back by 9.4
+    EXPECT_NEAR(pos.x, 10.05f - 9.4f, 1e-5f);
+    EXPECT_FLOAT_EQ(vel.x, 0.8f);
+    EXPECT_FLOAT_EQ(vel.y, 0.0f);
+}
+
+/// A dam break whose runaway limit is set absurdly low must stop with a message naming the
+/// step and the particle counts, not return garbage.
+TEST(Stability, RunawayVelocityStopsTheRunWithAMessage) {
+    const float d = 0.05f;
+    const Box domain{{0, 0, 0}, {1.0f, 0.4f, 1.0f}};
+    HostParticles p;
+    AddLattice(p, Box{{0, 0, 0}, {0.3f, 0.4f, 0.6f}}, d, ParticleKind::Fluid);
+    WallFaces faces;
+    faces.yLo = faces.yHi = false;
+    AddBoxWalls(p, domain, d, 2, faces);
+    SimulationConfig c;
+    c.sph = MakeSphParams(d, 3.0f, domain);
+    c.sph.periodicY = true;
+    c.sph.runawaySpeed = 0.5f;
+    Simulation sim(c, p);
+    try {
+        sim.AdvanceTo(1.0);
+        FAIL() << "no runaway detected";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("runaway velocity"), std::string::npos) << m;
+        EXPECT_NE(m.find("step "), std::string::npos) << m;
+        EXPECT_NE(m.find("fluid"), std::string::npos) << m;
+    }
+}
+
+TEST(Stability, NonFiniteInputIsRefusedBeforeAllocating) {
+    HostParticles p;
+    p.Add({0, 0, 0}, ParticleKind::Fluid);
+    p.Add({NAN, 0, 0}, ParticleKind::Fluid);
+    SimulationConfig c;
+    c.sph = MakeSphParams(0.1f, 1.0f, Box{{-1, -1, -1}, {1, 1, 1}});
+    EXPECT_THROW(Simulation(c, p), Error);
+}
+
+TEST(Stability, SceneTooLargeForMemoryIsRefused) {
+    HostParticles p;
+    AddLattice(p, Box{{0, 0, 0}, {1, 1, 1}}, 0.1f, ParticleKind::Fluid);
+    SimulationConfig c;
+    c.sph = MakeSphParams(0.1f, 1.0f, Box{{0, 0, 0}, {1, 1, 1}});
+    c.memoryLimitBytes = 1024;
+    try {
+        Simulation sim(c, p);
+        FAIL() << "not refused";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("MiB"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Stability, AdaptiveTimeStepRespectsCflAndReportsItsRange) {
+    const float d = 0.05f;
+    const Box domain{{0, 0, 0}, {1.0f, 0.4f, 1.0f}};
+    HostParticles p;
+    AddLattice(p, Box{{0, 0, 0}, {0.3f, 0.4f, 0.6f}}, d, ParticleKind::Fluid);
+    WallFaces faces;
+    faces.yLo = faces.yHi = false;
+    AddBoxWalls(p, domain, d, 2, faces);
+    SimulationConfig c;
+    c.sph = MakeSphParams(d, 3.0f, domain);
+    c.sph.periodicY = true;
+    Simulation sim(c, p);
+    sim.AdvanceTo(0.2);
+    const TimeStepStats& s = sim.stats();
+    EXPECT_GT(s.dtMin, 0.0f);
+    EXPECT_LE(s.dtMin, s.dtMax);
+    EXPECT_LE(s.dtMax, c.sph.cflNumber * c.sph.supportRadius / c.sph.soundSpeed * 1.0001f);
+}
+
+}  // namespace
+}  // namespace strata

@@ -1,0 +1,162 @@
+// Strata layers and scene sampling: layer lookup, ordering errors, rock sampled only within
+// reach of the water, a non-erodible shell below, water filled to its level.
+#include <gtest/gtest.h>
+
+#include <cfloat>
+
+#include "src/common/error.h"
+#include "src/scene/scene_builder.h"
+#include "src/scene/terrain_generators.h"
+
+namespace strata {
+namespace {
+
+std::vector<LayerSpec> ThreeLayers() {
+    LayerSpec top, mid, bed;
+    top.name = "top";
+    mid.name = "mid";
+    bed.name = "bed";
+    top.activationEnergy = 1.0;
+    mid.activationEnergy = 0.1;
+    mid.topKind = LayerTopKind::Elevation;
+    mid.topElevation = 3.0;
+    bed.erodible = false;
+    bed.topKind = LayerTopKind::Elevation;
+    bed.topElevation = 1.0;
+    return {top, mid, bed};
+}
+
+TEST(Strata, LayerLookupFollowsElevationsAndThicknesses) {
+    const StrataModel m(ThreeLayers(), 1);
+    EXPECT_EQ(m.LayerAt(0, 0, 4.0, 5.0), 0);
+    EXPECT_EQ(m.LayerAt(0, 0, 2.0, 5.0), 1);
+    EXPECT_EQ(m.LayerAt(0, 0, 0.5, 5.0), 2);
+    std::vector<LayerSpec> byThickness = ThreeLayers();
+    byThickness[0].thickness = 2.0;
+    byThickness[1].topKind = LayerTopKind::FromAbove;  // top = surface - 2
+    const StrataModel t(byThickness, 1);
+    EXPECT_EQ(t.LayerAt(0, 0, 3.5, 5.0), 0);
+    EXPECT_EQ(t.LayerAt(0, 0, 2.5, 5.0), 1);
+}
+
+TEST(Strata, DipTiltsTheLayerTop) {
+    std::vector<LayerSpec> l = ThreeLayers();
+    l[1].dipDegrees = 45.0;
+    l[1].dipDirectionDegrees = 90.0;  // descends towards +x
+    const StrataModel m(l, 1);
+    EXPECT_NEAR(m.TopOf(1, 0.0, 0.0, 10.0), 3.0, 1e-9);
+    EXPECT_NEAR(m.TopOf(1, 1.0, 0.0, 10.0), 2.0, 1e-9);
+}
+
+TEST(Strata, OverlappingLayersAreRefusedNamingThePresetKey) {
+    std::vector<LayerSpec> l = ThreeLayers();
+    l[2].topElevation = 4.0;  // bedrock top above the middle layer's top
+    l[2].presetKey = "layers[2]";
+    const StrataModel m(l, 1);
+    try {
+        m.CheckOrdering([](double, double) { return 5.0; }, 10, 10, 1);
+        FAIL() << "overlap not detected";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("layers[2].top"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Strata, BedrockMustCloseTheBottom) {
+    std::vector<LayerSpec> l = ThreeLayers();
+    l[2].erodible = true;
+    EXPECT_THROW(StrataModel(l, 1), Error);
+}
+
+SceneConfig Headland() {
+    SceneConfig c;
+    c.terrain.kind = "headland";
+    c.terrain.sizeX = 12;
+    c.terrain.sizeY = 10;
+    c.terrain.cellSize = 0.25;
+    c.terrain.height = 6;
+    c.terrain.width = 3;
+    c.terrain.neck = 2;
+    c.water.level = 3.0;
+    c.water.splashHeight = 1.0;
+    c.sim.spacing = 0.4;
+    c.sim.erosionDepth = 1.2;
+    c.layers = ThreeLayers();
+    return c;
+}
+
+TEST(Scene, RockIsSampledOnlyWithinReachOfTheWater) {
+    const SceneConfig c = Headland();
+    const Heightfield hf = GenerateTerrain(c.terrain, 1);
+    const BuiltScene s = BuildScene(c, hf, Backend::Cpu);
+    const double ceiling = c.water.level + c.water.splashHeight;
+    size_t rock = 0;
+    for (size_t i = 0; i < s.particles.size(); ++i) {
+        const Vec4 x = s.particles.pos[i];
+        if (KindOf(x) != int(ParticleKind::Solute)) continue;
+        ++rock;
+        EXPECT_LT(x.z, ceiling + 1e-3) << "rock above the splash height";
+        // No deeper than erosion depth + the two-voxel shell below the lowest open surface.
+        EXPECT_GT(x.z, s.lattice.zLow) << "rock below the lattice";
+    }
+    EXPECT_EQ(rock, s.counts.solute + s.counts.shell);
+    EXPECT_GT(s.counts.fluid, 0u);
+    // Far fewer rock particles than the full volume under the terrain would need.
+    double fullVolume = 0;
+    for (float h : s.lattice.surface) fullVolume += (h - s.lattice.zLow);
+    const double cell = s.lattice.spacing * s.lattice.spacing;
+    EXPECT_LT(double(rock), 0.8 * fullVolume * cell / std::pow(s.lattice.spacing, 3));
+}
+
+TEST(Scene, ShellIsNonErodibleAndLayersCarryTheirEnergy) {
+    const SceneConfig c = Headland();
+    const BuiltScene s = BuildScene(c, GenerateTerrain(c.terrain, 1), Backend::Cpu);
+    size_t shell = 0, mid = 0;
+    for (size_t i = 0; i < s.particles.size(); ++i) {
+        if (KindOf(s.particles.pos[i]) != int(ParticleKind::Solute)) continue;
+        if (s.particles.activation[i] == FLT_MAX) {
+            ++shell;
+        } else if (s.particles.layer[i] == 1) {
+            ++mid;
+            EXPECT_FLOAT_EQ(s.particles.activation[i], 0.1f);
+        }
+        if (s.particles.layer[i] == 2) {
+            EXPECT_EQ(s.particles.activation[i], FLT_MAX);
+        }
+    }
+    EXPECT_EQ(shell, s.counts.shell);
+    EXPECT_GT(mid, 0u);
+}
+
+TEST(Scene, WaterFillsToItsLevelOnly) {
+    const SceneConfig c = Headland();
+    const BuiltScene s = BuildScene(c, GenerateTerrain(c.terrain, 1), Backend::Cpu);
+    for (size_t i = 0; i < s.particles.size(); ++i)
+        if (KindOf(s.particles.pos[i]) == int(ParticleKind::Fluid)) {
+            EXPECT_LT(s.particles.pos[i].z, c.water.level);
+        }
+}
+
+TEST(Scene, ImpossibleSceneIsRefusedBeforeAllocating) {
+    const SceneConfig c = Headland();
+    try {
+        BuildScene(c, GenerateTerrain(c.terrain, 1), Backend::Cpu, 1 << 20);
+        FAIL() << "not refused";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("MiB"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Scene, UnknownGeneratorNamesTheKey) {
+    TerrainGenerator g;
+    g.kind = "volcano";
+    try {
+        GenerateTerrain(g, 1);
+        FAIL();
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("terrain.generator"), std::string::npos);
+    }
+}
+
+}  // namespace
+}  // namespace strata
