@@ -1,7 +1,6 @@
 // strata_bench: ms per step, particle-steps per second and neighbours per particle of the SPH +
 // dissolution core at about 100k, 430k, 1M and 4M particles, with the device that ran them.
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -84,8 +83,8 @@ int main(int argc, char** argv) {
     try {
         const strata::Backend backend = strata::ResolveBackend(device);
         std::printf("device: %s\n", strata::DeviceDescription(backend).c_str());
-        std::printf("%10s %10s %14s %10s %10s\n", "particles", "ms/step", "p-steps/s",
-                    "neighbours", "dt_s");
+        std::printf("%10s %10s %14s %10s %10s\n", "particles", "ms/step", "p-steps/s", "neighbours",
+                    "dt_s");
         for (double s : sizes) {
             const strata::Row r = strata::Measure(size_t(s), backend, steps);
             std::printf("%10zu %10.3f %14.4g %10.1f %10.3g\n", r.particles, r.msPerStep,

@@ -1,11 +1,12 @@
 // CUDA memory and device queries (host code against the CUDA runtime; built with the backend).
+#include "cuda_runtime.h"
+
 #include <cuda_runtime_api.h>
 
 #include <string>
 
 #include "../src/common/error.h"
 #include "cuda_check.h"
-#include "cuda_runtime.h"
 
 namespace strata {
 

@@ -10,7 +10,9 @@ namespace {
 }
 }  // namespace
 
-std::unique_ptr<StepEngine> MakeCudaEngine(const EngineConfig&, const HostParticles&) { NotBuilt(); }
+std::unique_ptr<StepEngine> MakeCudaEngine(const EngineConfig&, const HostParticles&) {
+    NotBuilt();
+}
 
 namespace cuda_runtime {
 void* Allocate(size_t) { NotBuilt(); }

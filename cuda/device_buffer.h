@@ -21,7 +21,7 @@ void CopyWithin(Backend backend, void* dst, const void* src, size_t bytes);
 /// Owning buffer; copying is forbidden to prevent performance accidents (tiny-cuda-nn's rule).
 template <class T>
 class DeviceBuffer {
-public:
+  public:
     DeviceBuffer() = default;
     DeviceBuffer(Backend backend, size_t count) : backend_(backend), count_(count) {
         if (count_ > 0) data_ = static_cast<T*>(memory::Allocate(backend_, count_ * sizeof(T)));
@@ -49,7 +49,8 @@ public:
     Backend backend() const { return backend_; }
 
     void Upload(const std::vector<T>& host) {
-        if (!host.empty()) memory::CopyFromHost(backend_, data_, host.data(), host.size() * sizeof(T));
+        if (!host.empty())
+            memory::CopyFromHost(backend_, data_, host.data(), host.size() * sizeof(T));
     }
     std::vector<T> Download(size_t count) const {
         std::vector<T> host(count);
@@ -58,7 +59,7 @@ public:
     }
     std::vector<T> Download() const { return Download(count_); }
 
-private:
+  private:
     void Release() {
         if (data_) memory::Free(backend_, data_);
         data_ = nullptr;

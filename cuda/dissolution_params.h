@@ -14,9 +14,9 @@ namespace strata {
 /// - Eq. 4 uses the unit direction (x_s - x_f)/|x_s - x_f|, so v_l is a velocity (m/s).
 struct DissolutionParams {
     bool enabled = true;
-    float soluteSpacing = 0.1f;  ///< lattice spacing of the solute (V/N = spacing^3)
-    float epsilon = 1e-5f;       ///< thermal term (m/s), paper's value
-    bool rotatingBodies = false; ///< v_w = w x r only when a body rotates (none yet)
+    float soluteSpacing = 0.1f;   ///< lattice spacing of the solute (V/N = spacing^3)
+    float epsilon = 1e-5f;        ///< thermal term (m/s), paper's value
+    bool rotatingBodies = false;  ///< v_w = w x r only when a body rotates (none yet)
 };
 
 }  // namespace strata

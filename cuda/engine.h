@@ -20,7 +20,7 @@ struct StepProbe {
 
 /// Backend-neutral interface; EngineImpl<Exec> implements it for the CPU and for CUDA.
 class StepEngine {
-public:
+  public:
     virtual ~StepEngine() = default;
     /// Sorts particles by cell, rebuilds cell ranges, (re)computes solid volumes when the solid
     /// changed, then density and acceleration. Returns the maxima that fix the next dt.

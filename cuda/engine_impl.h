@@ -43,8 +43,8 @@ void RunAcceleration(Exec& ex, int n, ParticleView p, GridView g, StepConstants 
     ex.For(n, [=] STRATA_HD(int i) { AccelerationAt(i, p, g, c, t, stats); });
 }
 template <class Exec>
-void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c,
-                 DissolutionParams d, float dt, float t, int* flag) {
+void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, DissolutionParams d,
+                 float dt, float t, int* flag) {
     ex.For(n, [=] STRATA_HD(int i) { DissolveAt(i, p, g, c, d, dt, t, flag); });
 }
 template <class Exec>
@@ -74,8 +74,15 @@ struct SortedArrays {
 
     SortedArrays() = default;
     SortedArrays(Backend b, size_t n)
-        : pos(b, n), vel(b, n), rhoP(b, n), solidFraction(b, n), energy(b, n), activation(b, n),
-          dissolvedAt(b, n), layer(b, n), id(b, n) {}
+        : pos(b, n),
+          vel(b, n),
+          rhoP(b, n),
+          solidFraction(b, n),
+          energy(b, n),
+          activation(b, n),
+          dissolvedAt(b, n),
+          layer(b, n),
+          id(b, n) {}
 
     void GatherFrom(Exec& ex, int n, const uint32_t* order, SortedArrays& src) {
         RunGather(ex, n, order, src.pos.data(), pos.data());
@@ -92,7 +99,7 @@ struct SortedArrays {
 
 template <class Exec>
 class EngineImpl final : public StepEngine {
-public:
+  public:
     EngineImpl(const EngineConfig& config, const HostParticles& init)
         : cfg_(config), n_(int(init.size())), active_(n_) {
         const Backend b = Exec::kBackend;
@@ -123,8 +130,8 @@ public:
         SortByCell();
         StepProbe probe;
         probe.activeCount = active_;
-        if (solidChanged) RunSolidVolumes(ex_, active_, View(), Grid(), cfg_.constants,
-                                          SoluteCellVolume());
+        if (solidChanged)
+            RunSolidVolumes(ex_, active_, View(), Grid(), cfg_.constants, SoluteCellVolume());
         RunDensity(ex_, active_, View(), Grid(), cfg_.constants);
         RunAcceleration(ex_, active_, View(), Grid(), cfg_.constants, time, stats_.data());
         const Vec2 m = ex_.MaxReduce(stats_.data(), active_);
@@ -173,7 +180,7 @@ public:
         return byId;
     }
 
-private:
+  private:
     float SoluteCellVolume() const {
         const float d = cfg_.dissolution.soluteSpacing;
         return d * d * d;

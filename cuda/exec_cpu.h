@@ -10,7 +10,7 @@
 namespace strata {
 
 class CpuExec {
-public:
+  public:
     static constexpr Backend kBackend = Backend::Cpu;
 
     template <class F>
@@ -47,7 +47,7 @@ public:
     void Fill(uint32_t* p, uint32_t value, size_t n) { std::fill(p, p + n, value); }
     int ReadInt(const int* p) { return *p; }
 
-private:
+  private:
     std::vector<uint32_t> histogram_;
 };
 

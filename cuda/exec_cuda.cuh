@@ -25,7 +25,7 @@ struct Vec2Max {
 __global__ void FillKernel(uint32_t* p, uint32_t value, size_t n);
 
 class CudaExec {
-public:
+  public:
     static constexpr Backend kBackend = Backend::Cuda;
     static constexpr int kBlock = 128;
 
@@ -56,13 +56,13 @@ public:
         if (result_.size() == 0) result_ = DeviceBuffer<Vec2>(Backend::Cuda, 1);
         size_t bytes = 0;
         const Vec2 init{0.0f, 0.0f};
-        StrataCudaCheck(cub::DeviceReduce::Reduce(nullptr, bytes, v, result_.data(), n, Vec2Max{},
-                                                  init),
-                        "reduce (size query)");
+        StrataCudaCheck(
+            cub::DeviceReduce::Reduce(nullptr, bytes, v, result_.data(), n, Vec2Max{}, init),
+            "reduce (size query)");
         Reserve(bytes);
-        StrataCudaCheck(cub::DeviceReduce::Reduce(temp_.data(), bytes, v, result_.data(), n,
-                                                  Vec2Max{}, init),
-                        "reduce");
+        StrataCudaCheck(
+            cub::DeviceReduce::Reduce(temp_.data(), bytes, v, result_.data(), n, Vec2Max{}, init),
+            "reduce");
         return result_.Download(1)[0];
     }
 
@@ -78,7 +78,7 @@ public:
         return v;
     }
 
-private:
+  private:
     void Reserve(size_t bytes) {
         if (temp_.size() < bytes) temp_ = DeviceBuffer<char>(Backend::Cuda, bytes);
     }

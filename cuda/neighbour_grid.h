@@ -10,10 +10,10 @@ namespace strata {
 
 /// Geometry of the neighbour grid. Cell edge >= support radius, so 27 cells hold every neighbour.
 struct GridSpec {
-    Vec3 origin;         ///< domain minimum corner
-    Vec3 extent;         ///< domain size (periodic length on periodic axes)
-    Vec3 cellSize;       ///< per axis, each >= h (periodic axes divide their period exactly)
-    int nx, ny, nz;      ///< cells per axis
+    Vec3 origin;     ///< domain minimum corner
+    Vec3 extent;     ///< domain size (periodic length on periodic axes)
+    Vec3 cellSize;   ///< per axis, each >= h (periodic axes divide their period exactly)
+    int nx, ny, nz;  ///< cells per axis
     bool periodicX, periodicY;
 
     STRATA_HD uint32_t CellCount() const { return uint32_t(nx) * uint32_t(ny) * uint32_t(nz); }

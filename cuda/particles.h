@@ -22,14 +22,14 @@ STRATA_HD inline bool IsSolid(int kind) { return kind == 1 || kind == 2; }
 /// Host copy of a particle set: what scenes build and what the simulation hands back.
 /// Positions are local coordinates (metres, relative to the scene origin).
 struct HostParticles {
-    std::vector<Vec4> pos;            ///< x, y, z, kind
-    std::vector<Vec4> vel;            ///< vx, vy, vz, unused
-    std::vector<float> activation;    ///< activation energy E0 (m^2/s, see dissolution.h)
-    std::vector<float> energy;        ///< accumulated excitation E_s
-    std::vector<int32_t> layer;       ///< stratum index for solute/boundary, -1 for fluid
-    std::vector<float> dissolvedAt;   ///< simulated time of dissolution, -1 while solid
-    std::vector<uint32_t> id;         ///< creation index: stable across the per-step re-sorting
-    std::vector<float> density;       ///< fluid density (output only; empty on input)
+    std::vector<Vec4> pos;           ///< x, y, z, kind
+    std::vector<Vec4> vel;           ///< vx, vy, vz, unused
+    std::vector<float> activation;   ///< activation energy E0 (m^2/s, see dissolution.h)
+    std::vector<float> energy;       ///< accumulated excitation E_s
+    std::vector<int32_t> layer;      ///< stratum index for solute/boundary, -1 for fluid
+    std::vector<float> dissolvedAt;  ///< simulated time of dissolution, -1 while solid
+    std::vector<uint32_t> id;        ///< creation index: stable across the per-step re-sorting
+    std::vector<float> density;      ///< fluid density (output only; empty on input)
 
     size_t size() const { return pos.size(); }
     void Add(Vec3 x, ParticleKind kind, int32_t layerId = -1, float e0 = 0.0f) {

@@ -93,7 +93,8 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     const SphParams& sph = config_.sph;
     if (particles.size() == 0) throw Error("scene", "no particles");
     if (particles.size() > size_t(std::numeric_limits<int>::max() / 2))
-        throw Error("scene", std::to_string(particles.size()) + " particles exceed the core's limit");
+        throw Error("scene",
+                    std::to_string(particles.size()) + " particles exceed the core's limit");
     if (!(sph.supportRadius > 0.0f) || !(sph.spacing > 0.0f))
         throw Error("scene", "particle spacing and support radius must be positive");
     for (const Vec4& p : particles.pos) {
@@ -106,8 +107,8 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     }
     grid_ = MakeGrid(sph, particles);
     const size_t need = EngineBytes(particles.size(), grid_.CellCount());
-    const size_t have = config_.memoryLimitBytes ? config_.memoryLimitBytes
-                                                 : AvailableMemory(config_.backend);
+    const size_t have =
+        config_.memoryLimitBytes ? config_.memoryLimitBytes : AvailableMemory(config_.backend);
     if (have > 0 && need > have)
         throw Error("scene", std::to_string(particles.size()) + " particles need " +
                                  Megabytes(need) + " on the " + BackendName(config_.backend) +
@@ -136,9 +137,8 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
 
 std::string Simulation::Where() const {
     std::ostringstream s;
-    s << "step " << stats_.steps << " (t = " << stats_.time << " s, " << fluidCount_
-      << " fluid + " << solidCount_ << " solid particles, " << BackendName(config_.backend)
-      << ")";
+    s << "step " << stats_.steps << " (t = " << stats_.time << " s, " << fluidCount_ << " fluid + "
+      << solidCount_ << " solid particles, " << BackendName(config_.backend) << ")";
     return s.str();
 }
 

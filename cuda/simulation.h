@@ -26,7 +26,7 @@ struct TimeStepStats {
 };
 
 class Simulation {
-public:
+  public:
     /// Validates the scene (counts, memory, grid size) before allocating anything.
     Simulation(const SimulationConfig& config, const HostParticles& particles);
 
@@ -49,7 +49,7 @@ public:
     size_t solidCount() const { return solidCount_; }
     size_t totalCount() const { return fluidCount_ + solidCount_ + dissolvedInitially_; }
 
-private:
+  private:
     std::string Where() const;
 
     SimulationConfig config_;

@@ -21,7 +21,7 @@ struct Box {
 struct CurrentForce {
     bool enabled = false;
     Box region{};
-    Vec3 acceleration{};  ///< m/s^2
+    Vec3 acceleration{};       ///< m/s^2
     float targetSpeed = 0.0f;  ///< m/s along acceleration; 0 = no governor
 };
 
@@ -39,7 +39,7 @@ struct WaveForce {
 /// `axis` re-enters at the inflow plane with the inflow velocity (mass is conserved).
 struct RiverRecycle {
     bool enabled = false;
-    int axis = 0;             ///< 0 = x, 1 = y
+    int axis = 0;  ///< 0 = x, 1 = y
     float inflowPlane = 0.0f;
     float outflowPlane = 0.0f;
     Vec3 inflowVelocity{};
@@ -63,13 +63,13 @@ struct SphParams {
     float viscosityAlpha = 0.02f;  ///< Monaghan alpha (fluid-fluid)
     float wallFriction = 0.1f;     ///< alpha_b: no-slip friction against solids (0 = free slip)
     Vec3 gravity{0.0f, 0.0f, -9.81f};
-    Box domain{};                  ///< particles are kept inside (box walls, safety clamp)
+    Box domain{};  ///< particles are kept inside (box walls, safety clamp)
     bool periodicX = false, periodicY = false;
-    float cflNumber = 0.4f;        ///< dt <= C h / (c0 + vmax)
-    float forceNumber = 0.25f;     ///< dt <= C sqrt(h / amax)
+    float cflNumber = 0.4f;     ///< dt <= C h / (c0 + vmax)
+    float forceNumber = 0.25f;  ///< dt <= C sqrt(h / amax)
     float dtMax = 5e-3f;
-    float dtMin = 1e-7f;           ///< below this the run is declared unstable
-    float runawaySpeed = 0.0f;     ///< |v| above this stops the run; 0 = 2 c0
+    float dtMin = 1e-7f;        ///< below this the run is declared unstable
+    float runawaySpeed = 0.0f;  ///< |v| above this stops the run; 0 = 2 c0
 
     float Stiffness() const { return restDensity * soundSpeed * soundSpeed / gamma; }
 };

@@ -43,7 +43,8 @@ void AddErodeCommand(CLI::App& app, GlobalOptions& global) {
             o->output = (*positional)[0];
         }
         if (*seed >= 0) o->seed = uint32_t(*seed);
-        if (srcwin->size() == 4) o->srcWin = {(*srcwin)[0], (*srcwin)[1], (*srcwin)[2], (*srcwin)[3]};
+        if (srcwin->size() == 4)
+            o->srcWin = {(*srcwin)[0], (*srcwin)[1], (*srcwin)[2], (*srcwin)[3]};
         if (projwin->size() == 4)
             o->projWin = {(*projwin)[0], (*projwin)[1], (*projwin)[2], (*projwin)[3]};
         ProgressBar bar(global.quiet);

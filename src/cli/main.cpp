@@ -21,7 +21,8 @@ std::vector<std::string> GdalStyleArguments(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"strata: erosion of layered rock strata by SPH water (collision-energy dissolution)"};
+    CLI::App app{
+        "strata: erosion of layered rock strata by SPH water (collision-energy dissolution)"};
     app.require_subcommand(1);
     strata::cli::GlobalOptions global;
     app.add_flag("-q,--quiet", global.quiet, "No progress output");

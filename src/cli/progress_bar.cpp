@@ -8,8 +8,10 @@
 namespace strata::cli {
 
 ProgressBar::ProgressBar(bool quiet)
-    : quiet_(quiet), terminal_(isatty(fileno(stderr)) != 0),
-      start_(std::chrono::steady_clock::now()), lastDraw_(start_) {}
+    : quiet_(quiet),
+      terminal_(isatty(fileno(stderr)) != 0),
+      start_(std::chrono::steady_clock::now()),
+      lastDraw_(start_) {}
 
 ProgressBar::~ProgressBar() { Finish(); }
 

@@ -10,14 +10,14 @@
 namespace strata::cli {
 
 class ProgressBar {
-public:
+  public:
     explicit ProgressBar(bool quiet);
     ~ProgressBar();
     /// Draws (at most every 0.2 s); always returns true (the run goes on).
     bool Update(const ProgressInfo& info);
     void Finish();
 
-private:
+  private:
     bool quiet_, terminal_;
     std::string phase_;
     std::chrono::steady_clock::time_point start_, lastDraw_;

@@ -11,18 +11,19 @@ enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitUsage = 2 };
 
 /// An error a user can act on. `where` names the file, preset key or option at fault.
 class Error : public std::runtime_error {
-public:
+  public:
     Error(std::string where, const std::string& what)
-        : std::runtime_error(where.empty() ? what : where + ": " + what), where_(std::move(where)) {}
+        : std::runtime_error(where.empty() ? what : where + ": " + what),
+          where_(std::move(where)) {}
     const std::string& where() const { return where_; }
 
-private:
+  private:
     std::string where_;
 };
 
 /// A usage error (bad option value, unknown preset key): exit code 2.
 class UsageError : public Error {
-public:
+  public:
     using Error::Error;
 };
 

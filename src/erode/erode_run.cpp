@@ -2,11 +2,11 @@
 #include "src/erode/erode_run.h"
 
 #include <chrono>
-#include <memory>
-#include <optional>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "src/common/error.h"
@@ -42,13 +42,16 @@ Heightfield LoadTerrain(const ErodeOptions& o, const SceneConfig& config) {
     if (o.input.empty()) {
         if (config.terrain.kind.empty())
             throw UsageError("terrain.generator",
-                             "preset '" + config.name + "' has no built-in terrain: give an "
-                             "input heightfield (strata erode IN OUT --preset " + config.name + ")");
+                             "preset '" + config.name +
+                                 "' has no built-in terrain: give an "
+                                 "input heightfield (strata erode IN OUT --preset " +
+                                 config.name + ")");
         return GenerateTerrain(config.terrain, config.seed);
     }
 #if defined(STRATA_CORE_ONLY)
-    throw UsageError(o.input, "this strata was built without GDAL (STRATA_CORE_ONLY): only the "
-                              "built-in terrains of the presets can be read");
+    throw UsageError(o.input,
+                     "this strata was built without GDAL (STRATA_CORE_ONLY): only the "
+                     "built-in terrains of the presets can be read");
 #else
     HeightfieldReadOptions r;
     r.band = config.input.band;
@@ -160,8 +163,7 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
             throw Error(l.presetKey + ".top_raster",
                         l.rasterPath + " is " + std::to_string(top->width) + " x " +
                             std::to_string(top->height) + " but the terrain is " +
-                            std::to_string(terrain.width) + " x " +
-                            std::to_string(terrain.height));
+                            std::to_string(terrain.width) + " x " + std::to_string(terrain.height));
         top->cellSizeX = terrain.cellSizeX;
         top->cellSizeY = terrain.cellSizeY;
         const double offset = config.input.heightOffset;
@@ -173,9 +175,9 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     {
         std::ostringstream m;
         m << "scene " << config.name << ": " << scene.counts.fluid << " fluid + "
-          << scene.counts.solute << " erodible rock + " << scene.counts.shell
-          << " rock shell + " << scene.counts.boundary << " wall particles, "
-          << scene.counts.bytes / (1 << 20) << " MiB on " << summary.device;
+          << scene.counts.solute << " erodible rock + " << scene.counts.shell << " rock shell + "
+          << scene.counts.boundary << " wall particles, " << scene.counts.bytes / (1 << 20)
+          << " MiB on " << summary.device;
         say(m.str());
         for (const std::string& thin : scene.thinLayers)
             say("warning: layer '" + thin + "' is thinner than the rock spacing " +
@@ -217,8 +219,8 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
         }
 #endif
         if (!progress) return true;
-        return progress({"simulating", duration > 0 ? s.time() / duration : 1.0, s.time(),
-                         duration, s.stats().steps});
+        return progress({"simulating", duration > 0 ? s.time() / duration : 1.0, s.time(), duration,
+                         s.stats().steps});
     });
     summary.steps = sim.stats();
     const HostParticles final = sim.Snapshot();
@@ -266,10 +268,10 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
         WriteMask(terrain, ToInputGrid(terrain, e, e.exposedLayer, -1.0f),
                   (fs::path(masksDir) / ("exposed_layer" + ext)).string(), summary.written);
         for (size_t l = 0; l + 1 < e.dissolvedPerLayer.size(); ++l)
-            WriteMask(terrain, ToInputGrid(terrain, e, e.dissolvedPerLayer[l], 0.0f),
-                      (fs::path(masksDir) / ("dissolved_" + SafeName(e.layers[l].name) + ext))
-                          .string(),
-                      summary.written);
+            WriteMask(
+                terrain, ToInputGrid(terrain, e, e.dissolvedPerLayer[l], 0.0f),
+                (fs::path(masksDir) / ("dissolved_" + SafeName(e.layers[l].name) + ext)).string(),
+                summary.written);
     }
 
 #if !defined(STRATA_CORE_ONLY)

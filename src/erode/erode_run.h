@@ -17,8 +17,8 @@ struct ErodeOptions {
     std::string input;   ///< heightfield file; empty: the preset generates its terrain
     std::string output;  ///< eroded heightmap file, or the output directory without input
     std::string preset = "coastal-arch";
-    std::vector<std::string> overrides;  ///< --set key=value
-    std::string format;                  ///< -of (GDAL driver); "" = from the extension
+    std::vector<std::string> overrides;        ///< --set key=value
+    std::string format;                        ///< -of (GDAL driver); "" = from the extension
     std::vector<std::string> creationOptions;  ///< -co NAME=VALUE
     std::string masksDir, vdbPath, renderDir;
     std::string device = "auto";
@@ -37,7 +37,7 @@ struct ErodeSummary {
     ErodedSurface eroded;
     ArchReport arch;
     std::vector<std::string> written;  ///< every file written
-    std::string Text() const;           ///< the run summary (also written beside the outputs)
+    std::string Text() const;          ///< the run summary (also written beside the outputs)
 };
 
 /// Runs the whole job. Throws strata::Error / UsageError (nothing is written on error before

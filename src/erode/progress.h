@@ -7,10 +7,10 @@
 namespace strata {
 
 struct ProgressInfo {
-    std::string phase;        ///< "sampling", "simulating", "exporting", ...
-    double fraction = 0.0;    ///< of the current phase, 0..1
-    double simTime = 0.0;     ///< simulated seconds so far
-    double simDuration = 0.0; ///< simulated seconds in total
+    std::string phase;         ///< "sampling", "simulating", "exporting", ...
+    double fraction = 0.0;     ///< of the current phase, 0..1
+    double simTime = 0.0;      ///< simulated seconds so far
+    double simDuration = 0.0;  ///< simulated seconds in total
     long steps = 0;
 };
 

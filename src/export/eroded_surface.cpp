@@ -17,7 +17,8 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
     const size_t voxels = columns * size_t(L.nz);
     std::vector<uint8_t> dissolved(voxels, 0);
     e.layers.resize(size_t(strata.count()));
-    for (int i = 0; i < strata.count(); ++i) e.layers[size_t(i)].name = strata.layers()[size_t(i)].name;
+    for (int i = 0; i < strata.count(); ++i)
+        e.layers[size_t(i)].name = strata.layers()[size_t(i)].name;
     const double cell = L.spacing * L.spacing * L.spacing;
     for (size_t n = 0; n < final.size(); ++n) {
         const int voxel = L.voxelOfParticle[final.id[n]];
@@ -67,8 +68,7 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
             // The column's top voxel holds the surface; if it went, the surface drops to the
             // top of the highest rock voxel left.
             const int surfaceVoxel = int(std::floor((s - L.zLow) / L.spacing));
-            if (surfaceVoxel >= 0 && surfaceVoxel < L.nz &&
-                dissolved[L.Voxel(i, j, surfaceVoxel)])
+            if (surfaceVoxel >= 0 && surfaceVoxel < L.nz && dissolved[L.Voxel(i, j, surfaceVoxel)])
                 loweredTop = true;
             if (loweredTop) {
                 const double newTop = top >= 0 ? L.zLow + (top + 1) * L.spacing : L.zLow;

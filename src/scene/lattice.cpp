@@ -6,8 +6,8 @@
 
 namespace strata {
 
-size_t AddLattice(HostParticles& p, const Box& box, float spacing, ParticleKind kind,
-                  int32_t layer, float activation, const std::function<bool(Vec3)>& keep) {
+size_t AddLattice(HostParticles& p, const Box& box, float spacing, ParticleKind kind, int32_t layer,
+                  float activation, const std::function<bool(Vec3)>& keep) {
     const int nx = std::max(0, int(std::floor((box.hi.x - box.lo.x) / spacing + 1e-4f)));
     const int ny = std::max(0, int(std::floor((box.hi.y - box.lo.y) / spacing + 1e-4f)));
     const int nz = std::max(0, int(std::floor((box.hi.z - box.lo.z) / spacing + 1e-4f)));
@@ -31,9 +31,8 @@ size_t AddBoxWalls(HostParticles& p, const Box& inner, float spacing, int layers
                      inner.lo.z - (faces.zLo ? t : 0.0f)},
                     {inner.hi.x + (faces.xHi ? t : 0.0f), inner.hi.y + (faces.yHi ? t : 0.0f),
                      inner.hi.z + (faces.zHi ? t : 0.0f)}};
-    return AddLattice(p, outer, spacing, ParticleKind::Boundary, -1, 0.0f, [&](Vec3 x) {
-        return !inner.Contains(x);
-    });
+    return AddLattice(p, outer, spacing, ParticleKind::Boundary, -1, 0.0f,
+                      [&](Vec3 x) { return !inner.Contains(x); });
 }
 
 SphParams MakeSphParams(float spacing, float expectedMaxSpeed, const Box& domain) {

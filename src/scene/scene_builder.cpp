@@ -43,8 +43,7 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     RockLattice& L = c.lattice;
     const double d = config.SoluteSpacing();
     if (!(d > 0)) throw UsageError("sim.spacing", "particle spacing must be positive");
-    if (!(config.sim.erosionDepth > 0))
-        throw UsageError("sim.erosion_depth", "must be positive");
+    if (!(config.sim.erosionDepth > 0)) throw UsageError("sim.erosion_depth", "must be positive");
     const double sizeX = (terrain.width - 1) * terrain.cellSizeX;
     const double sizeY = (terrain.height - 1) * terrain.cellSizeY;
     L.spacing = d;
@@ -151,8 +150,8 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                 if (!p) continue;
                 // Shell particles are rock that never dissolves (E0 = FLT_MAX): they close
                 // the sampled band from below with the same volume weighting as the solute.
-                p->Add({float(L.X(i)), float(L.Y(j)), float(L.Z(k))}, ParticleKind::Solute,
-                       layer, active ? float(spec.activationEnergy) : FLT_MAX);
+                p->Add({float(L.X(i)), float(L.Y(j)), float(L.Z(k))}, ParticleKind::Solute, layer,
+                       active ? float(spec.activationEnergy) : FLT_MAX);
                 voxelOf->push_back(int(L.Voxel(i, j, k)));
             }
     // Water: the fluid lattice below the water level, clear of rock.
@@ -182,8 +181,7 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     const bool periodicX = config.forces.periodic && std::fabs(dir.x) > 0.5f;
     const bool periodicY = config.forces.periodic && std::fabs(dir.y) > 0.5f;
     const double ceiling = L.zLow + L.simTopK * L.spacing;
-    const Box domain{{0.0f, 0.0f, float(L.zLow)},
-                     {float(fx * df), float(fy * df), float(ceiling)}};
+    const Box domain{{0.0f, 0.0f, float(L.zLow)}, {float(fx * df), float(fy * df), float(ceiling)}};
     WallFaces faces;
     faces.xLo = faces.xHi = !periodicX;
     faces.yLo = faces.yHi = !periodicY;
@@ -274,8 +272,9 @@ BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Bac
     scene.counts = Sample(config, c, scene.strata, nullptr);
     const size_t have = memoryLimit ? memoryLimit : AvailableMemory(backend);
     if (scene.counts.fluid == 0 && config.sim.dissolution)
-        throw Error("water.level", "no water below the water level over this terrain: nothing "
-                                   "would erode (raise water.level or check input.height_offset)");
+        throw Error("water.level",
+                    "no water below the water level over this terrain: nothing "
+                    "would erode (raise water.level or check input.height_offset)");
     if (have > 0 && scene.counts.bytes + scene.counts.Total() * 64 > have) {
         std::ostringstream m;
         m << "the scene needs " << scene.counts.Total() << " particles ("

@@ -11,25 +11,25 @@ namespace strata {
 
 /// A built-in terrain, so presets run with no input file.
 struct TerrainGenerator {
-    std::string kind;         ///< "" (input file) | headland | sea-stacks | mesa | canyon | river-bed
-    double sizeX = 24.0;      ///< m
-    double sizeY = 16.0;      ///< m
-    double cellSize = 0.25;   ///< m
-    double base = 1.0;        ///< seabed / valley floor height (m)
-    double height = 8.0;      ///< land / feature top height (m)
-    double width = 4.0;       ///< feature width (m): headland tip, mesa, canyon
-    double neck = 2.4;        ///< narrowest width of a headland (m)
+    std::string kind;     ///< "" (input file) | headland | sea-stacks | mesa | canyon | river-bed
+    double sizeX = 24.0;  ///< m
+    double sizeY = 16.0;  ///< m
+    double cellSize = 0.25;  ///< m
+    double base = 1.0;       ///< seabed / valley floor height (m)
+    double height = 8.0;     ///< land / feature top height (m)
+    double width = 4.0;      ///< feature width (m): headland tip, mesa, canyon
+    double neck = 2.4;       ///< narrowest width of a headland (m)
 };
 
 struct WaterSettings {
-    double level = 4.0;        ///< m, local heights
-    double splashHeight = 2.0; ///< rock above level + splash is never reached: not simulated
+    double level = 4.0;         ///< m, local heights
+    double splashHeight = 2.0;  ///< rock above level + splash is never reached: not simulated
 };
 
 struct ForceSettings {
-    double waveAmplitude = 0.0;   ///< m/s^2 (0 = no waves)
-    double wavePeriod = 4.0;      ///< s
-    double waveDirection = 90.0;  ///< degrees clockwise from +y (90 = along +x)
+    double waveAmplitude = 0.0;        ///< m/s^2 (0 = no waves)
+    double wavePeriod = 4.0;           ///< s
+    double waveDirection = 90.0;       ///< degrees clockwise from +y (90 = along +x)
     double currentAcceleration = 0.0;  ///< m/s^2 (0 = no current)
     double currentSpeed = 1.0;         ///< m/s the current settles at
     double currentDirection = 90.0;    ///< degrees clockwise from +y
@@ -46,7 +46,7 @@ struct SimSettings {
     double wallFriction = 0.1;   ///< no-slip friction against rock and walls
     double frameInterval = 0.0;  ///< s between time-lapse frames (0 = none)
     bool dissolution = true;
-    double epsilon = 1e-5;       ///< thermal term of Eq. 3 (m/s)
+    double epsilon = 1e-5;  ///< thermal term of Eq. 3 (m/s)
 };
 
 struct InputSettings {

@@ -21,7 +21,8 @@ double SmoothStep(double e0, double e1, double x) {
 /// Height of a flat-topped feature of half-width w with cliff band `edge` at distance s from its
 /// axis: `top` inside, `floor` outside.
 double Plateau(double s, double halfWidth, double edge, double floor, double top) {
-    return floor + (top - floor) * (1.0 - SmoothStep(halfWidth - 0.5 * edge, halfWidth + 0.5 * edge, s));
+    return floor +
+           (top - floor) * (1.0 - SmoothStep(halfWidth - 0.5 * edge, halfWidth + 0.5 * edge, s));
 }
 
 /// A headland: land along the far (+y) edge and a ridge running towards -y into the sea, with
@@ -29,15 +30,15 @@ double Plateau(double s, double halfWidth, double edge, double floor, double top
 /// the neck first. Steep cliffs (0.4 m band) keep the strata exposed.
 double Headland(const TerrainGenerator& g, double x, double y) {
     const double cx = 0.5 * g.sizeX;
-    const double landStart = 0.8 * g.sizeY;   // land: y > landStart
-    const double tipEnd = 0.25 * g.sizeY;     // the ridge reaches down to here
-    const double neckY = 0.6 * g.sizeY;       // the neck's centre
+    const double landStart = 0.8 * g.sizeY;  // land: y > landStart
+    const double tipEnd = 0.25 * g.sizeY;    // the ridge reaches down to here
+    const double neckY = 0.6 * g.sizeY;      // the neck's centre
     // Half-width along the ridge: wide tip, narrowing to the neck, widening again to the land.
     const double t = std::clamp((y - neckY) / (0.2 * g.sizeY), -1.0, 1.0);
     const double halfWidth =
         0.5 * (g.neck + (g.width - g.neck) * (t < 0 ? SmoothStep(0, 1, -t) : SmoothStep(0, 1, t)));
-    const double ridge = y > tipEnd ? Plateau(std::fabs(x - cx), halfWidth, 0.4, g.base, g.height)
-                                    : g.base;
+    const double ridge =
+        y > tipEnd ? Plateau(std::fabs(x - cx), halfWidth, 0.4, g.base, g.height) : g.base;
     const double land = Plateau(landStart - y, 0.0, 0.4, g.base, g.height);
     return std::max(ridge, land);
 }
@@ -53,8 +54,8 @@ double SeaStacks(const TerrainGenerator& g, double x, double y) {
         const double r = std::hypot(x - cx, y - sy);
         h = std::max(h, Plateau(r, 0.5 * g.width, 0.4, g.base, g.height));
     }
-    const double spine = Plateau(std::fabs(x - cx), 0.5 * g.neck, 0.4, g.base,
-                                 g.base + 0.55 * (g.height - g.base));
+    const double spine =
+        Plateau(std::fabs(x - cx), 0.5 * g.neck, 0.4, g.base, g.base + 0.55 * (g.height - g.base));
     if (y > 0.2 * g.sizeY) h = std::max(h, spine);
     return h;
 }
@@ -68,7 +69,8 @@ double Mesa(const TerrainGenerator& g, double x, double y) {
 /// A canyon: a plateau cut by a straight channel of width `width` along x.
 double Canyon(const TerrainGenerator& g, double /*x*/, double y) {
     const double s = std::fabs(y - 0.5 * g.sizeY);
-    return g.height - (g.height - g.base) * (1.0 - SmoothStep(0.5 * g.width - 0.3, 0.5 * g.width + 0.3, s));
+    return g.height -
+           (g.height - g.base) * (1.0 - SmoothStep(0.5 * g.width - 0.3, 0.5 * g.width + 0.3, s));
 }
 
 /// A river bed: a gently sinuous channel along x with sloping banks.
@@ -83,15 +85,17 @@ struct Kind {
     const char* name;
     Shape shape;
 };
-constexpr Kind kKinds[] = {{"headland", Headland}, {"sea-stacks", SeaStacks},
-                           {"mesa", Mesa},         {"canyon", Canyon},
+constexpr Kind kKinds[] = {{"headland", Headland},
+                           {"sea-stacks", SeaStacks},
+                           {"mesa", Mesa},
+                           {"canyon", Canyon},
                            {"river-bed", RiverBed}};
 
 }  // namespace
 
 const char* const* TerrainGeneratorKinds() {
-    static const char* const names[] = {"headland", "sea-stacks", "mesa", "canyon", "river-bed",
-                                        nullptr};
+    static const char* const names[] = {"headland", "sea-stacks", "mesa",
+                                        "canyon",   "river-bed",  nullptr};
     return names;
 }
 

@@ -41,8 +41,8 @@ StrataModel::StrataModel(std::vector<LayerSpec> layers, uint32_t seed)
         throw Error("layers", "a strata preset needs at least one layer above the bedrock");
     for (size_t i = 0; i < layers_.size(); ++i) {
         const LayerSpec& l = layers_[i];
-        const std::string key = l.presetKey.empty() ? "layers[" + std::to_string(i) + "]"
-                                                    : l.presetKey;
+        const std::string key =
+            l.presetKey.empty() ? "layers[" + std::to_string(i) + "]" : l.presetKey;
         if (l.erodible && !(l.activationEnergy > 0.0))
             throw Error(key + ".activation_energy", "must be positive");
         if (l.topKind == LayerTopKind::FromAbove && i + 1 < layers_.size() && !(l.thickness > 0.0))
@@ -51,8 +51,9 @@ StrataModel::StrataModel(std::vector<LayerSpec> layers, uint32_t seed)
         if (std::fabs(l.dipDegrees) >= 89.0) throw Error(key + ".dip", "must be below 89 degrees");
     }
     if (layers_.back().erodible)
-        throw Error("layers[" + std::to_string(layers_.size() - 1) + "].erodible",
-                    "the last layer is the bedrock that closes the bottom: it must be non-erodible");
+        throw Error(
+            "layers[" + std::to_string(layers_.size() - 1) + "].erodible",
+            "the last layer is the bedrock that closes the bottom: it must be non-erodible");
 }
 
 void StrataModel::SetRasterTop(int i, std::function<double(double, double)> top) {
@@ -81,8 +82,7 @@ double StrataModel::TopOf(int i, double x, double y, double surface) const {
             return rasterTops_[size_t(i)](x, y) + Noise(i, x, y);
         case LayerTopKind::FromAbove:
         default:
-            return TopOf(i - 1, x, y, surface) - layers_[size_t(i - 1)].thickness +
-                   Noise(i, x, y);
+            return TopOf(i - 1, x, y, surface) - layers_[size_t(i - 1)].thickness + Noise(i, x, y);
     }
 }
 
@@ -102,9 +102,8 @@ void StrataModel::CheckOrdering(const std::function<double(double, double)>& sur
                 if (top > above + 1e-6) {
                     std::ostringstream m;
                     m << "layer '" << layers_[size_t(i)].name << "' has its top at " << top
-                      << " m, above the top of '" << layers_[size_t(i - 1)].name << "' ("
-                      << above << " m) at local x=" << x << ", y=" << y
-                      << ": the layers overlap";
+                      << " m, above the top of '" << layers_[size_t(i - 1)].name << "' (" << above
+                      << " m) at local x=" << x << ", y=" << y << ": the layers overlap";
                     const std::string key = layers_[size_t(i)].presetKey.empty()
                                                 ? "layers[" + std::to_string(i) + "]"
                                                 : layers_[size_t(i)].presetKey;
@@ -115,8 +114,8 @@ void StrataModel::CheckOrdering(const std::function<double(double, double)>& sur
 }
 
 std::vector<std::string> StrataModel::ThinLayers(
-    const std::function<double(double, double)>& surfaceAt, double sizeX, double sizeY,
-    double step, double spacing) const {
+    const std::function<double(double, double)>& surfaceAt, double sizeX, double sizeY, double step,
+    double spacing) const {
     // A buried layer is thin where its own top-to-bottom thickness is below the spacing (where
     // it exists at all); the top layer only when it is thin everywhere (cliffs cut every layer
     // to nothing at their edges, which is not a thin layer).

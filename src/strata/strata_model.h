@@ -12,31 +12,31 @@ namespace strata {
 
 /// How a layer's top surface is defined.
 enum class LayerTopKind {
-    FromAbove,      ///< the previous layer's top minus its thickness (follows the terrain)
-    Elevation,      ///< an absolute elevation (m), optionally tilted and warped by noise
-    Raster,         ///< elevation read from a raster with the terrain's grid (path)
+    FromAbove,  ///< the previous layer's top minus its thickness (follows the terrain)
+    Elevation,  ///< an absolute elevation (m), optionally tilted and warped by noise
+    Raster,     ///< elevation read from a raster with the terrain's grid (path)
 };
 
 struct LayerSpec {
     std::string name;
     std::array<float, 3> colour{0.6f, 0.6f, 0.6f};  ///< linear RGB in [0, 1]
-    double activationEnergy = 1.0;  ///< E0 (m^2/s, see cuda/dissolution_params.h)
-    bool erodible = true;           ///< the last layer (bedrock) is not
+    double activationEnergy = 1.0;                  ///< E0 (m^2/s, see cuda/dissolution_params.h)
+    bool erodible = true;                           ///< the last layer (bedrock) is not
     LayerTopKind topKind = LayerTopKind::FromAbove;
-    double thickness = 1.0;         ///< m; for FromAbove layers (and the top layer)
-    double topElevation = 0.0;      ///< m; for Elevation layers, at the terrain's local origin
-    double dipDegrees = 0.0;        ///< tilt of an Elevation top
+    double thickness = 1.0;            ///< m; for FromAbove layers (and the top layer)
+    double topElevation = 0.0;         ///< m; for Elevation layers, at the terrain's local origin
+    double dipDegrees = 0.0;           ///< tilt of an Elevation top
     double dipDirectionDegrees = 0.0;  ///< azimuth the top descends towards (0 = +y, 90 = +x)
-    double noiseAmplitude = 0.0;    ///< m, seeded value noise warping the top
-    double noiseWavelength = 10.0;  ///< m
-    std::string rasterPath;         ///< for Raster tops
-    std::string presetKey;          ///< e.g. "layers[2]", for error messages
+    double noiseAmplitude = 0.0;       ///< m, seeded value noise warping the top
+    double noiseWavelength = 10.0;     ///< m
+    std::string rasterPath;            ///< for Raster tops
+    std::string presetKey;             ///< e.g. "layers[2]", for error messages
 };
 
 /// Strata ordered top to bottom; the last one closes the bottom and is non-erodible bedrock.
 /// Layer i occupies top(i+1) < z <= top(i); the top layer extends up to the terrain surface.
 class StrataModel {
-public:
+  public:
     StrataModel() = default;
     /// Validates the layers (at least two, bedrock last and non-erodible, energies > 0).
     StrataModel(std::vector<LayerSpec> layers, uint32_t seed);
@@ -62,7 +62,7 @@ public:
     /// Raster tops are resolved by the caller (GDAL lives outside this library).
     void SetRasterTop(int i, std::function<double(double, double)> top);
 
-private:
+  private:
     double Noise(int i, double x, double y) const;
     std::vector<LayerSpec> layers_;
     std::vector<std::function<double(double, double)>> rasterTops_;

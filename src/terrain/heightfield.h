@@ -14,8 +14,8 @@ struct GeoReference {
     /// GDAL geotransform: x = gt[0] + col*gt[1] + row*gt[2], y = gt[3] + col*gt[4] + row*gt[5].
     std::array<double, 6> geotransform{0.0, 1.0, 0.0, 0.0, 0.0, -1.0};
     bool hasGeotransform = false;
-    std::string crsWkt;        ///< empty when the raster has no CRS
-    bool geographic = false;   ///< CRS units are degrees
+    std::string crsWkt;       ///< empty when the raster has no CRS
+    bool geographic = false;  ///< CRS units are degrees
 };
 
 /// Why cells were masked out (valid = 0) when the heightfield was read.
@@ -32,10 +32,10 @@ struct MaskedCellCounts {
 struct Heightfield {
     int width = 0;
     int height = 0;
-    std::vector<float> z;          ///< width*height heights, row-major
-    std::vector<uint8_t> valid;    ///< 1 = a real height, 0 = nodata/NaN/absurd (never sampled)
-    double cellSizeX = 1.0;        ///< metres per column
-    double cellSizeY = 1.0;        ///< metres per row (positive)
+    std::vector<float> z;        ///< width*height heights, row-major
+    std::vector<uint8_t> valid;  ///< 1 = a real height, 0 = nodata/NaN/absurd (never sampled)
+    double cellSizeX = 1.0;      ///< metres per column
+    double cellSizeY = 1.0;      ///< metres per row (positive)
     GeoReference geo;
     std::optional<double> nodata;  ///< the input's nodata value, written back unchanged
     std::string sourcePath;        ///< for messages; empty for generated terrains

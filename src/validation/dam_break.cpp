@@ -81,8 +81,7 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
         const double z = Interpolate(series, kExperimentT[k]);
         const double err = std::fabs(z - kExperimentZ[k]) / kExperimentZ[k];
         worst = std::max(worst, err);
-        t << "  " << kExperimentT[k] << "  " << kExperimentZ[k] << "  " << z << "  " << err
-          << "\n";
+        t << "  " << kExperimentT[k] << "  " << kExperimentZ[k] << "  " << z << "  " << err << "\n";
     }
     r.table = t.str();
     r.metric = "max_rel_error";

@@ -2,9 +2,9 @@
 #include "src/validation/dissolution_scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -21,11 +21,11 @@ constexpr float kPi = 3.14159265358979f;
 
 // The water's motion. The current runs at kFlowSpeed (governed, so it settles instead of
 // accelerating in the periodic tank); the wave's velocity amplitude is A T / (2 pi).
-constexpr float kFlowSpeed = 0.5f;        // m/s
-constexpr float kCurrentPush = 4.0f;      // m/s^2 while below kFlowSpeed
-constexpr float kWaveSpeed = 0.35f;       // m/s, cross-flow amplitude
-constexpr float kWavePeriod = 0.4f;       // s: two passes of the flow past the rock
-constexpr float kExpectedMaxSpeed = 1.0f; // m/s, flow accelerated around the rock: c0 = 10 m/s
+constexpr float kFlowSpeed = 0.5f;         // m/s
+constexpr float kCurrentPush = 4.0f;       // m/s^2 while below kFlowSpeed
+constexpr float kWaveSpeed = 0.35f;        // m/s, cross-flow amplitude
+constexpr float kWavePeriod = 0.4f;        // s: two passes of the flow past the rock
+constexpr float kExpectedMaxSpeed = 1.0f;  // m/s, flow accelerated around the rock: c0 = 10 m/s
 
 // Spiky cube: a core cube of side c with a square spike (side s, length l) on every face,
 // scaled by k to unit volume: V = (c^3 + 6 s^2 l) k^3 = 1, S = (6 c^2 + 24 s l) k^2.
@@ -74,10 +74,10 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     const float d = kRockLength / float(res);
     const float ds = d / float(tank.soluteRefinement);
     // Even cell counts put the centre on a lattice corner: symmetric shapes sample symmetrically.
-    const Box domain{{0, 0, 0},
-                     {2 * Cells(0.5f * tank.size.x, res, 2) * d,
-                      2 * Cells(0.5f * tank.size.y, res, 2) * d,
-                      2 * Cells(0.5f * tank.size.z, res) * d}};
+    const Box domain{
+        {0, 0, 0},
+        {2 * Cells(0.5f * tank.size.x, res, 2) * d, 2 * Cells(0.5f * tank.size.y, res, 2) * d,
+         2 * Cells(0.5f * tank.size.z, res) * d}};
     const Vec3 centre{Cells(rock.centre.x, res) * d, Cells(rock.centre.y, res) * d,
                       Cells(rock.centre.z, res, 0) * d};
     const float half = std::ceil(rock.radius * float(res)) * d;
@@ -149,7 +149,10 @@ DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
     const size_t total = sim.totalCount();
     const size_t stopCount = size_t(std::ceil(limits.stopFraction * double(rockCount) - 1e-9));
     sim.AdvanceTo(limits.maxTime, [&](const Simulation& s) {
-        if (std::getenv("DISS_DEBUG") && s.stats().steps % 200 == 0) fprintf(stderr, "DBG step %ld t=%.3f dissolved=%zu/%zu vmax=%.3f dt=%g\n", s.stats().steps, s.time(), total - size_t(s.ActiveCount()), rockCount, s.stats().maxSpeed, s.stats().lastDt);
+        if (std::getenv("DISS_DEBUG") && s.stats().steps % 200 == 0)
+            fprintf(stderr, "DBG step %ld t=%.3f dissolved=%zu/%zu vmax=%.3f dt=%g\n",
+                    s.stats().steps, s.time(), total - size_t(s.ActiveCount()), rockCount,
+                    s.stats().maxSpeed, s.stats().lastDt);
         return total - size_t(s.ActiveCount()) < stopCount;  // dissolved as of the last sort
     });
 
@@ -195,30 +198,38 @@ std::vector<std::vector<double>> FractionSeries(const DissolutionRun& run, int s
 
 const char* RockShapeName(RockShape shape) {
     switch (shape) {
-        case RockShape::Sphere: return "sphere";
-        case RockShape::Cube: return "cube";
-        case RockShape::SpikyCube: return "spiky";
-        case RockShape::Cylinder: return "cylinder";
+        case RockShape::Sphere:
+            return "sphere";
+        case RockShape::Cube:
+            return "cube";
+        case RockShape::SpikyCube:
+            return "spiky";
+        case RockShape::Cylinder:
+            return "cylinder";
     }
     return "?";
 }
 
 RockShape ParseRockShape(const std::string& name) {
-    for (RockShape s : {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube,
-                        RockShape::Cylinder})
+    for (RockShape s :
+         {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube, RockShape::Cylinder})
         if (name == RockShapeName(s)) return s;
-    throw UsageError("shape", "unknown shape '" + name + "' (known: sphere, cube, spiky, cylinder)");
+    throw UsageError("shape",
+                     "unknown shape '" + name + "' (known: sphere, cube, spiky, cylinder)");
 }
 
 double UnitSurfaceArea(RockShape shape) {
     switch (shape) {
-        case RockShape::Sphere: return 4.0 * kPi * kSphereRadius * kSphereRadius;
-        case RockShape::Cube: return 6.0;
+        case RockShape::Sphere:
+            return 4.0 * kPi * kSphereRadius * kSphereRadius;
+        case RockShape::Cube:
+            return 6.0;
         case RockShape::SpikyCube: {
             const double k = SpikyScale();
             return (6.0 * kSpikyCore * kSpikyCore + 24.0 * kSpikySide * kSpikyLength) * k * k;
         }
-        case RockShape::Cylinder: return 6.0 * kPi * kCylinderRadius * kCylinderRadius;
+        case RockShape::Cylinder:
+            return 6.0 * kPi * kCylinderRadius * kCylinderRadius;
     }
     return 0.0;
 }
@@ -226,8 +237,10 @@ double UnitSurfaceArea(RockShape shape) {
 bool InsideRockShape(RockShape shape, Vec3 u) {
     const double ax = std::fabs(u.x), ay = std::fabs(u.y), az = std::fabs(u.z);
     switch (shape) {
-        case RockShape::Sphere: return Norm2(u) <= kSphereRadius * kSphereRadius;
-        case RockShape::Cube: return std::max({ax, ay, az}) <= 0.5;
+        case RockShape::Sphere:
+            return Norm2(u) <= kSphereRadius * kSphereRadius;
+        case RockShape::Cube:
+            return std::max({ax, ay, az}) <= 0.5;
         case RockShape::SpikyCube: {
             const double k = SpikyScale();
             const double core = 0.5 * kSpikyCore * k, side = 0.5 * kSpikySide * k;

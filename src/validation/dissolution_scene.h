@@ -7,30 +7,35 @@
 #include <vector>
 
 #include "cuda/simulation.h"
+#include "src/validation/calibration.h"
+#include "src/validation/validation.h"
 
 namespace strata {
 
 /// Reference length L (m): the side of the unit-volume cube; every rock has volume L^3.
 constexpr float kRockLength = 0.1f;
 
-/// How the water is kept moving (cuda/sph_params.h driving forces).
+/// How the water is kept moving (the driving forces of cuda/sph_params.h).
 enum class Stirring {
     /// A governed current along +x plus a sloshing wave along y: the flow past the rock keeps
-    /// turning, so every side face is hit in turn (the paper's "stirred" water, Fig. 4).
+    /// turning, so the upstream and both side faces are hit in turn (the paper's stirred water).
     CurrentAndWaves,
-    /// A governed current along +x only: a river over a bed (Fig. 8's layered block).
+    /// A governed current along +x only: a river over its bed.
     Current,
 };
 
-/// The tank: periodic in x and y, floor and lid walls, completely filled with water (no free
-/// surface and no gravity: a fixed rock feels nothing of the hydrostatic pressure, and leaving
-/// it out lets the sound speed follow the flow speed alone).
+/// The tank: periodic in x and y, floor and lid walls, completely filled with water. No gravity
+/// and no free surface (a fixed rock feels nothing of the hydrostatic pressure, and leaving it
+/// out lets the sound speed follow the flow speed alone); instead the water is filled 1 % above
+/// rest density, a background pressure of about 1 kPa (10 cm of head) that keeps the water
+/// against the rock. At zero pressure the Tait clamp (no tension) would let the lee side and the
+/// hole of every dissolved particle stay empty.
 struct TankSetup {
     int resolution = 8;        ///< fluid particles across L
     int soluteRefinement = 1;  ///< solute lattice spacing = fluid spacing / this
     float dtScale = 1.0f;      ///< multiplies SphParams::cflNumber, forceNumber and dtMax
     Stirring stirring = Stirring::CurrentAndWaves;
-    Vec3 size{2.5f, 2.5f, 2.0f};  ///< tank interior in units of L (rounded to the lattice)
+    Vec3 size{2.5f, 2.5f, 2.0f};  ///< tank interior in units of L (rounded to even cell counts)
     Backend backend = Backend::Cpu;
 };
 
@@ -40,14 +45,27 @@ struct RockSpec {
     std::function<int(Vec3)> layerAt;
     std::vector<float> activation;  ///< E0 per layer (m^2/s, the unit of Eq. 3's E_s)
     Vec3 centre{};                  ///< in units of L; snapped to a fluid-lattice corner
-    float radius = 1.0f;            ///< half-size of a box (units of L) holding the rock
+    float radius = 1.0f;            ///< half-size (units of L) of a box holding the rock
 };
 
 /// When a run ends: once `stopFraction` of the rock volume has dissolved, or at `maxTime`.
 struct RunLimits {
     double stopFraction = 0.95;
-    double maxTime = 20.0;  ///< s
+    double maxTime = 10.0;  ///< s
 };
+
+/// A tank ready to dissolve: the water already moving around the rock.
+struct TankScene {
+    SimulationConfig config;
+    HostParticles particles;  ///< rock first (creation order), then fluid, then walls
+    size_t rockCount = 0, fluidCount = 0, boundaryCount = 0;
+    long spinUpSteps = 0;
+};
+
+/// Samples the rock, the water and the walls, then runs the flow with dissolution off for one
+/// wave period, so that the rock meets developed flow instead of the impulsive start (whose
+/// impact would dissolve the first layer at a rate the stirred water never has again).
+TankScene BuildTank(const TankSetup& tank, const RockSpec& rock);
 
 /// What one run measured: every rock particle's initial position, layer and dissolution time.
 struct DissolutionRun {
@@ -58,13 +76,12 @@ struct DissolutionRun {
     float fluidSpacing = 0, soluteSpacing = 0;
     size_t fluidCount = 0, boundaryCount = 0;
     double endTime = 0;
-    long steps = 0;
+    long steps = 0, spinUpSteps = 0;
     float dtMin = 0, dtMax = 0, maxSpeed = 0;
 
     size_t RockCount() const { return rockPos.size(); }
-    /// Rock volume at the start: count * soluteSpacing^3 (m^3).
-    double Volume() const;
-    /// Dissolved volume fraction at time t (particles dissolved at or before t).
+    /// Dissolved volume fraction at time t (volume = count * soluteSpacing^3, so the fraction
+    /// is the fraction of particles dissolved at or before t).
     double FractionAt(double t) const;
     /// First time the dissolved fraction reaches f; NaN when the run ended before that.
     double TimeToFraction(double f) const;
@@ -72,25 +89,11 @@ struct DissolutionRun {
     std::string Describe() const;
 };
 
-/// A tank ready to dissolve: the water already moving around the rock.
-struct TankScene {
-    SimulationConfig config;
-    HostParticles particles;  ///< rock first (creation order), then fluid, then walls
-    size_t rockCount = 0, fluidCount = 0, boundaryCount = 0;
-    double spinUpTime = 0;    ///< s of flow before dissolution was switched on
-    long spinUpSteps = 0;
-};
-
-/// Samples the rock, the water and the walls, then runs the flow with dissolution off for one
-/// wave period, so that the rock meets developed flow instead of the impulsive start (whose
-/// impact would dissolve the first layer at a rate the stirred water never has again).
-TankScene BuildTank(const TankSetup& tank, const RockSpec& rock);
-
 /// Runs a built tank with dissolution on (deterministic: same input, same bits).
 DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits);
 
 /// Largest |fraction_a(t) - fraction_b(t)| over the time both runs cover (the sampling metric of
-/// the paper's Sec. 4.2, there 3.4 % of the sphere volume).
+/// the paper's Sec. 4.2, there at most 3.4 % of the sphere volume).
 double MaxFractionDifference(const DissolutionRun& a, const DissolutionRun& b);
 
 /// Dissolved fraction against time, `samples` rows of (t, fraction) from 0 to the run's end.
@@ -118,15 +121,30 @@ struct ShapeCase {
     auto operator<=>(const ShapeCase&) const = default;
 };
 
-/// Runs a shape case until 95 % of the rock has dissolved. Runs are deterministic, so each case
-/// is simulated once per process and remembered: scenes that share a case (the test binary runs
-/// them all) share the run.
+/// Fraction of the rock volume whose dissolution defines the dissolution time T of Eq. 5-7.
+/// Not 100 %: the last grains sit in the wake and in the corners between the rock and the
+/// sheltered flow, and their times are single-particle noise (a few particles out of a few
+/// hundred); at 95 % the shape itself, not a leftover grain, has gone (dissolution testing's
+/// usual t95).
+constexpr double kDissolvedFraction = 0.95;
+
+/// Runs a shape case until kDissolvedFraction of the rock has dissolved. Runs are
+/// deterministic, so each case is simulated once per process and remembered (and the spun-up
+/// flow once per shape, resolution and time step): scenes that share a case, as the test binary
+/// running them all does, share the run.
 const DissolutionRun& SimulateShape(const ShapeCase& c);
 
-/// Fraction of the rock volume whose dissolution defines the dissolution time T of Eq. 5-7.
-/// Not 100 %: the last few particles sit in sheltered pockets (the wake, the corners against the
-/// flow's turning point) and their times are single-particle noise; 95 % is the point where the
-/// whole shape, not a leftover grain, has gone (dissolution testing's usual t95).
-constexpr double kDissolvedFraction = 0.95;
+/// Eq. 7 samples (E0, S, T) for every shape at every activation energy.
+std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
+                                                       const std::vector<float>& activations,
+                                                       int resolution, Backend backend);
+
+/// The activation energies (m^2/s) of the `shapes` sweep. A factor of 4, the range over which a
+/// user tunes a rock's hardness: in this stirred tank (flow 0.5 m/s past a 0.1 m rock, one flow
+/// past it every 0.2 s) the rock lasts from about one to eight flows past it.
+const std::vector<float>& SweepActivations();
+
+/// The scene's resolution: the option when given, else the scene's default from the registry.
+int SceneResolution(const ValidationOptions& options, const std::string& scene);
 
 }  // namespace strata

@@ -40,8 +40,8 @@ ValidationResult RunHydrostatic(const ValidationOptions& options) {
         float top = 0.0f;
         for (size_t i = 0; i < snap.size(); ++i) {
             const Vec4 x = snap.pos[i];
-            if (KindOf(x) == int(ParticleKind::Fluid) && x.x > h && x.x < width - h &&
-                x.y > h && x.y < width - h)
+            if (KindOf(x) == int(ParticleKind::Fluid) && x.x > h && x.x < width - h && x.y > h &&
+                x.y < width - h)
                 top = std::max(top, x.z + 0.5f * d);
         }
         surfaceSum += top;

@@ -22,8 +22,8 @@ struct ValidationResult {
     bool pass = false;
     std::string metric;  ///< e.g. "max_rel_error"
     double value = 0.0;
-    std::string target;  ///< e.g. "<= 0.10"
-    std::string table;   ///< the comparison table, printed before the verdict
+    std::string target;           ///< e.g. "<= 0.10"
+    std::string table;            ///< the comparison table, printed before the verdict
     std::string Verdict() const;  ///< "PASS|FAIL NAME: metric=value target=..."
 };
 

@@ -67,10 +67,11 @@ TEST(CliErode, OutputEqualToInputIsRefusedAndTheInputKept) {
 TEST(CliErode, NoDissolutionWithGdalOptionsWritesTheRequestedFormat) {
     const fs::path dir = Scratch("format");
     const fs::path out = dir / "out.tif";
-    const RunResult r = RunStrata(
-        "-q erode " + kDem + " " + out.string() +
-        " --preset river-bed --no-dissolution --set sim.spacing=60 --set water.level=1400"
-        " -co COMPRESS=LZW --masks " + (dir / "masks").string());
+    const RunResult r =
+        RunStrata("-q erode " + kDem + " " + out.string() +
+                  " --preset river-bed --no-dissolution --set sim.spacing=60 --set water.level=1400"
+                  " -co COMPRESS=LZW --masks " +
+                  (dir / "masks").string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(fs::exists(out));
     EXPECT_TRUE(fs::exists(dir / "masks" / "erosion_depth.tif"));
@@ -79,8 +80,8 @@ TEST(CliErode, NoDissolutionWithGdalOptionsWritesTheRequestedFormat) {
 }
 
 TEST(CliRender, BadSizeIsAUsageError) {
-    const RunResult r = RunStrata("render " + kDem + " " + Scratch("render").string() +
-                                  "/x.png --size big");
+    const RunResult r =
+        RunStrata("render " + kDem + " " + Scratch("render").string() + "/x.png --size big");
     EXPECT_EQ(r.exitCode, 2) << r.output;
 }
 

@@ -1,9 +1,9 @@
 // Same scene, same device: bitwise-identical particles. CPU vs CUDA within a stated tolerance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <algorithm>
 
 #include "cuda/simulation.h"
 #include "src/scene/lattice.h"
@@ -80,8 +80,8 @@ TEST(Determinism, CpuAndCudaAgree) {
         worst = std::max(worst, e);
     }
     const double rms = std::sqrt(sum2 / a.size());
-    std::printf("CPU vs CUDA after %d steps: RMS %.3g m, max %.3g m (spacing %.3g m)\n", steps,
-                rms, worst, d);
+    std::printf("CPU vs CUDA after %d steps: RMS %.3g m, max %.3g m (spacing %.3g m)\n", steps, rms,
+                worst, d);
     EXPECT_LT(rms, 1e-4 * d);
     EXPECT_LT(worst, 1e-2 * d);
 }

@@ -61,7 +61,8 @@ TEST(Kernels, GradientIsAntisymmetricAndMatchesFiniteDifference) {
         EXPECT_FLOAT_EQ(g.z, -gm.z);
         const float e = 1e-3f;
         const float fdx = (CubicW(std::sqrt(Norm2(r + Vec3{e, 0, 0})), k) -
-                           CubicW(std::sqrt(Norm2(r - Vec3{e, 0, 0})), k)) / (2 * e);
+                           CubicW(std::sqrt(Norm2(r - Vec3{e, 0, 0})), k)) /
+                          (2 * e);
         EXPECT_NEAR(g.x, fdx, 2e-3f * std::fabs(k.cubicGrad));
     }
 }

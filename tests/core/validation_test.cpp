@@ -1,8 +1,9 @@
 // Hydrostatic pressure and the dam-break surge front at CI size, through `strata validate`'s code.
+#include "src/validation/validation.h"
+
 #include <gtest/gtest.h>
 
 #include "src/common/error.h"
-#include "src/validation/validation.h"
 
 namespace strata {
 namespace {
