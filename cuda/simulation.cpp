@@ -122,7 +122,7 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     ec.constants.gamma = sph.gamma;
     ec.constants.c0 = sph.soundSpeed;
     ec.constants.alpha = sph.viscosityAlpha;
-    ec.constants.wallFriction = sph.wallFriction;
+    ec.constants.wallViscosity = sph.WallViscosity();
     ec.constants.boundaryVolume = sph.spacing * sph.spacing * sph.spacing;
     ec.constants.gravity = sph.gravity;
     ec.constants.domain = sph.domain;

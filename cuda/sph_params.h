@@ -61,7 +61,13 @@ struct SphParams {
     float soundSpeed = 20.0f;      ///< c0, >= 10 x the largest expected flow speed
     float gamma = 7.0f;            ///< Tait exponent
     float viscosityAlpha = 0.02f;  ///< Monaghan alpha (fluid-fluid)
-    float wallFriction = 0.1f;     ///< alpha_b: no-slip friction against solids (0 = free slip)
+    float wallFriction = 0.1f;     ///< alpha_b: no-slip friction, nu_b = alpha_b h c0 / 8
+    /// nu_b in m^2/s when > 0, instead of alpha_b (then independent of the resolution).
+    float wallViscosity = 0.0f;
+    float WallViscosity() const {
+        return wallViscosity > 0.0f ? wallViscosity
+                                    : wallFriction * supportRadius * soundSpeed * 0.125f;
+    }
     Vec3 gravity{0.0f, 0.0f, -9.81f};
     Box domain{};  ///< particles are kept inside (box walls, safety clamp)
     bool periodicX = false, periodicY = false;
@@ -78,7 +84,7 @@ struct SphParams {
 struct StepConstants {
     KernelConstants kernel;
     float rho0, mass, stiffness, gamma, c0, alpha;
-    float wallFriction;    ///< alpha_b of the no-slip wall friction term
+    float wallViscosity;   ///< nu_b (m^2/s) of the no-slip wall friction term
     float boundaryVolume;  ///< volume of a wall particle, d^3 (walls use the fluid lattice)
     Vec3 gravity;
     Box domain;

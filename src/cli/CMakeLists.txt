@@ -1,6 +1,6 @@
 # The strata executable: a thin main over the libraries.
 add_executable(strata main.cpp command_validate.cpp command_presets.cpp command_erode.cpp
-  progress_bar.cpp)
+  progress_bar.cpp command_calibrate.cpp)
 target_include_directories(strata PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata PRIVATE strata_validation strata_erode strata_params CLI11::CLI11)
 if(NOT STRATA_CORE_ONLY)

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     strata::cli::GlobalOptions global;
     app.add_flag("-q,--quiet", global.quiet, "No progress output");
     strata::cli::AddValidateCommand(app, global);
+    strata::cli::AddCalibrateCommand(app, global);
     strata::cli::AddErodeCommand(app, global);
     strata::cli::AddPresetsCommand(app, global);
 #if !defined(STRATA_CORE_ONLY)

@@ -38,9 +38,9 @@ void WriteErodeRenders(const std::string& dir, const ErodeRenderInputs& in,
     written.push_back(hillshade);
 
     render::DepthMapOptions depth;
-    depth.title = "EROSION DEPTH (M)";
-    const std::string depthPath = out("erosion_depth.png");
-    render::WritePng(depthPath, render::RenderDepthMap(*in.after, in.erosionDepth, depth));
+    depth.title = "ROCK DISSOLVED (M)";
+    const std::string depthPath = out("dissolved.png");
+    render::WritePng(depthPath, render::RenderDepthMap(*in.after, in.dissolvedThickness, depth));
     written.push_back(depthPath);
 
     if (!in.vdbPath.empty()) {

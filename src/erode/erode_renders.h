@@ -12,13 +12,14 @@ namespace strata {
 struct ErodeRenderInputs {
     const Heightfield* before = nullptr;
     const Heightfield* after = nullptr;
-    std::vector<float> erosionDepth;  ///< per input cell (m)
+    std::vector<float> dissolvedThickness;  ///< per input cell: rock dissolved in the column (m)
     render::ColorFn strataColour;     ///< layer colour at a 3-D point
     std::string vdbPath;              ///< eroded solid ("" = no solid render)
     double waterLevel = 0.0;
 };
 
-/// Writes DIR/after.png, before_after.png, hillshade.png, erosion_depth.png and, with a VDB,
+/// Writes DIR/after.png, before_after.png, hillshade.png, dissolved.png (rock dissolved per
+/// column, undercuts included, with a colour scale) and, with a VDB,
 /// solid.png (the solid's mesh: arches and overhangs). Appends each path to `written`.
 void WriteErodeRenders(const std::string& dir, const ErodeRenderInputs& in,
                        std::vector<std::string>& written);

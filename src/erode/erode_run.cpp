@@ -303,7 +303,8 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
         ErodeRenderInputs r;
         r.before = &terrain;
         r.after = &eroded;
-        r.erosionDepth = ToInputGrid(terrain, summary.eroded, summary.eroded.surfaceLowering, 0.0f);
+        r.dissolvedThickness =
+            ToInputGrid(terrain, summary.eroded, summary.eroded.dissolvedThickness, 0.0f);
         r.strataColour = strataColour;
         r.vdbPath = vdbPath;
         r.waterLevel = config.water.level - offset;

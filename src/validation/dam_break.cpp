@@ -45,7 +45,9 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
     config.sph = MakeSphParams(d, std::sqrt(2.0f * g * 2.0f * L), domain);
     config.sph.periodicY = true;
     config.sph.viscosityAlpha = 0.02f;
-    config.sph.wallFriction = 0.1f;  // no-slip tank floor, as in the experiment
+    // No-slip tank floor, as in the experiment: a wall viscosity fixed in m^2/s (the value
+    // alpha_b = 0.1 gives at L/d = 20), so refining the particles does not thin the friction.
+    config.sph.wallViscosity = 0.1f * (2.0f * L / 20.0f) * config.sph.soundSpeed * 0.125f;
     config.dissolution.enabled = false;
     Simulation sim(config, particles);
 

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -26,6 +24,8 @@ constexpr float kCurrentPush = 4.0f;       // m/s^2 while below kFlowSpeed
 constexpr float kWaveSpeed = 0.35f;        // m/s, cross-flow amplitude
 constexpr float kWavePeriod = 0.4f;        // s: two passes of the flow past the rock
 constexpr float kExpectedMaxSpeed = 1.0f;  // m/s, flow accelerated around the rock: c0 = 10 m/s
+constexpr float kFillExcess = 0.01f;       // filled 1 % above rest density: ~1 kPa background
+constexpr double kMaxRunTime = 10.0;       // s: a rock still there by then fails its check
 
 // Spiky cube: a core cube of side c with a square spike (side s, length l) on every face,
 // scaled by k to unit volume: V = (c^3 + 6 s^2 l) k^3 = 1, S = (6 c^2 + 24 s l) k^2.
@@ -42,10 +42,6 @@ int Cells(float lengthL, int resolution, int minimum = 1) {
     return std::max(minimum, int(std::lround(lengthL * float(resolution))));
 }
 }  // namespace
-
-double DissolutionRun::Volume() const {
-    return double(RockCount()) * double(soluteSpacing) * soluteSpacing * soluteSpacing;
-}
 
 double DissolutionRun::FractionAt(double t) const {
     if (rockPos.empty()) return 0.0;
@@ -64,8 +60,8 @@ std::string DissolutionRun::Describe() const {
     std::ostringstream s;
     s << RockCount() << " rock particles (spacing " << soluteSpacing << " m), " << fluidCount
       << " fluid + " << boundaryCount << " wall particles (spacing " << fluidSpacing << " m), "
-      << steps << " steps to t = " << endTime << " s, dt " << dtMin << ".." << dtMax
-      << " s, max |v| " << maxSpeed << " m/s";
+      << spinUpSteps << " + " << steps << " steps (spin-up + dissolution) to t = " << endTime
+      << " s, dt " << dtMin << ".." << dtMax << " s, max |v| " << maxSpeed << " m/s";
     return s.str();
 }
 
@@ -115,6 +111,7 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     config.sph = MakeSphParams(d, kExpectedMaxSpeed, domain);
     config.sph.periodicX = config.sph.periodicY = true;
     config.sph.gravity = {0, 0, 0};
+    config.sph.particleMass *= 1.0f + kFillExcess;
     config.sph.cflNumber *= tank.dtScale;
     config.sph.forceNumber *= tank.dtScale;
     config.sph.dtMax *= tank.dtScale;
@@ -135,7 +132,6 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     still.dissolution.enabled = false;
     Simulation spin(still, p);
     spin.AdvanceTo(kWavePeriod);
-    scene.spinUpTime = spin.time();
     scene.spinUpSteps = spin.stats().steps;
     p = spin.Snapshot();
     p.density.clear();
@@ -149,10 +145,6 @@ DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
     const size_t total = sim.totalCount();
     const size_t stopCount = size_t(std::ceil(limits.stopFraction * double(rockCount) - 1e-9));
     sim.AdvanceTo(limits.maxTime, [&](const Simulation& s) {
-        if (std::getenv("DISS_DEBUG") && s.stats().steps % 200 == 0)
-            fprintf(stderr, "DBG step %ld t=%.3f dissolved=%zu/%zu vmax=%.3f dt=%g\n",
-                    s.stats().steps, s.time(), total - size_t(s.ActiveCount()), rockCount,
-                    s.stats().maxSpeed, s.stats().lastDt);
         return total - size_t(s.ActiveCount()) < stopCount;  // dissolved as of the last sort
     });
 
@@ -162,6 +154,7 @@ DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
     run.soluteSpacing = scene.config.dissolution.soluteSpacing;
     run.fluidCount = scene.fluidCount;
     run.boundaryCount = scene.boundaryCount;
+    run.spinUpSteps = scene.spinUpSteps;
     for (size_t i = 0; i < rockCount; ++i) {
         run.rockPos.push_back(Xyz(scene.particles.pos[i]));
         run.rockLayer.push_back(scene.particles.layer[i]);
@@ -194,6 +187,28 @@ std::vector<std::vector<double>> FractionSeries(const DissolutionRun& run, int s
         rows.push_back({t, run.FractionAt(t)});
     }
     return rows;
+}
+
+std::string CompareRuns(const std::string& labelA, const DissolutionRun& a,
+                        const std::string& labelB, const DissolutionRun& b) {
+    std::ostringstream t;
+    t.precision(4);
+    t << "  case  particles  solute_spacing_m  fluid_spacing_m  T50_s  T95_s\n";
+    for (const auto& [label, run] : {std::pair{&labelA, &a}, std::pair{&labelB, &b}})
+        t << "  " << *label << "  " << run->RockCount() << "  " << run->soluteSpacing << "  "
+          << run->fluidSpacing << "  " << run->TimeToFraction(0.5) << "  "
+          << run->TimeToFraction(kDissolvedFraction) << "\n";
+    t << "  " << labelA << ": " << a.Describe() << "\n";
+    t << "  " << labelB << ": " << b.Describe() << "\n";
+    return t.str();
+}
+
+void WriteRunPairCsv(const std::string& path, const DissolutionRun& a, const DissolutionRun& b) {
+    std::vector<std::vector<double>> rows;
+    for (const DissolutionRun* run : {&a, &b})
+        for (const auto& row : FractionSeries(*run, 201))
+            rows.push_back({run == &a ? 0.0 : 1.0, row[0], row[1]});
+    WriteCsv(path, "case,t,dissolved_fraction", rows);
 }
 
 const char* RockShapeName(RockShape shape) {
@@ -287,9 +302,38 @@ const DissolutionRun& SimulateShape(const ShapeCase& c) {
         built.emplace(flowCase, scene);
     }
     for (size_t i = 0; i < scene.rockCount; ++i) scene.particles.activation[i] = c.activation;
-    DissolutionRun run = DissolveTank(scene, RunLimits{kDissolvedFraction, 20.0});
+    DissolutionRun run = DissolveTank(scene, RunLimits{kDissolvedFraction, kMaxRunTime});
     const std::lock_guard<std::mutex> lock(mutex);
     return done.emplace(c, std::move(run)).first->second;
+}
+
+std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
+                                                       const std::vector<float>& activations,
+                                                       int resolution, Backend backend) {
+    std::vector<DissolutionSample> samples;
+    for (RockShape shape : shapes)
+        for (float e0 : activations) {
+            ShapeCase c;
+            c.shape = shape;
+            c.activation = e0;
+            c.resolution = resolution;
+            c.backend = backend;
+            const DissolutionRun& run = SimulateShape(c);
+            samples.push_back({e0, UnitSurfaceArea(shape), run.TimeToFraction(kDissolvedFraction)});
+        }
+    return samples;
+}
+
+const std::vector<float>& SweepActivations() {
+    static const std::vector<float> e0 = {0.5e-4f, 1.0e-4f, 1.5e-4f, 2.0e-4f};
+    return e0;
+}
+
+int SceneResolution(const ValidationOptions& options, const std::string& scene) {
+    if (options.resolution > 0) return options.resolution;
+    for (const ValidationScene& s : ValidationScenes())
+        if (scene == s.name) return s.defaultResolution;
+    throw Error("validate", "no scene " + scene);
 }
 
 }  // namespace strata

@@ -69,7 +69,7 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock);
 
 /// What one run measured: every rock particle's initial position, layer and dissolution time.
 struct DissolutionRun {
-    std::vector<Vec3> rockPos;        ///< initial positions (m)
+    std::vector<Vec3> rockPos;  ///< initial positions (m)
     std::vector<int> rockLayer;
     std::vector<float> dissolvedAt;   ///< s, -1 for particles still solid at the end
     std::vector<double> sortedTimes;  ///< dissolution times of the dissolved ones, ascending
@@ -98,6 +98,13 @@ double MaxFractionDifference(const DissolutionRun& a, const DissolutionRun& b);
 
 /// Dissolved fraction against time, `samples` rows of (t, fraction) from 0 to the run's end.
 std::vector<std::vector<double>> FractionSeries(const DissolutionRun& run, int samples);
+
+/// Table rows for two runs of one rock: particles, spacings, T50, T95 (s) and each run's line.
+std::string CompareRuns(const std::string& labelA, const DissolutionRun& a,
+                        const std::string& labelB, const DissolutionRun& b);
+
+/// Writes both runs' dissolved fraction against time as rows (case, t, fraction), case 0 = a.
+void WriteRunPairCsv(const std::string& path, const DissolutionRun& a, const DissolutionRun& b);
 
 /// The rocks of the paper's Fig. 4, all of volume L^3, and a cylinder held out of fits.
 enum class RockShape { Sphere, Cube, SpikyCube, Cylinder };
@@ -143,6 +150,10 @@ std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockSha
 /// user tunes a rock's hardness: in this stirred tank (flow 0.5 m/s past a 0.1 m rock, one flow
 /// past it every 0.2 s) the rock lasts from about one to eight flows past it.
 const std::vector<float>& SweepActivations();
+
+/// E0 (m^2/s) of the single-case checks (sampling, resolution, time step): a sweep value, so
+/// their sphere run at the default resolution is the sweep's.
+constexpr float kReferenceActivation = 1.0e-4f;
 
 /// The scene's resolution: the option when given, else the scene's default from the registry.
 int SceneResolution(const ValidationOptions& options, const std::string& scene);

@@ -1,1 +1,36 @@
-// placeholder
+// `sampling`: the paper's Sec. 4.2. The same sphere with its solute sampled at two spacings 2x
+// apart (the fluid unchanged, DissolutionParams::soluteSpacing set to each), in the same stirred
+// water; the dissolved volume fraction is compared over the whole run (paper: at most 3.4 %).
+#include <sstream>
+
+#include "src/validation/dissolution_scene.h"
+#include "src/validation/validation.h"
+
+namespace strata {
+
+ValidationResult RunSampling(const ValidationOptions& options) {
+    const int res = SceneResolution(options, "sampling");
+    const DissolutionRun& coarse =
+        SimulateShape({RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend});
+    const DissolutionRun& fine =
+        SimulateShape({RockShape::Sphere, kReferenceActivation, res, 2, 1.0f, options.backend});
+    const double diff = MaxFractionDifference(coarse, fine);
+
+    ValidationResult r;
+    r.name = "sampling";
+    std::ostringstream t;
+    t << "sampling: sphere at E0 = " << kReferenceActivation
+      << " m^2/s in the stirred tank, L/d = " << res << ", solute spacing d and d/2, device "
+      << DeviceDescription(options.backend) << "\n";
+    t << CompareRuns("solute_d  ", coarse, "solute_d/2", fine);
+    t << "  max |dissolved fraction difference| over the run = " << diff << "\n";
+    r.table = t.str();
+    r.metric = "max_fraction_difference";
+    r.value = diff;
+    r.target = "<=0.02";
+    r.pass = diff <= 0.02;
+    if (!options.csvPath.empty()) WriteRunPairCsv(options.csvPath, coarse, fine);
+    return r;
+}
+
+}  // namespace strata

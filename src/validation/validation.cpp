@@ -23,6 +23,17 @@ const std::vector<ValidationScene>& ValidationScenes() {
          16, &RunHydrostatic},
         {"dam-break", "collapsing water column (L wide, 2L high) against Martin & Moyce 1952", 40,
          20, &RunDamBreak},
+        {"shapes", "sphere, cube and spiky cube of equal volume in stirred water: T(E0) vs Eq. 7",
+         8, 8, &RunShapes},
+        {"calibrate", "Eq. 7 fitted on the shapes sweep predicts a held-out cylinder's time", 8, 8,
+         &RunCalibrate},
+        {"sampling", "solute sampled 2x finer, fluid unchanged: dissolved fraction difference", 8,
+         8, &RunSampling},
+        {"resolution", "fluid and solute both 2x coarser: dissolved fraction difference", 8, 8,
+         &RunResolution},
+        {"timestep", "time step halved: change of the dissolution time", 8, 8, &RunTimestep},
+        {"layers", "three-layer block under a current: the weak middle layer recedes fastest", 8, 6,
+         &RunLayers},
     };
     return scenes;
 }
@@ -30,7 +41,11 @@ const std::vector<ValidationScene>& ValidationScenes() {
 ValidationResult RunValidation(const std::string& name, const ValidationOptions& options) {
     std::string names;
     for (const ValidationScene& s : ValidationScenes()) {
-        if (name == s.name) return s.run(options);
+        if (name == s.name) {
+            ValidationOptions o = options;
+            if (o.resolution <= 0) o.resolution = s.defaultResolution;
+            return s.run(o);
+        }
         names += std::string(names.empty() ? "" : ", ") + s.name;
     }
     throw UsageError("validate", "unknown validation '" + name + "' (known: " + names + ")");

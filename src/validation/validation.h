@@ -42,6 +42,18 @@ ValidationResult RunValidation(const std::string& name, const ValidationOptions&
 
 ValidationResult RunHydrostatic(const ValidationOptions& options);
 ValidationResult RunDamBreak(const ValidationOptions& options);
+/// Paper Fig. 4: sphere, cube and spiky cube in stirred water, T(E0, S) against Eq. 7.
+ValidationResult RunShapes(const ValidationOptions& options);
+/// Eq. 7 fitted on the Fig. 4 shapes, inverted for a target time on a held-out cylinder.
+ValidationResult RunCalibrate(const ValidationOptions& options);
+/// Sec. 4.2: the solute sampled at two spacings 2x apart, the fluid unchanged.
+ValidationResult RunSampling(const ValidationOptions& options);
+/// Fluid and solute both 2x coarser (a preview): the dissolved fraction compared.
+ValidationResult RunResolution(const ValidationOptions& options);
+/// The time step halved: the dissolution time compared.
+ValidationResult RunTimestep(const ValidationOptions& options);
+/// A three-layer block under a current: the weak middle layer recedes fastest.
+ValidationResult RunLayers(const ValidationOptions& options);
 
 /// Writes rows to a CSV file atomically (temp + rename); throws strata::Error on failure.
 void WriteCsv(const std::string& path, const std::string& header,

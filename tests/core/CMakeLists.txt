@@ -5,3 +5,13 @@ target_include_directories(strata_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_core_tests PRIVATE strata_validation strata_scene strata_core
   GTest::gtest_main)
 gtest_discover_tests(strata_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The dissolution validations at CI size. One ctest entry for the whole binary: its scenes share
+# their simulation runs within the process (the shapes sweep feeds calibrate, sampling,
+# resolution and timestep), which per-test processes would repeat.
+add_executable(strata_dissolution_tests dissolution_validation_test.cpp)
+target_include_directories(strata_dissolution_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_dissolution_tests PRIVATE strata_validation strata_scene strata_core
+  GTest::gtest_main)
+add_test(NAME strata_dissolution_tests COMMAND strata_dissolution_tests)
+set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 900)

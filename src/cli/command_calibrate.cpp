@@ -1,0 +1,100 @@
+// `strata calibrate`: runs the stirred tank for the given shapes and activation energies, fits
+// the paper's Eq. 7, T = exp(alpha E0) / (theta S), and inverts it for a target time.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "src/cli/commands.h"
+#include "src/common/error.h"
+#include "src/validation/calibration.h"
+#include "src/validation/dissolution_scene.h"
+
+namespace strata::cli {
+
+void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
+    struct Options {
+        std::vector<std::string> shapes{"sphere", "cube", "spiky"};
+        std::vector<float> activations = SweepActivations();
+        int resolution = 8;
+        std::string device = "auto", csv, targetShape = "cube";
+        double targetTime = 0.0, surface = 0.0;
+    };
+    auto opts = std::make_shared<Options>();
+    CLI::App* sub = app.add_subcommand(
+        "calibrate", "Fit T = exp(alpha E0) / (theta S) in the stirred tank; E0 for a target time");
+    sub->add_option("--shapes", opts->shapes, "Shapes to run: sphere, cube, spiky, cylinder")
+        ->delimiter(',')
+        ->capture_default_str();
+    sub->add_option("--activation", opts->activations, "Activation energies E0 (m^2/s)")
+        ->delimiter(',')
+        ->capture_default_str();
+    sub->add_option("--resolution", opts->resolution,
+                    "Fluid particles across the rock's side L = 0.1 m (even; multiples of 8 "
+                    "sample the spiky cube exactly)")
+        ->capture_default_str();
+    sub->add_option("--device", opts->device, "auto|cpu|cuda")->capture_default_str();
+    sub->add_option("--target-time", opts->targetTime,
+                    "Dissolution time T (s, to 95 % dissolved) to find E0 for");
+    auto* shapeOpt = sub->add_option("--target-shape", opts->targetShape,
+                                     "Shape whose surface S the target applies to")
+                         ->capture_default_str();
+    sub->add_option("--surface", opts->surface,
+                    "S / V^(2/3) of your own rock, instead of --target-shape")
+        ->excludes(shapeOpt);
+    sub->add_option("--csv", opts->csv, "Write E0, S and T of every run to this CSV file");
+    sub->callback([opts, &global] {
+        if (opts->resolution < 4 || opts->resolution % 2 != 0)
+            throw UsageError("--resolution", "must be an even number of at least 4");
+        if (opts->shapes.empty()) throw UsageError("--shapes", "give at least one shape");
+        for (float e : opts->activations)
+            if (!(e > 0.0f)) throw UsageError("--activation", "energies must be positive");
+        if (opts->targetTime < 0.0 || opts->surface < 0.0)
+            throw UsageError("--target-time", "times and surfaces must be positive");
+        std::vector<RockShape> shapes;
+        for (const std::string& name : opts->shapes) shapes.push_back(ParseRockShape(name));
+        const double targetSurface = opts->surface > 0.0
+                                         ? opts->surface
+                                         : UnitSurfaceArea(ParseRockShape(opts->targetShape));
+        const Backend backend = ResolveBackend(opts->device);
+
+        std::cout << "calibrate: stirred tank, L/d = " << opts->resolution << ", device "
+                  << DeviceDescription(backend) << "\n  shape  S(V=1)  E0_m2/s  T_s\n";
+        std::vector<DissolutionSample> samples;
+        for (RockShape shape : shapes)
+            for (float e0 : opts->activations) {
+                samples.push_back(
+                    MeasureDissolutionTimes({shape}, {e0}, opts->resolution, backend).front());
+                const DissolutionSample& s = samples.back();
+                if (!global.quiet)
+                    std::cout << "  " << RockShapeName(shape) << "  " << s.surface << "  " << e0
+                              << "  " << s.time << std::endl;
+                if (!std::isfinite(s.time)) {
+                    std::ostringstream m;
+                    m << RockShapeName(shape) << " at E0 = " << e0
+                      << " did not reach 95 % dissolved within the run: lower --activation";
+                    throw Error("calibrate", m.str());
+                }
+            }
+        if (!opts->csv.empty()) {
+            std::vector<std::vector<double>> rows;
+            for (const DissolutionSample& s : samples)
+                rows.push_back({s.activation, s.surface, s.time});
+            WriteCsv(opts->csv, "E0,S,T", rows);
+        }
+        const DissolutionFit fit = FitDissolutionTime(samples);
+        std::cout << "fit: alpha = " << fit.alpha << " s/m^2, theta = " << fit.theta
+                  << " 1/s, R^2 of log T = " << fit.r2 << " (" << fit.samples << " runs)\n";
+        if (opts->targetTime > 0.0) {
+            const double e0 = fit.Activation(opts->targetTime, targetSurface);
+            const auto [lo, hi] =
+                std::minmax_element(opts->activations.begin(), opts->activations.end());
+            std::cout << "E0 = " << e0 << " m^2/s for T = " << opts->targetTime
+                      << " s at S = " << targetSurface
+                      << (e0 < *lo || e0 > *hi ? " (outside the calibrated E0 range)" : "")
+                      << std::endl;
+        }
+    });
+}
+
+}  // namespace strata::cli

@@ -1,0 +1,98 @@
+// The dissolution validations (Fig. 4 shapes, Eq. 7 calibration, sampling, resolution, time
+// step, layers) at CI size through `strata validate`'s code, and the Eq. 7 fit on known data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "src/common/error.h"
+#include "src/validation/calibration.h"
+#include "src/validation/dissolution_scene.h"
+#include "src/validation/validation.h"
+
+namespace strata {
+namespace {
+
+ValidationResult RunAtCiSize(const std::string& name) {
+    for (const ValidationScene& s : ValidationScenes()) {
+        if (name != s.name) continue;
+        ValidationOptions o;
+        o.resolution = s.ciResolution;
+        return s.run(o);
+    }
+    ADD_FAILURE() << "no scene " << name;
+    return {};
+}
+
+TEST(DissolutionFit, RecoversEq7AndInvertsIt) {
+    const double alpha = 2.0e4, theta = 0.05;
+    std::vector<DissolutionSample> samples;
+    for (double s : {4.836, 6.0, 7.958})
+        for (double e0 : {0.5e-4, 1.0e-4, 1.5e-4, 2.0e-4})
+            samples.push_back({e0, s, std::exp(alpha * e0) / (theta * s)});
+    const DissolutionFit fit = FitDissolutionTime(samples);
+    EXPECT_NEAR(fit.alpha, alpha, 1e-6 * alpha);
+    EXPECT_NEAR(fit.theta, theta, 1e-6 * theta);
+    EXPECT_NEAR(fit.r2, 1.0, 1e-9);
+    EXPECT_NEAR(fit.Activation(fit.Time(1.2e-4, 5.5), 5.5), 1.2e-4, 1e-10);
+}
+
+TEST(DissolutionFit, NeedsTwoEnergiesAndPositiveTimes) {
+    EXPECT_THROW(FitDissolutionTime({{1e-4, 6.0, 1.0}, {1e-4, 4.8, 1.2}}), Error);
+    EXPECT_THROW(FitDissolutionTime({{1e-4, 6.0, 1.0}, {2e-4, 6.0, 0.0}}), Error);
+}
+
+TEST(DissolutionShapes, EqualVolumeAndTheirSurfaces) {
+    EXPECT_NEAR(UnitSurfaceArea(RockShape::Sphere), 4.836, 1e-3);
+    EXPECT_NEAR(UnitSurfaceArea(RockShape::Cube), 6.0, 1e-9);
+    EXPECT_NEAR(UnitSurfaceArea(RockShape::SpikyCube), 7.958, 1e-3);
+    EXPECT_NEAR(UnitSurfaceArea(RockShape::Cylinder), 5.536, 1e-3);
+    // Unit volume: count a fine corner-centred lattice (the tank's sampling convention).
+    const int n = 64;
+    for (RockShape shape :
+         {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube, RockShape::Cylinder}) {
+        long inside = 0;
+        for (int i = -n; i < n; ++i)
+            for (int j = -n; j < n; ++j)
+                for (int k = -n; k < n; ++k)
+                    inside +=
+                        InsideRockShape(shape, {(i + 0.5f) / n, (j + 0.5f) / n, (k + 0.5f) / n});
+        EXPECT_NEAR(double(inside) / (double(n) * n * n), 1.0, 0.02) << RockShapeName(shape);
+    }
+    EXPECT_THROW(ParseRockShape("pyramid"), Error);
+}
+
+// The scenes below share their runs through SimulateShape's memory of finished cases: the
+// sweep of `shapes` is the fit of `calibrate`, and its sphere run at kReferenceActivation is the
+// baseline of `sampling`, `resolution` and `timestep`.
+TEST(DissolutionValidation, ShapesFollowEq7) {
+    const ValidationResult r = RunAtCiSize("shapes");
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+}
+
+TEST(DissolutionValidation, CalibrationPredictsAHeldOutShape) {
+    const ValidationResult r = RunAtCiSize("calibrate");
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+}
+
+TEST(DissolutionValidation, SoluteSamplingIndependence) {
+    const ValidationResult r = RunAtCiSize("sampling");
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+}
+
+TEST(DissolutionValidation, WholeResolutionPreview) {
+    const ValidationResult r = RunAtCiSize("resolution");
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+}
+
+TEST(DissolutionValidation, TimeStepIndependence) {
+    const ValidationResult r = RunAtCiSize("timestep");
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+}
+
+TEST(DissolutionValidation, WeakLayerRecedesFastest) {
+    const ValidationResult r = RunAtCiSize("layers");
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+}
+
+}  // namespace
+}  // namespace strata
