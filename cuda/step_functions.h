@@ -203,7 +203,11 @@ STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConsta
 /// Eq. 3-4: a solute particle's excitation grows at
 ///   dE/dt = 1/2 phi_s sum_f V_f (v_l + eps)^2 W_poly6(x_s - x_f),
 ///   v_l = max((v_f - v_s) . (x_s - x_f) / |x_s - x_f|, 0)   (unit direction: a velocity),
-/// and the particle leaves the solid once E >= E0. The solid is static here (v_s = 0, no
+/// and the particle leaves the solid once E >= E0. What becomes of it: it stops being rock
+/// (kind Dissolved, sorted out of the neighbour grid), so its volume is open space the water
+/// flows into from the next step on; its mass leaves the simulation (no sediment transport, as
+/// in the paper). Its position, layer and dissolvedAt stay in the arrays as the record masks and
+/// statistics are made from. The solid is static here (v_s = 0, no
 /// rotation term: v_w = w x r enters only with rotating bodies, which this core has none of).
 STRATA_HD inline void DissolveAt(int i, const ParticleView& p, const GridView& g,
                                  const StepConstants& c, const DissolutionParams& d, float dt,
