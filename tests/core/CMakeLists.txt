@@ -14,4 +14,7 @@ target_include_directories(strata_dissolution_tests PRIVATE ${PROJECT_SOURCE_DIR
 target_link_libraries(strata_dissolution_tests PRIVATE strata_validation strata_scene strata_core
   GTest::gtest_main)
 add_test(NAME strata_dissolution_tests COMMAND strata_dissolution_tests)
-set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 900)
+# Passive OpenMP waiting: on a shared, loaded machine spinning threads lose their time slices
+# (the same runs take 1.8x longer with the default active wait; the results are identical).
+set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 900
+  ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
