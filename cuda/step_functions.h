@@ -149,8 +149,8 @@ STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridVie
             a += (-psi * 2.0f * rpi.y) * gradW;
             // Wall friction: Morris et al. 1997 laminar form with the wall viscosity nu_b,
             // acting on the full relative velocity (the walls are no-slip).
-            const float lap = 2.0f * 5.0f * c.wallViscosity * (psi / rpi.x) * Dot(rij, gradW) /
-                              (r2 + eta2);
+            const float lap =
+                2.0f * 5.0f * c.wallViscosity * (psi / rpi.x) * Dot(rij, gradW) / (r2 + eta2);
             a += lap * vij;
         }
     });

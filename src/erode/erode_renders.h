@@ -13,8 +13,8 @@ struct ErodeRenderInputs {
     const Heightfield* before = nullptr;
     const Heightfield* after = nullptr;
     std::vector<float> dissolvedThickness;  ///< per input cell: rock dissolved in the column (m)
-    render::ColorFn strataColour;     ///< layer colour at a 3-D point
-    std::string vdbPath;              ///< eroded solid ("" = no solid render)
+    render::ColorFn strataColour;           ///< layer colour at a 3-D point
+    std::string vdbPath;                    ///< eroded solid ("" = no solid render)
     double waterLevel = 0.0;
 };
 
