@@ -16,5 +16,5 @@ target_link_libraries(strata_dissolution_tests PRIVATE strata_validation strata_
 add_test(NAME strata_dissolution_tests COMMAND strata_dissolution_tests)
 # Passive OpenMP waiting: on a shared, loaded machine spinning threads lose their time slices
 # (the same runs take 1.8x longer with the default active wait; the results are identical).
-set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 900
+set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 1800
   ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
