@@ -51,6 +51,16 @@ ValidationResult RunValidation(const std::string& name, const ValidationOptions&
     throw UsageError("validate", "unknown validation '" + name + "' (known: " + names + ")");
 }
 
+ValidationResult RunValidationAtCiSize(const std::string& name) {
+    for (const ValidationScene& s : ValidationScenes())
+        if (name == s.name) {
+            ValidationOptions o;
+            o.resolution = s.ciResolution;
+            return s.run(o);
+        }
+    return RunValidation(name, {});  // throws the unknown-name UsageError
+}
+
 void WriteCsv(const std::string& path, const std::string& header,
               const std::vector<std::vector<double>>& rows) {
     const std::string tmp = path + ".tmp";

@@ -39,6 +39,8 @@ struct ValidationScene {
 const std::vector<ValidationScene>& ValidationScenes();
 /// Runs the named scene; throws strata::UsageError for an unknown name (listing valid ones).
 ValidationResult RunValidation(const std::string& name, const ValidationOptions& options);
+/// Runs the named scene on the CPU at its CI resolution (what the test suite checks).
+ValidationResult RunValidationAtCiSize(const std::string& name);
 
 ValidationResult RunHydrostatic(const ValidationOptions& options);
 ValidationResult RunDamBreak(const ValidationOptions& options);

@@ -12,17 +12,6 @@
 namespace strata {
 namespace {
 
-ValidationResult RunAtCiSize(const std::string& name) {
-    for (const ValidationScene& s : ValidationScenes()) {
-        if (name != s.name) continue;
-        ValidationOptions o;
-        o.resolution = s.ciResolution;
-        return s.run(o);
-    }
-    ADD_FAILURE() << "no scene " << name;
-    return {};
-}
-
 TEST(DissolutionFit, RecoversEq7AndInvertsIt) {
     const double alpha = 2.0e4, theta = 0.05;
     std::vector<DissolutionSample> samples;
@@ -70,36 +59,36 @@ TEST(DissolutionShapes, EqualVolumeAndTheirSurfaces) {
 // Measured at CI size: shapes R^2 = 0.88 (target 0.95; shape order not reproduced), sampling
 // 6.8 % (target 2 %), whole-resolution preview 56 % (target 10 %).
 TEST(DissolutionValidation, ShapesFitEq7RegressionGuard) {
-    const ValidationResult r = RunAtCiSize("shapes");
+    const ValidationResult r = RunValidationAtCiSize("shapes");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_GE(r.value, 0.85) << r.table << r.Verdict();
 }
 
 TEST(DissolutionValidation, CalibrationPredictsAHeldOutShape) {
-    const ValidationResult r = RunAtCiSize("calibrate");
+    const ValidationResult r = RunValidationAtCiSize("calibrate");
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 
 TEST(DissolutionValidation, SoluteSamplingIndependenceRegressionGuard) {
-    const ValidationResult r = RunAtCiSize("sampling");
+    const ValidationResult r = RunValidationAtCiSize("sampling");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_LE(r.value, 0.10) << r.table << r.Verdict();
 }
 
 TEST(DissolutionValidation, WholeResolutionPreviewIsReported) {
-    const ValidationResult r = RunAtCiSize("resolution");
+    const ValidationResult r = RunValidationAtCiSize("resolution");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_TRUE(std::isfinite(r.value));
     EXPECT_LE(r.value, 0.70) << r.table << r.Verdict();
 }
 
 TEST(DissolutionValidation, TimeStepIndependence) {
-    const ValidationResult r = RunAtCiSize("timestep");
+    const ValidationResult r = RunValidationAtCiSize("timestep");
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 
 TEST(DissolutionValidation, WeakLayerRecedesFastest) {
-    const ValidationResult r = RunAtCiSize("layers");
+    const ValidationResult r = RunValidationAtCiSize("layers");
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 

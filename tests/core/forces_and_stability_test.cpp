@@ -54,12 +54,10 @@ TEST(DrivingForces, RiverRecyclesOutflowToInflowWithTheInflowVelocity) {
     EXPECT_FLOAT_EQ(vel.y, 0.0f);
 }
 
-/// A dam break whose runaway limit is set absurdly low must stop with a message naming the
-/// step and the particle counts, not return garbage.
-TEST(Stability, RunawayVelocityStopsTheRunWithAMessage) {
+/// A small quasi-2-D dam break (periodic in y) for the stability checks.
+SimulationConfig SmallDamBreak(HostParticles& p) {
     const float d = 0.05f;
     const Box domain{{0, 0, 0}, {1.0f, 0.4f, 1.0f}};
-    HostParticles p;
     AddLattice(p, Box{{0, 0, 0}, {0.3f, 0.4f, 0.6f}}, d, ParticleKind::Fluid);
     WallFaces faces;
     faces.yLo = faces.yHi = false;
@@ -67,6 +65,14 @@ TEST(Stability, RunawayVelocityStopsTheRunWithAMessage) {
     SimulationConfig c;
     c.sph = MakeSphParams(d, 3.0f, domain);
     c.sph.periodicY = true;
+    return c;
+}
+
+/// A dam break whose runaway limit is set absurdly low must stop with a message naming the
+/// step and the particle counts, not return garbage.
+TEST(Stability, RunawayVelocityStopsTheRunWithAMessage) {
+    HostParticles p;
+    SimulationConfig c = SmallDamBreak(p);
     c.sph.runawaySpeed = 0.5f;
     Simulation sim(c, p);
     try {
@@ -104,16 +110,8 @@ TEST(Stability, SceneTooLargeForMemoryIsRefused) {
 }
 
 TEST(Stability, AdaptiveTimeStepRespectsCflAndReportsItsRange) {
-    const float d = 0.05f;
-    const Box domain{{0, 0, 0}, {1.0f, 0.4f, 1.0f}};
     HostParticles p;
-    AddLattice(p, Box{{0, 0, 0}, {0.3f, 0.4f, 0.6f}}, d, ParticleKind::Fluid);
-    WallFaces faces;
-    faces.yLo = faces.yHi = false;
-    AddBoxWalls(p, domain, d, 2, faces);
-    SimulationConfig c;
-    c.sph = MakeSphParams(d, 3.0f, domain);
-    c.sph.periodicY = true;
+    SimulationConfig c = SmallDamBreak(p);
     Simulation sim(c, p);
     sim.AdvanceTo(0.2);
     const TimeStepStats& s = sim.stats();

@@ -8,24 +8,13 @@
 namespace strata {
 namespace {
 
-ValidationResult RunAtCiSize(const std::string& name) {
-    for (const ValidationScene& s : ValidationScenes()) {
-        if (name != s.name) continue;
-        ValidationOptions o;
-        o.resolution = s.ciResolution;
-        return s.run(o);
-    }
-    ADD_FAILURE() << "no scene " << name;
-    return {};
-}
-
 TEST(Validation, Hydrostatic) {
-    const ValidationResult r = RunAtCiSize("hydrostatic");
+    const ValidationResult r = RunValidationAtCiSize("hydrostatic");
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 
 TEST(Validation, DamBreakAgainstMartinMoyce) {
-    const ValidationResult r = RunAtCiSize("dam-break");
+    const ValidationResult r = RunValidationAtCiSize("dam-break");
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 
