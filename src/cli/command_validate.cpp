@@ -18,6 +18,7 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
     struct Options {
         std::string name, device = "auto", csv;
         int resolution = 0;
+        float cfl = 0.0f;
         bool list = false;
     };
     auto opts = std::make_shared<Options>();
@@ -27,6 +28,8 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
     sub->add_option("--csv", opts->csv, "Write the simulated series to this CSV file");
     sub->add_option("--resolution", opts->resolution,
                     "Particles across the scene's reference length (0 = default)");
+    sub->add_option("--cfl", opts->cfl, "CFL number of the adaptive time step (0 = default)")
+        ->check(CLI::Range(0.0f, 1.0f));
     sub->add_flag("--list", opts->list, "List the validation scenes");
     sub->callback([opts, &global] {
         if (opts->list || opts->name.empty()) {
@@ -41,6 +44,7 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
         vo.backend = ResolveBackend(opts->device);
         vo.resolution = opts->resolution;
         vo.csvPath = opts->csv;
+        vo.cfl = opts->cfl;
         vo.quiet = global.quiet;
         const ValidationResult r = RunValidation(opts->name, vo);
         std::cout << r.table << r.Verdict() << std::endl;

@@ -74,6 +74,8 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.sim.viscosity; }},
     {"sim.wall_friction", "-", "No-slip friction of water against rock and walls",
      [](SceneConfig& c) -> ParamRef { return &c.sim.wallFriction; }},
+    {"sim.cfl", "-", "CFL number: dt <= cfl h / (c0 + vmax); smaller is slower and more accurate",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.cfl; }},
     {"sim.frame_interval", "s", "Time between time-lapse frames (0 = none)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.frameInterval; }},
     {"sim.dissolution", "-", "Erode rock (false: water only)",

@@ -197,6 +197,7 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
         sc.sph = MakeSphParams(float(df), float(config.sim.maxSpeed), domain);
         sc.sph.viscosityAlpha = float(config.sim.viscosity);
         sc.sph.wallFriction = float(config.sim.wallFriction);
+        sc.sph.cflNumber = float(config.sim.cfl);
         sc.sph.periodicX = periodicX;
         sc.sph.periodicY = periodicY;
         sc.dissolution.enabled = config.sim.dissolution;

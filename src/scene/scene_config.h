@@ -44,6 +44,7 @@ struct SimSettings {
     double maxSpeed = 3.0;       ///< expected largest flow speed (m/s): sets the sound speed
     double viscosity = 0.02;     ///< Monaghan alpha
     double wallFriction = 0.1;   ///< no-slip friction against rock and walls
+    double cfl = 0.4;            ///< CFL number of the adaptive time step
     double frameInterval = 0.0;  ///< s between time-lapse frames (0 = none)
     bool dissolution = true;
     double epsilon = 1e-5;  ///< thermal term of Eq. 3 (m/s)

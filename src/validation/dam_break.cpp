@@ -48,6 +48,7 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
     // No-slip tank floor, as in the experiment: a wall viscosity fixed in m^2/s (the value
     // alpha_b = 0.1 gives at L/d = 20), so refining the particles does not thin the friction.
     config.sph.wallViscosity = 0.1f * (2.0f * L / 20.0f) * config.sph.soundSpeed * 0.125f;
+    if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
     config.dissolution.enabled = false;
     Simulation sim(config, particles);
 

@@ -23,6 +23,7 @@ ValidationResult RunHydrostatic(const ValidationOptions& options) {
     config.backend = options.backend;
     config.sph = MakeSphParams(d, std::sqrt(2.0f * 9.81f * depth), domain);
     config.sph.viscosityAlpha = 0.1f;  // damps the settling oscillation; a static test
+    if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
     config.dissolution.enabled = false;
     Simulation sim(config, particles);
 

@@ -14,6 +14,7 @@ struct ValidationOptions {
     /// Resolution: particles across the scene's reference length (0 = the scene's default).
     int resolution = 0;
     std::string csvPath;  ///< where to write the simulated series ("" = none)
+    float cfl = 0.0f;     ///< CFL number of the adaptive time step (0 = the scene's default)
     bool quiet = false;
 };
 
