@@ -3,3 +3,13 @@ add_executable(strata_bench sph_bench.cpp)
 target_include_directories(strata_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_bench PRIVATE strata_scene strata_core CLI11::CLI11)
 set_target_properties(strata_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Speed against error (issue 6): reference scenes over spacing, CFL and solver. Builds in the
+# core-only tree too (strata_erode leaves GDAL, OpenVDB and OSMesa out there).
+add_executable(strata_sweep sweep.cpp)
+target_include_directories(strata_sweep PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_sweep PRIVATE strata_erode strata_validation strata_params
+  strata_scene strata_core CLI11::CLI11)
+target_compile_definitions(strata_sweep PRIVATE
+  STRATA_SWEEP_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/sweep_plot.gp")
+set_target_properties(strata_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
