@@ -13,9 +13,17 @@ namespace strata {
 /// What one step reports back to the host (a handful of scalars, read once per step).
 struct StepProbe {
     float maxSpeed2 = 0.0f;
-    float maxAccel2 = 0.0f;
+    float maxAccel2 = 0.0f;  ///< DFSPH: of the non-pressure acceleration
     int activeCount = 0;
+    int divergenceIterations = 0;  ///< DFSPH's divergence solve (0 for WCSPH)
+    bool divergenceConverged = true;
+};
+
+/// What the second half of a step reports.
+struct StepOutcome {
     bool dissolvedAny = false;
+    int densityIterations = 0;  ///< DFSPH's density solve (0 for WCSPH)
+    bool densityConverged = true;
 };
 
 /// Backend-neutral interface; EngineImpl<Exec> implements it for the CPU and for CUDA.
@@ -23,10 +31,13 @@ class StepEngine {
   public:
     virtual ~StepEngine() = default;
     /// Sorts particles by cell, rebuilds cell ranges, (re)computes solid volumes when the solid
-    /// changed, then density and acceleration. Returns the maxima that fix the next dt.
+    /// changed, then density and acceleration (DFSPH: density, the solve factors, the divergence
+    /// solve on the velocities the last step left, then the non-pressure acceleration).
+    /// Returns the maxima that fix the next dt.
     virtual StepProbe PrepareStep(float time, bool solidChanged) = 0;
-    /// Dissolution (when enabled) at the current state, then integration by dt.
-    virtual bool FinishStep(float dt, float time) = 0;
+    /// Dissolution (when enabled) at the current state, then integration by dt (DFSPH: the
+    /// kick, the density solve, the drift).
+    virtual StepOutcome FinishStep(float dt, float time) = 0;
     virtual HostParticles Download() const = 0;
     virtual int ActiveCount() const = 0;
     /// Neighbours within h of each particle, indexed by creation id (-1 for dissolved ones).
@@ -34,6 +45,8 @@ class StepEngine {
 };
 
 struct EngineConfig {
+    PressureSolver solver = PressureSolver::Wcsph;
+    DfsphTolerances dfsph;
     StepConstants constants;
     GridSpec grid;
     DissolutionParams dissolution;
@@ -44,6 +57,6 @@ std::unique_ptr<StepEngine> MakeCpuEngine(const EngineConfig& config, const Host
 std::unique_ptr<StepEngine> MakeCudaEngine(const EngineConfig& config, const HostParticles& init);
 
 /// Bytes the engine allocates for n particles on a grid of `cells` cells.
-size_t EngineBytes(size_t particles, size_t cells);
+size_t EngineBytes(size_t particles, size_t cells, PressureSolver solver);
 
 }  // namespace strata

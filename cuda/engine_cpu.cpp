@@ -8,10 +8,13 @@ std::unique_ptr<StepEngine> MakeCpuEngine(const EngineConfig& config, const Host
     return std::make_unique<EngineImpl<CpuExec>>(config, init);
 }
 
-size_t EngineBytes(size_t particles, size_t cells) {
+size_t EngineBytes(size_t particles, size_t cells, PressureSolver solver) {
     // Two copies of the sorted arrays (pos, vel 16 B; rhoP 8 B; six 4-byte arrays), acc 16 B,
-    // stats 8 B, four 4-byte sort arrays; two 4-byte cell-range arrays per cell.
-    const size_t perParticle = 2 * (16 + 16 + 8 + 6 * 4) + 16 + 8 + 4 * 4;
+    // stats 8 B, four 4-byte sort arrays; two 4-byte cell-range arrays per cell. DFSPH adds the
+    // solve's inverse diagonal and k (4 B each), the residual (8 B) and two copies of the k
+    // sums (8 B).
+    size_t perParticle = 2 * (16 + 16 + 8 + 6 * 4) + 16 + 8 + 4 * 4;
+    if (solver == PressureSolver::Dfsph) perParticle += 4 + 4 + 8 + 2 * 8;
     return particles * perParticle + cells * 8;
 }
 

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "device_buffer.h"
+#include "dfsph_functions.h"
 #include "engine.h"
 #include "step_functions.h"
 
@@ -39,8 +40,38 @@ void RunDensity(Exec& ex, int n, ParticleView p, GridView g, StepConstants c) {
 }
 template <class Exec>
 void RunAcceleration(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, float t,
-                     Vec2* stats) {
-    ex.For(n, [=] STRATA_HD(int i) { AccelerationAt(i, p, g, c, t, stats); });
+                     bool withPressure, Vec2* stats) {
+    ex.For(n, [=] STRATA_HD(int i) { AccelerationAt(i, p, g, c, t, withPressure, stats); });
+}
+template <class Exec>
+void RunDfsphFactor(Exec& ex, int n, ParticleView p, GridView g, StepConstants c,
+                    float* invDiagonal) {
+    ex.For(n, [=] STRATA_HD(int i) { DfsphFactorAt(i, p, g, c, invDiagonal); });
+}
+template <class Exec>
+void RunDfsphPredict(Exec& ex, int n, ParticleView p, GridView g, StepConstants c,
+                     const float* invDiagonal, float dt, bool divergence, float* k,
+                     double* residual) {
+    ex.For(n, [=] STRATA_HD(int i) {
+        DfsphPredictAt(i, p, g, c, invDiagonal, dt, divergence, k, residual);
+    });
+}
+template <class Exec>
+void RunDfsphCorrect(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, const float* k,
+                     float dt, Vec2* kSum, int component) {
+    ex.For(n, [=] STRATA_HD(int i) { DfsphCorrectVelocityAt(i, p, g, c, k, dt, kSum, component); });
+}
+template <class Exec>
+void RunDfsphWarmStart(Exec& ex, int n, Vec2* kSum, int component, float* k) {
+    ex.For(n, [=] STRATA_HD(int i) { DfsphWarmStartAt(i, kSum, component, k); });
+}
+template <class Exec>
+void RunKick(Exec& ex, int n, ParticleView p, float dt) {
+    ex.For(n, [=] STRATA_HD(int i) { KickAt(i, p, dt); });
+}
+template <class Exec>
+void RunDrift(Exec& ex, int n, ParticleView p, StepConstants c, float dt) {
+    ex.For(n, [=] STRATA_HD(int i) { DriftAt(i, p, c, dt); });
 }
 template <class Exec>
 void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, DissolutionParams d,
@@ -71,9 +102,10 @@ struct SortedArrays {
     DeviceBuffer<float> solidFraction, energy, activation, dissolvedAt;
     DeviceBuffer<int32_t> layer;
     DeviceBuffer<uint32_t> id;
+    DeviceBuffer<Vec2> kSum;  ///< DFSPH only: the k sums of the density and divergence solves
 
     SortedArrays() = default;
-    SortedArrays(Backend b, size_t n)
+    SortedArrays(Backend b, size_t n, bool dfsph)
         : pos(b, n),
           vel(b, n),
           rhoP(b, n),
@@ -82,7 +114,8 @@ struct SortedArrays {
           activation(b, n),
           dissolvedAt(b, n),
           layer(b, n),
-          id(b, n) {}
+          id(b, n),
+          kSum(b, dfsph ? n : 0) {}
 
     void GatherFrom(Exec& ex, int n, const uint32_t* order, SortedArrays& src) {
         RunGather(ex, n, order, src.pos.data(), pos.data());
@@ -94,6 +127,7 @@ struct SortedArrays {
         RunGather(ex, n, order, src.dissolvedAt.data(), dissolvedAt.data());
         RunGather(ex, n, order, src.layer.data(), layer.data());
         RunGather(ex, n, order, src.id.data(), id.data());
+        if (kSum.size() > 0) RunGather(ex, n, order, src.kSum.data(), kSum.data());
     }
 };
 
@@ -104,8 +138,9 @@ class EngineImpl final : public StepEngine {
         : cfg_(config), n_(int(init.size())), active_(n_) {
         const Backend b = Exec::kBackend;
         const size_t n = init.size();
-        cur_ = SortedArrays<Exec>(b, n);
-        alt_ = SortedArrays<Exec>(b, n);
+        const bool dfsph = cfg_.solver == PressureSolver::Dfsph;
+        cur_ = SortedArrays<Exec>(b, n, dfsph);
+        alt_ = SortedArrays<Exec>(b, n, dfsph);
         acc_ = DeviceBuffer<Vec4>(b, n);
         stats_ = DeviceBuffer<Vec2>(b, n);
         keys_ = DeviceBuffer<uint32_t>(b, n);
@@ -115,6 +150,13 @@ class EngineImpl final : public StepEngine {
         cellStart_ = DeviceBuffer<uint32_t>(b, cfg_.grid.CellCount());
         cellEnd_ = DeviceBuffer<uint32_t>(b, cfg_.grid.CellCount());
         scalars_ = DeviceBuffer<int>(b, 2);
+        if (dfsph) {
+            ex_.Fill(reinterpret_cast<uint32_t*>(cur_.kSum.data()), 0u, 2 * n);
+            invDiagonal_ = DeviceBuffer<float>(b, n);
+            k_ = DeviceBuffer<float>(b, n);
+            residual_ = DeviceBuffer<double>(b, n);
+        }
+        for (const Vec4& x : init.pos) fluidCount_ += KindOf(x) == int(ParticleKind::Fluid);
         cur_.pos.Upload(init.pos);
         cur_.vel.Upload(init.vel);
         cur_.energy.Upload(init.energy);
@@ -132,24 +174,45 @@ class EngineImpl final : public StepEngine {
         probe.activeCount = active_;
         if (solidChanged)
             RunSolidVolumes(ex_, active_, View(), Grid(), cfg_.constants, SoluteCellVolume());
-        RunDensity(ex_, active_, View(), Grid(), cfg_.constants);
-        RunAcceleration(ex_, active_, View(), Grid(), cfg_.constants, time, stats_.data());
+        const bool dfsph = cfg_.solver == PressureSolver::Dfsph;
+        if (dfsph) {
+            RunDfsphFactor(ex_, active_, View(), Grid(), cfg_.constants, invDiagonal_.data());
+            // B&K 2017 Alg. 1: the divergence solve follows the position update; here it opens
+            // the next step (nothing to correct before the first one).
+            if (lastDt_ > 0.0f) {
+                const SolveReport s = Solve(lastDt_, true);
+                probe.divergenceIterations = s.iterations;
+                probe.divergenceConverged = s.converged;
+            }
+        } else {
+            RunDensity(ex_, active_, View(), Grid(), cfg_.constants);
+        }
+        RunAcceleration(ex_, active_, View(), Grid(), cfg_.constants, time, !dfsph, stats_.data());
         const Vec2 m = ex_.MaxReduce(stats_.data(), active_);
         probe.maxSpeed2 = m.x;
         probe.maxAccel2 = m.y;
         return probe;
     }
 
-    bool FinishStep(float dt, float time) override {
-        bool dissolved = false;
+    StepOutcome FinishStep(float dt, float time) override {
+        StepOutcome out;
         if (cfg_.dissolution.enabled) {
             ex_.Fill(reinterpret_cast<uint32_t*>(scalars_.data() + 1), 0u, 1);
             RunDissolve(ex_, active_, View(), Grid(), cfg_.constants, cfg_.dissolution, dt, time,
                         scalars_.data() + 1);
-            dissolved = ex_.ReadInt(scalars_.data() + 1) != 0;
+            out.dissolvedAny = ex_.ReadInt(scalars_.data() + 1) != 0;
         }
-        RunIntegrate(ex_, active_, View(), cfg_.constants, dt);
-        return dissolved;
+        if (cfg_.solver == PressureSolver::Dfsph) {
+            RunKick(ex_, active_, View(), dt);
+            const SolveReport s = Solve(dt, false);
+            out.densityIterations = s.iterations;
+            out.densityConverged = s.converged;
+            RunDrift(ex_, active_, View(), cfg_.constants, dt);
+            lastDt_ = dt;
+        } else {
+            RunIntegrate(ex_, active_, View(), cfg_.constants, dt);
+        }
+        return out;
     }
 
     HostParticles Download() const override {
@@ -162,8 +225,17 @@ class EngineImpl final : public StepEngine {
         h.layer = cur_.layer.Download(n_);
         h.id = cur_.id.Download(n_);
         const std::vector<Vec2> rhoP = cur_.rhoP.Download(n_);
+        // p / rho^2: WCSPH keeps it in rhoP.y; DFSPH applies, over one step, the density
+        // solve's k sum and the divergence solve's (both are impulses dt sum m (k_i + k_j) gradW).
+        const std::vector<Vec2> kSum =
+            cur_.kSum.size() > 0 ? cur_.kSum.Download(n_) : std::vector<Vec2>{};
         h.density.resize(size_t(n_));
-        for (int i = 0; i < n_; ++i) h.density[i] = rhoP[i].x;
+        h.pressure.resize(size_t(n_));
+        for (int i = 0; i < n_; ++i) {
+            const float pOverRho2 = kSum.empty() ? rhoP[i].y : kSum[i].x + kSum[i].y;
+            h.density[i] = rhoP[i].x;
+            h.pressure[i] = pOverRho2 * rhoP[i].x * rhoP[i].x;
+        }
         return h;
     }
 
@@ -181,6 +253,45 @@ class EngineImpl final : public StepEngine {
     }
 
   private:
+    struct SolveReport {
+        int iterations = 0;
+        bool converged = true;
+    };
+
+    /// A DFSPH pressure solve (B&K 2017 Alg. 2 and 3): warm start from the last step's k sums,
+    /// then predict each particle's compression and k, stop once the mean residual over the
+    /// fluid is within tolerance (after the minimum number of iterations), else correct the
+    /// velocities and predict again. The mean is an ordered reduction (Exec::Sum), so the
+    /// iteration count is the same on every rerun.
+    SolveReport Solve(float dt, bool divergence) {
+        const int component = divergence ? 1 : 0;
+        RunDfsphPredict(ex_, active_, View(), Grid(), cfg_.constants, invDiagonal_.data(), dt,
+                        divergence, k_.data(), residual_.data());
+        RunDfsphWarmStart(ex_, active_, cur_.kSum.data(), component, k_.data());
+        RunDfsphCorrect(ex_, active_, View(), Grid(), cfg_.constants, k_.data(), dt,
+                        cur_.kSum.data(), -1);
+        const DfsphTolerances& tol = cfg_.dfsph;
+        const int minIterations =
+            divergence ? tol.minDivergenceIterations : tol.minDensityIterations;
+        const double eta = divergence ? tol.divergence : tol.density;
+        const double fluid = double(fluidCount_ > 0 ? fluidCount_ : 1);
+        SolveReport report;
+        for (int it = 0;; ++it) {
+            RunDfsphPredict(ex_, active_, View(), Grid(), cfg_.constants, invDiagonal_.data(), dt,
+                            divergence, k_.data(), residual_.data());
+            const double mean = ex_.Sum(residual_.data(), active_) / fluid;
+            if (it >= minIterations && mean <= eta) break;
+            if (it >= tol.maxIterations) {
+                report.converged = !(mean > eta);  // NaN counts as not converged
+                break;
+            }
+            RunDfsphCorrect(ex_, active_, View(), Grid(), cfg_.constants, k_.data(), dt,
+                            cur_.kSum.data(), component);
+            report.iterations = it + 1;
+        }
+        return report;
+    }
+
     float SoluteCellVolume() const {
         const float d = cfg_.dissolution.soluteSpacing;
         return d * d * d;
@@ -226,6 +337,11 @@ class EngineImpl final : public StepEngine {
     DeviceBuffer<Vec2> stats_;
     DeviceBuffer<uint32_t> keys_, keysSorted_, order_, orderSorted_, cellStart_, cellEnd_;
     DeviceBuffer<int> scalars_;  ///< [0] active count, [1] "something dissolved" flag
+    // DFSPH only (empty for WCSPH): 1 / a_i, k_i of the current iteration, per-particle residual.
+    DeviceBuffer<float> invDiagonal_, k_;
+    DeviceBuffer<double> residual_;
+    size_t fluidCount_ = 0;
+    float lastDt_ = 0.0f;  ///< the step the divergence solve corrects after
 };
 
 }  // namespace strata

@@ -44,11 +44,30 @@ class CpuExec {
         return {mx, my};
     }
 
+    /// Sum in a fixed order: fixed-size chunks summed in parallel, then the chunk sums in
+    /// sequence, so the result does not depend on the number of threads.
+    double Sum(const double* v, int n) {
+        constexpr int kChunk = 4096;
+        const int chunks = (n + kChunk - 1) / kChunk;
+        partial_.assign(size_t(chunks), 0.0);
+#pragma omp parallel for schedule(static)
+        for (int c = 0; c < chunks; ++c) {
+            double s = 0.0;
+            const int end = std::min(n, (c + 1) * kChunk);
+            for (int i = c * kChunk; i < end; ++i) s += v[i];
+            partial_[size_t(c)] = s;
+        }
+        double total = 0.0;
+        for (double s : partial_) total += s;
+        return total;
+    }
+
     void Fill(uint32_t* p, uint32_t value, size_t n) { std::fill(p, p + n, value); }
     int ReadInt(const int* p) { return *p; }
 
   private:
     std::vector<uint32_t> histogram_;
+    std::vector<double> partial_;
 };
 
 }  // namespace strata

@@ -66,6 +66,19 @@ class CudaExec {
         return result_.Download(1)[0];
     }
 
+    /// CUB's device reduction: a fixed tiling without atomics, so run-to-run deterministic on
+    /// one device (it may round differently from CpuExec::Sum).
+    double Sum(const double* v, int n) {
+        if (n <= 0) return 0.0;
+        if (sum_.size() == 0) sum_ = DeviceBuffer<double>(Backend::Cuda, 1);
+        size_t bytes = 0;
+        StrataCudaCheck(cub::DeviceReduce::Sum(nullptr, bytes, v, sum_.data(), n),
+                        "sum (size query)");
+        Reserve(bytes);
+        StrataCudaCheck(cub::DeviceReduce::Sum(temp_.data(), bytes, v, sum_.data(), n), "sum");
+        return sum_.Download(1)[0];
+    }
+
     void Fill(uint32_t* p, uint32_t value, size_t n) {
         if (n == 0) return;
         FillKernel<<<unsigned((n + 255) / 256), 256>>>(p, value, n);
@@ -84,6 +97,7 @@ class CudaExec {
     }
     DeviceBuffer<char> temp_;
     DeviceBuffer<Vec2> result_;
+    DeviceBuffer<double> sum_;
 };
 
 }  // namespace strata

@@ -30,6 +30,7 @@ struct HostParticles {
     std::vector<float> dissolvedAt;  ///< simulated time of dissolution, -1 while solid
     std::vector<uint32_t> id;        ///< creation index: stable across the per-step re-sorting
     std::vector<float> density;      ///< fluid density (output only; empty on input)
+    std::vector<float> pressure;     ///< fluid pressure in Pa (output only; empty on input)
 
     size_t size() const { return pos.size(); }
     void Add(Vec3 x, ParticleKind kind, int32_t layerId = -1, float e0 = 0.0f) {

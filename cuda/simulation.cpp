@@ -29,6 +29,17 @@ void HostParticles::SortById() {
     apply(dissolvedAt);
     apply(id);
     if (density.size() == order.size()) apply(density);
+    if (pressure.size() == order.size()) apply(pressure);
+}
+
+PressureSolver ParsePressureSolver(const std::string& name, const std::string& key) {
+    if (name == "wcsph") return PressureSolver::Wcsph;
+    if (name == "dfsph") return PressureSolver::Dfsph;
+    throw UsageError(key, "unknown pressure solver '" + name + "' (known: wcsph, dfsph)");
+}
+
+const char* PressureSolverName(PressureSolver solver) {
+    return solver == PressureSolver::Dfsph ? "dfsph" : "wcsph";
 }
 
 size_t AvailableMemory(Backend backend) {
@@ -106,7 +117,7 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
             throw Error("scene", "a particle position is not finite");
     }
     grid_ = MakeGrid(sph, particles);
-    const size_t need = EngineBytes(particles.size(), grid_.CellCount());
+    const size_t need = EngineBytes(particles.size(), grid_.CellCount(), sph.solver);
     const size_t have =
         config_.memoryLimitBytes ? config_.memoryLimitBytes : AvailableMemory(config_.backend);
     if (have > 0 && need > have)
@@ -115,6 +126,8 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
                                  " backend but only " + Megabytes(have) + " are available");
 
     EngineConfig ec;
+    ec.solver = sph.solver;
+    ec.dfsph = sph.dfsph;
     ec.constants.kernel = MakeKernelConstants(sph.supportRadius);
     ec.constants.rho0 = sph.restDensity;
     ec.constants.mass = sph.particleMass;
@@ -158,8 +171,16 @@ void Simulation::Step(double timeLimit) {
         throw Error("simulation", s.str());
     }
     const float h = sph.supportRadius;
-    float dt = sph.cflNumber * h / (sph.soundSpeed + vmax);
+    const bool dfsph = sph.solver == PressureSolver::Dfsph;
+    // WCSPH: sound waves must not cross a support radius in a step. DFSPH has no sound speed:
+    // the flow must not carry a particle more than C spacings (B&K 2017 Sec. 5, C = 0.4).
+    float dt = dfsph ? (vmax > 0.0f ? sph.cflNumber * sph.spacing / vmax : sph.dtMax)
+                     : sph.cflNumber * h / (sph.soundSpeed + vmax);
     if (amax > 0.0f) dt = std::min(dt, sph.forceNumber * std::sqrt(h / amax));
+    // Explicit viscosity (artificial and wall): dt <= 0.125 h^2 / nu (Morris et al. 1997).
+    const float nu =
+        std::max(sph.viscosityAlpha * h * sph.soundSpeed * 0.125f, sph.WallViscosity());
+    if (nu > 0.0f) dt = std::min(dt, 0.125f * h * h / nu);
     dt = std::min(dt, sph.dtMax);
     if (dt < sph.dtMin) {
         std::ostringstream s;
@@ -170,9 +191,20 @@ void Simulation::Step(double timeLimit) {
     // The adaptive dt is recorded before a step is shortened to land on timeLimit.
     stats_.dtMin = stats_.steps == 0 ? dt : std::min(stats_.dtMin, dt);
     stats_.dtMax = std::max(stats_.dtMax, dt);
+    // Land on timeLimit without a sliver of a last step: DFSPH's density solve corrects an
+    // error within one step, so its velocities scale as 1 / dt and a tiny dt would fling the
+    // water; two near-equal steps replace a full one plus a sliver.
     const double remaining = timeLimit - stats_.time;
-    if (remaining > 0.0 && remaining < double(dt)) dt = float(remaining);
-    solidChanged_ = engine_->FinishStep(dt, float(stats_.time));
+    if (remaining > 0.0 && remaining <= double(dt))
+        dt = float(remaining);
+    else if (remaining > 0.0 && remaining < 2.0 * double(dt))
+        dt = float(0.5 * remaining);
+    const StepOutcome outcome = engine_->FinishStep(dt, float(stats_.time));
+    solidChanged_ = outcome.dissolvedAny;
+    stats_.divergenceIterations += probe.divergenceIterations;
+    stats_.densityIterations += outcome.densityIterations;
+    stats_.maxDensityIterations = std::max(stats_.maxDensityIterations, outcome.densityIterations);
+    stats_.unconvergedSolves += !probe.divergenceConverged + !outcome.densityConverged;
     stats_.time += dt;
     stats_.steps += 1;
     stats_.lastDt = dt;

@@ -23,6 +23,11 @@ struct TimeStepStats {
     double time = 0.0;
     float dtMin = 0.0f, dtMax = 0.0f, lastDt = 0.0f;
     float maxSpeed = 0.0f;  ///< largest |v| seen
+    // DFSPH's solves (all 0 for WCSPH): iterations summed over the run, the most in one step,
+    // and the solves that stopped at the iteration limit before reaching their tolerance.
+    long densityIterations = 0, divergenceIterations = 0;
+    int maxDensityIterations = 0;
+    long unconvergedSolves = 0;
 };
 
 class Simulation {
@@ -63,6 +68,10 @@ class Simulation {
 /// The uniform grid a scene needs: covers every particle and the fluid domain; periodic axes
 /// span exactly the domain's period.
 GridSpec MakeGrid(const SphParams& sph, const HostParticles& particles);
+
+/// "wcsph" or "dfsph"; anything else throws strata::UsageError naming `key`.
+PressureSolver ParsePressureSolver(const std::string& name, const std::string& key);
+const char* PressureSolverName(PressureSolver solver);
 
 /// Free memory on the backend (bytes).
 size_t AvailableMemory(Backend backend);

@@ -51,14 +51,39 @@ struct DrivingForces {
     RiverRecycle river;
 };
 
-/// WCSPH with the Tait equation of state (Becker & Teschner 2007), Monaghan's artificial
-/// viscosity, Akinci et al. 2012 boundary particles.
+/// How pressure keeps the water incompressible.
+enum class PressureSolver {
+    /// Weakly compressible: Tait equation of state (Becker & Teschner 2007), explicit; the time
+    /// step follows the sound speed, dt <= C h / (c0 + vmax).
+    Wcsph,
+    /// Divergence-free SPH (Bender & Koschier 2015, 2017): an iterative density solve and a
+    /// divergence solve every step; the time step follows the flow, dt <= C d / vmax.
+    Dfsph,
+};
+
+/// The iteration limits of the DFSPH solves: iterate until the mean predicted compression
+/// (density solve) or the mean compression over one step (divergence solve) is at most the
+/// tolerance, at least `min` and at most `max` iterations.
+struct DfsphTolerances {
+    float density = 1e-3f;     ///< mean (rho* - rho0) / rho0
+    float divergence = 1e-3f;  ///< mean dt (D rho / Dt) / rho0
+    int minDensityIterations = 2;
+    int minDivergenceIterations = 1;
+    int maxIterations = 100;
+};
+
+/// SPH water: Monaghan's artificial viscosity, Akinci et al. 2012 boundary particles and one
+/// of the two pressure solvers.
 struct SphParams {
-    float spacing = 0.1f;          ///< fluid particle spacing d (m)
-    float supportRadius = 0.2f;    ///< h = 2 d
-    float restDensity = 1000.0f;   ///< rho0 (kg/m^3)
-    float particleMass = 1.0f;     ///< rho0 d^3
-    float soundSpeed = 20.0f;      ///< c0, >= 10 x the largest expected flow speed
+    PressureSolver solver = PressureSolver::Wcsph;
+    DfsphTolerances dfsph;
+    float spacing = 0.1f;         ///< fluid particle spacing d (m)
+    float supportRadius = 0.2f;   ///< h = 2 d
+    float restDensity = 1000.0f;  ///< rho0 (kg/m^3)
+    float particleMass = 1.0f;    ///< rho0 d^3
+    /// c0, >= 10 x the largest expected flow speed (WCSPH's stiffness; both solvers' artificial
+    /// viscosity and runaway-speed limit)
+    float soundSpeed = 20.0f;
     float gamma = 7.0f;            ///< Tait exponent
     float viscosityAlpha = 0.02f;  ///< Monaghan alpha (fluid-fluid)
     float wallFriction = 0.1f;     ///< alpha_b: no-slip friction, nu_b = alpha_b h c0 / 8
@@ -71,7 +96,7 @@ struct SphParams {
     Vec3 gravity{0.0f, 0.0f, -9.81f};
     Box domain{};  ///< particles are kept inside (box walls, safety clamp)
     bool periodicX = false, periodicY = false;
-    float cflNumber = 0.4f;     ///< dt <= C h / (c0 + vmax)
+    float cflNumber = 0.4f;     ///< WCSPH: dt <= C h / (c0 + vmax); DFSPH: dt <= C d / vmax
     float forceNumber = 0.25f;  ///< dt <= C sqrt(h / amax)
     float dtMax = 5e-3f;
     float dtMin = 1e-7f;        ///< below this the run is declared unstable

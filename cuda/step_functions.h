@@ -109,10 +109,12 @@ STRATA_HD inline Vec3 DrivingAcceleration(Vec3 x, Vec3 v, float t, const Driving
 /// Fluid acceleration: symmetric pressure gradient, Monaghan artificial viscosity, boundary
 /// pressure with mirroring (p_b = p_i, rho_b = rho_i: the term Akinci 2012 Eq. 10 gives, doubled
 /// so that a uniform pressure next to a wall exerts no net force, as it does inside the fluid),
-/// gravity and driving forces. Also stores |v|^2 and |a|^2 for the adaptive time step
-/// (non-finite values become +inf so the host sees them).
+/// gravity and driving forces. Without `withPressure` (DFSPH, whose solves apply pressure to the
+/// velocities) only the non-pressure terms. Also stores |v|^2 and |a|^2 for the adaptive time
+/// step (non-finite values become +inf so the host sees them).
 STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridView& g,
-                                     const StepConstants& c, float t, Vec2* stats) {
+                                     const StepConstants& c, float t, bool withPressure,
+                                     Vec2* stats) {
     const Vec4 xi4 = p.pos[i];
     if (KindOf(xi4) != int(ParticleKind::Fluid)) {
         stats[i] = {0.0f, 0.0f};
@@ -138,7 +140,7 @@ STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridVie
         const float vr = Dot(vij, rij);
         const Vec2 rpj = p.rhoP[j];
         if (kj == int(ParticleKind::Fluid)) {
-            float coef = c.mass * (rpi.y + rpj.y);
+            float coef = withPressure ? c.mass * (rpi.y + rpj.y) : 0.0f;
             if (vr < 0.0f) {  // approaching: Monaghan 1992 Pi_ij
                 const float nu = 2.0f * c.alpha * h * c.c0 / (rpi.x + rpj.x);
                 coef += c.mass * (-nu * vr / (r2 + eta2));
@@ -146,7 +148,7 @@ STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridVie
             a += (-coef) * gradW;
         } else {
             const float psi = rpj.x;
-            a += (-psi * 2.0f * rpi.y) * gradW;
+            if (withPressure) a += (-psi * 2.0f * rpi.y) * gradW;
             // Wall friction: Morris et al. 1997 laminar form with the wall viscosity nu_b,
             // acting on the full relative velocity (the walls are no-slip).
             const float lap =
@@ -161,12 +163,18 @@ STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridVie
     stats[i] = {v2, a2};
 }
 
-/// Semi-implicit Euler for fluid particles, then the river's outflow-to-inflow recycling,
-/// periodic wrapping and the box walls' safety clamp.
-STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConstants& c, float dt) {
+/// The velocity half of semi-implicit Euler: v += dt a (fluid only).
+STRATA_HD inline void KickAt(int i, const ParticleView& p, float dt) {
+    if (KindOf(p.pos[i]) != int(ParticleKind::Fluid)) return;
+    p.vel[i] = MakeVec4(Xyz(p.vel[i]) + dt * Xyz(p.acc[i]), 0.0f);
+}
+
+/// The position half: x += dt v for fluid particles, then the river's outflow-to-inflow
+/// recycling, periodic wrapping and the box walls' safety clamp.
+STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants& c, float dt) {
     Vec4 x4 = p.pos[i];
     if (KindOf(x4) != int(ParticleKind::Fluid)) return;
-    Vec3 v = Xyz(p.vel[i]) + dt * Xyz(p.acc[i]);
+    Vec3 v = Xyz(p.vel[i]);
     Vec3 x = Xyz(x4) + dt * v;
     const RiverRecycle& river = c.forces.river;
     if (river.enabled) {
@@ -198,6 +206,12 @@ STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConsta
     keepInside(x.z, v.z, d.lo.z, d.hi.z, false);
     p.pos[i] = MakeVec4(x, x4.w);
     p.vel[i] = MakeVec4(v, 0.0f);
+}
+
+/// WCSPH's semi-implicit Euler step: the kick, then the drift.
+STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConstants& c, float dt) {
+    KickAt(i, p, dt);
+    DriftAt(i, p, c, dt);
 }
 
 /// Eq. 3-4: a solute particle's excitation grows at

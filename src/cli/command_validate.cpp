@@ -1,6 +1,7 @@
 // `strata validate NAME`: runs a validation scene, prints its table and a PASS|FAIL line.
 #include <iostream>
 
+#include "cuda/simulation.h"
 #include "src/cli/commands.h"
 #include "src/common/error.h"
 #include "src/validation/validation.h"
@@ -19,6 +20,7 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
         std::string name, device = "auto", csv;
         int resolution = 0;
         float cfl = 0.0f;
+        std::string solver = "wcsph";
         bool list = false;
     };
     auto opts = std::make_shared<Options>();
@@ -30,6 +32,8 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
                     "Particles across the scene's reference length (0 = default)");
     sub->add_option("--cfl", opts->cfl, "CFL number of the adaptive time step (0 = default)")
         ->check(CLI::Range(0.0f, 1.0f));
+    sub->add_option("--solver", opts->solver, "Pressure solver: wcsph|dfsph (fluid scenes)")
+        ->capture_default_str();
     sub->add_flag("--list", opts->list, "List the validation scenes");
     sub->callback([opts, &global] {
         if (opts->list || opts->name.empty()) {
@@ -45,6 +49,7 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
         vo.resolution = opts->resolution;
         vo.csvPath = opts->csv;
         vo.cfl = opts->cfl;
+        vo.solver = ParsePressureSolver(opts->solver, "--solver");
         vo.quiet = global.quiet;
         const ValidationResult r = RunValidation(opts->name, vo);
         std::cout << r.table << r.Verdict() << std::endl;

@@ -74,8 +74,16 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.sim.viscosity; }},
     {"sim.wall_friction", "-", "No-slip friction of water against rock and walls",
      [](SceneConfig& c) -> ParamRef { return &c.sim.wallFriction; }},
-    {"sim.cfl", "-", "CFL number: dt <= cfl h / (c0 + vmax); smaller is slower and more accurate",
+    {"sim.cfl", "-",
+     "CFL number: wcsph dt <= cfl h / (c0 + vmax), dfsph dt <= cfl spacing / vmax; smaller is "
+     "slower and more accurate",
      [](SceneConfig& c) -> ParamRef { return &c.sim.cfl; }},
+    {"sim.solver", "-",
+     "Pressure solver: wcsph (weakly compressible, explicit) or dfsph (divergence-free, "
+     "iterative, larger steps)",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.solver; }},
+    {"sim.dt_max", "s", "Largest time step, whatever the CFL condition allows",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.dtMax; }},
     {"sim.frame_interval", "s", "Time between time-lapse frames (0 = none)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.frameInterval; }},
     {"sim.dissolution", "-", "Erode rock (false: water only)",

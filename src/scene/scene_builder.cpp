@@ -44,6 +44,10 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     const double d = config.SoluteSpacing();
     if (!(d > 0)) throw UsageError("sim.spacing", "particle spacing must be positive");
     if (!(config.sim.erosionDepth > 0)) throw UsageError("sim.erosion_depth", "must be positive");
+    if (!(config.sim.cfl > 0 && config.sim.cfl <= 1))
+        throw UsageError("sim.cfl", "the CFL number must be in (0, 1]");
+    if (!(config.sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
+    ParsePressureSolver(config.sim.solver, "sim.solver");
     const double sizeX = (terrain.width - 1) * terrain.cellSizeX;
     const double sizeY = (terrain.height - 1) * terrain.cellSizeY;
     L.spacing = d;
@@ -198,6 +202,8 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
         sc.sph.viscosityAlpha = float(config.sim.viscosity);
         sc.sph.wallFriction = float(config.sim.wallFriction);
         sc.sph.cflNumber = float(config.sim.cfl);
+        sc.sph.dtMax = float(config.sim.dtMax);
+        sc.sph.solver = ParsePressureSolver(config.sim.solver, "sim.solver");
         sc.sph.periodicX = periodicX;
         sc.sph.periodicY = periodicY;
         sc.dissolution.enabled = config.sim.dissolution;
@@ -222,7 +228,7 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
         return size_t(std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) *
                       std::ceil((ceiling - L.zLow) / h + 2));
     }();
-    e.bytes = EngineBytes(e.Total(), cells);
+    e.bytes = EngineBytes(e.Total(), cells, ParsePressureSolver(config.sim.solver, "sim.solver"));
     return e;
 }
 

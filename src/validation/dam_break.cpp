@@ -49,6 +49,7 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
     // alpha_b = 0.1 gives at L/d = 20), so refining the particles does not thin the friction.
     config.sph.wallViscosity = 0.1f * (2.0f * L / 20.0f) * config.sph.soundSpeed * 0.125f;
     if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
+    config.sph.solver = options.solver;
     config.dissolution.enabled = false;
     Simulation sim(config, particles);
 
@@ -75,7 +76,8 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
     std::ostringstream t;
     t << "dam-break: " << sim.fluidCount() << " fluid + " << sim.solidCount()
       << " wall particles, L/d = " << res << ", " << sim.stats().steps << " steps, dt "
-      << sim.stats().dtMin << ".." << sim.stats().dtMax << " s, device "
+      << sim.stats().dtMin << ".." << sim.stats().dtMax << " s, "
+      << PressureSolverName(config.sph.solver) << SolverIterations(sim.stats()) << ", device "
       << DeviceDescription(options.backend) << "\n";
     t << "  T      Z_exp   Z_sim   rel_error\n";
     double worst = 0.0;

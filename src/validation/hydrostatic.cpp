@@ -24,6 +24,7 @@ ValidationResult RunHydrostatic(const ValidationOptions& options) {
     config.sph = MakeSphParams(d, std::sqrt(2.0f * 9.81f * depth), domain);
     config.sph.viscosityAlpha = 0.1f;  // damps the settling oscillation; a static test
     if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
+    config.sph.solver = options.solver;
     config.dissolution.enabled = false;
     Simulation sim(config, particles);
 
@@ -52,7 +53,7 @@ ValidationResult RunHydrostatic(const ValidationOptions& options) {
             // Interior only: the kernel is truncated within h of the free surface and walls.
             if (x.x < h || x.x > width - h || x.y < h || x.y > width - h) continue;
             const float rho = snap.density[i];
-            const float p = config.sph.Stiffness() * (std::pow(rho / rho0, 7.0f) - 1.0f);
+            const float p = snap.pressure[i];  // from the solver: Tait (WCSPH) or the solves
             if (x.z < top - h && x.z > h) {
                 densityErrSum += std::fabs(rho - rho0) / rho0;
                 densityCount += 1;
@@ -71,7 +72,8 @@ ValidationResult RunHydrostatic(const ValidationOptions& options) {
     std::ostringstream t;
     t << "hydrostatic: " << sim.fluidCount() << " fluid + " << sim.solidCount()
       << " wall particles, spacing " << d << " m, " << sim.stats().steps << " steps, dt "
-      << sim.stats().dtMin << ".." << sim.stats().dtMax << " s, device "
+      << sim.stats().dtMin << ".." << sim.stats().dtMax << " s, "
+      << PressureSolverName(config.sph.solver) << SolverIterations(sim.stats()) << ", device "
       << DeviceDescription(options.backend) << "\n";
     t << "  depth_m  p_sim_Pa  p_ref_Pa  rel_error\n";
     double worst = 0.0;

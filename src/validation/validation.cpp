@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cuda/simulation.h"
 #include "src/common/error.h"
 
 namespace strata {
@@ -20,9 +21,9 @@ std::string ValidationResult::Verdict() const {
 const std::vector<ValidationScene>& ValidationScenes() {
     static const std::vector<ValidationScene> scenes = {
         {"hydrostatic", "water at rest in a tank: density error and pressure against rho g d", 20,
-         16, &RunHydrostatic},
+         16, &RunHydrostatic, true},
         {"dam-break", "collapsing water column (L wide, 2L high) against Martin & Moyce 1952", 40,
-         20, &RunDamBreak},
+         20, &RunDamBreak, true},
         {"shapes", "sphere, cube and spiky cube of equal volume in stirred water: T(E0) vs Eq. 7",
          8, 8, &RunShapes},
         {"calibrate", "Eq. 7 fitted on the shapes sweep predicts a held-out cylinder's time", 8, 8,
@@ -44,6 +45,10 @@ ValidationResult RunValidation(const std::string& name, const ValidationOptions&
         if (name == s.name) {
             ValidationOptions o = options;
             if (o.resolution <= 0) o.resolution = s.defaultResolution;
+            if (o.solver != PressureSolver::Wcsph && !s.solverChoice)
+                throw UsageError(
+                    "--solver",
+                    "validation '" + name + "' runs WCSPH only (its tank is calibrated for it)");
             return s.run(o);
         }
         names += std::string(names.empty() ? "" : ", ") + s.name;
@@ -59,6 +64,17 @@ ValidationResult RunValidationAtCiSize(const std::string& name) {
             return s.run(o);
         }
     return RunValidation(name, {});  // throws the unknown-name UsageError
+}
+
+std::string SolverIterations(const TimeStepStats& s) {
+    if (s.densityIterations == 0 || s.steps == 0) return "";
+    std::ostringstream o;
+    o.precision(3);
+    o << " (" << double(s.densityIterations) / double(s.steps) << " density / "
+      << double(s.divergenceIterations) / double(s.steps)
+      << " divergence iterations per step, at most " << s.maxDensityIterations << ", "
+      << s.unconvergedSolves << " unconverged)";
+    return o.str();
 }
 
 void WriteCsv(const std::string& path, const std::string& header,

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cuda/platform.h"
+#include "cuda/sph_params.h"
 
 namespace strata {
 
@@ -15,6 +16,7 @@ struct ValidationOptions {
     int resolution = 0;
     std::string csvPath;  ///< where to write the simulated series ("" = none)
     float cfl = 0.0f;     ///< CFL number of the adaptive time step (0 = the scene's default)
+    PressureSolver solver = PressureSolver::Wcsph;
     bool quiet = false;
 };
 
@@ -34,6 +36,7 @@ struct ValidationScene {
     int defaultResolution;  ///< finishes within a few minutes on a 2-core machine
     int ciResolution;       ///< the size the test suite runs
     ValidationResult (*run)(const ValidationOptions&);
+    bool solverChoice = false;  ///< honours ValidationOptions::solver (else WCSPH only)
 };
 
 /// Every validation scene, in a fixed order.
@@ -57,6 +60,10 @@ ValidationResult RunResolution(const ValidationOptions& options);
 ValidationResult RunTimestep(const ValidationOptions& options);
 /// A three-layer block under a current: the weak middle layer recedes fastest.
 ValidationResult RunLayers(const ValidationOptions& options);
+
+struct TimeStepStats;
+/// " (N density / M divergence iterations per step, K unconverged)" for DFSPH runs, "" else.
+std::string SolverIterations(const TimeStepStats& stats);
 
 /// Writes rows to a CSV file atomically (temp + rename); throws strata::Error on failure.
 void WriteCsv(const std::string& path, const std::string& header,

@@ -12,7 +12,7 @@ namespace strata {
 namespace {
 
 /// A small dam break with a dissolving block: exercises every pass of the step.
-SimulationConfig SmallScene(Backend backend, HostParticles& particles) {
+SimulationConfig SmallScene(Backend backend, PressureSolver solver, HostParticles& particles) {
     const float d = 0.05f;
     const Box domain{{0, 0, 0}, {2.0f, 0.4f, 1.0f}};
     AddLattice(particles, Box{{0, 0, 0}, {0.6f, 0.4f, 0.8f}}, d, ParticleKind::Fluid);
@@ -25,13 +25,14 @@ SimulationConfig SmallScene(Backend backend, HostParticles& particles) {
     c.backend = backend;
     c.sph = MakeSphParams(d, 4.0f, domain);
     c.sph.periodicY = true;
+    c.sph.solver = solver;
     c.dissolution.soluteSpacing = d;
     return c;
 }
 
-HostParticles RunSteps(Backend backend, int steps) {
+HostParticles RunSteps(Backend backend, int steps, PressureSolver solver) {
     HostParticles p;
-    const SimulationConfig c = SmallScene(backend, p);
+    const SimulationConfig c = SmallScene(backend, solver, p);
     Simulation sim(c, p);
     for (int i = 0; i < steps; ++i) sim.Step();
     return sim.Snapshot();
@@ -42,9 +43,19 @@ bool BitwiseEqual(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-TEST(Determinism, SameSceneSameBitsOnCpu) {
-    const HostParticles a = RunSteps(Backend::Cpu, 300);
-    const HostParticles b = RunSteps(Backend::Cpu, 300);
+/// Every test runs with both pressure solvers (DFSPH adds iterative solves whose stopping test
+/// is a reduction: it must be ordered for the iteration counts, and so the bits, to repeat).
+class Determinism : public ::testing::TestWithParam<PressureSolver> {};
+
+INSTANTIATE_TEST_SUITE_P(Solvers, Determinism,
+                         ::testing::Values(PressureSolver::Wcsph, PressureSolver::Dfsph),
+                         [](const auto& info) {
+                             return std::string(PressureSolverName(info.param));
+                         });
+
+TEST_P(Determinism, SameSceneSameBitsOnCpu) {
+    const HostParticles a = RunSteps(Backend::Cpu, 300, GetParam());
+    const HostParticles b = RunSteps(Backend::Cpu, 300, GetParam());
     EXPECT_TRUE(BitwiseEqual(a.pos, b.pos));
     EXPECT_TRUE(BitwiseEqual(a.vel, b.vel));
     EXPECT_TRUE(BitwiseEqual(a.energy, b.energy));
@@ -55,10 +66,10 @@ TEST(Determinism, SameSceneSameBitsOnCpu) {
                              << *std::max_element(a.energy.begin(), a.energy.end());
 }
 
-TEST(Determinism, SameSceneSameBitsOnCuda) {
+TEST_P(Determinism, SameSceneSameBitsOnCuda) {
     if (!CudaUsable()) GTEST_SKIP() << "no usable CUDA device: GPU determinism not checked here";
-    const HostParticles a = RunSteps(Backend::Cuda, 300);
-    const HostParticles b = RunSteps(Backend::Cuda, 300);
+    const HostParticles a = RunSteps(Backend::Cuda, 300, GetParam());
+    const HostParticles b = RunSteps(Backend::Cuda, 300, GetParam());
     EXPECT_TRUE(BitwiseEqual(a.pos, b.pos));
     EXPECT_TRUE(BitwiseEqual(a.vel, b.vel));
     EXPECT_TRUE(BitwiseEqual(a.energy, b.energy));
@@ -66,11 +77,11 @@ TEST(Determinism, SameSceneSameBitsOnCuda) {
 
 /// CPU and CUDA agree after 100 steps: positions within 1e-4 of the spacing (RMS) and 1e-2
 /// (max). They differ only by float rounding (nvcc contracts to FMA), which SPH amplifies.
-TEST(Determinism, CpuAndCudaAgree) {
+TEST_P(Determinism, CpuAndCudaAgree) {
     if (!CudaUsable()) GTEST_SKIP() << "no usable CUDA device: CPU/GPU agreement not checked here";
     const int steps = 100;
-    const HostParticles a = RunSteps(Backend::Cpu, steps);
-    const HostParticles b = RunSteps(Backend::Cuda, steps);
+    const HostParticles a = RunSteps(Backend::Cpu, steps, GetParam());
+    const HostParticles b = RunSteps(Backend::Cuda, steps, GetParam());
     ASSERT_EQ(a.size(), b.size());
     const float d = 0.05f;
     double sum2 = 0.0, worst = 0.0;
@@ -80,8 +91,8 @@ TEST(Determinism, CpuAndCudaAgree) {
         worst = std::max(worst, e);
     }
     const double rms = std::sqrt(sum2 / a.size());
-    std::printf("CPU vs CUDA after %d steps: RMS %.3g m, max %.3g m (spacing %.3g m)\n", steps, rms,
-                worst, d);
+    std::printf("CPU vs CUDA (%s) after %d steps: RMS %.3g m, max %.3g m (spacing %.3g m)\n",
+                PressureSolverName(GetParam()), steps, rms, worst, d);
     EXPECT_LT(rms, 1e-4 * d);
     EXPECT_LT(worst, 1e-2 * d);
 }

@@ -18,6 +18,30 @@ TEST(Validation, DamBreakAgainstMartinMoyce) {
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 
+/// The divergence-free solver passes the same checks (at a smaller size: its steps cost more).
+ValidationResult RunDfsph(const std::string& name, int resolution) {
+    ValidationOptions o;
+    o.resolution = resolution;
+    o.solver = PressureSolver::Dfsph;
+    return RunValidation(name, o);
+}
+
+TEST(Validation, HydrostaticWithDfsph) {
+    const ValidationResult r = RunDfsph("hydrostatic", 12);
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+}
+
+TEST(Validation, DamBreakWithDfsph) {
+    const ValidationResult r = RunDfsph("dam-break", 16);
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+}
+
+TEST(Validation, SolverChoiceOnlyWhereHonoured) {
+    ValidationOptions o;
+    o.solver = PressureSolver::Dfsph;
+    EXPECT_THROW(RunValidation("shapes", o), UsageError);
+}
+
 TEST(Validation, UnknownNameIsAUsageError) {
     EXPECT_THROW(RunValidation("no-such-scene", {}), Error);
 }
