@@ -45,8 +45,9 @@ struct SweepOptions {
     std::vector<double> spacings{0.7, 0.5, 0.4};  ///< m, presets
     std::vector<int> resolutions{12, 16, 20};     ///< L/d, dam break
     std::vector<double> cfls{0.4, 0.1};
-    std::vector<std::string> solvers{"wcsph"};
+    std::vector<std::string> solvers{"wcsph", "dfsph"};
     double duration = 6.0;  ///< simulated s, presets (the dam break always runs to T = 3)
+    double dtMax = 0.0;     ///< s, presets' largest time step (0 = the preset's own)
     std::string out = "out/sweep";
     std::string plotScript = STRATA_SWEEP_PLOT_SCRIPT;
 };
@@ -126,27 +127,17 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
 
 // --- The solver axis ----------------------------------------------------------------------
 
-/// Routes the dam break's pressure solver choice into its validation options: the one place to
-/// wire DFSPH up once ValidationOptions carries a solver field. Today RunDamBreak has only
-/// WCSPH, so any other name is refused.
+/// Routes the dam break's pressure solver choice into its validation options (an unknown name
+/// is a usage error naming --solvers).
 void SetDamBreakSolver(ValidationOptions& options, const std::string& solver) {
-    (void)options;  // the field does not exist yet: options.solver = solver;
-    if (solver == "wcsph") return;
-    throw UsageError("--solvers", "the dam break has no pressure solver '" + solver +
-                                      "' yet (only wcsph; ValidationOptions has no solver field)");
+    options.solver = ParsePressureSolver(solver, "--solvers");
 }
 
-/// The preset overrides of one run. `sim.solver` is passed where the parameter table knows it;
-/// before DFSPH lands it does not, and WCSPH (the only solver) runs without the override.
-std::vector<std::string> PresetOverrides(const RunSpec& r, double duration) {
+/// The preset overrides of one run; `dtMax` > 0 replaces the preset's largest time step.
+std::vector<std::string> PresetOverrides(const RunSpec& r, double duration, double dtMax) {
     std::vector<std::string> o{"sim.spacing=" + Num(r.spacing, 9), "sim.cfl=" + Num(r.cfl, 9),
-                               "sim.duration=" + Num(duration, 9)};
-    if (FindSceneParam("sim.solver"))
-        o.push_back("sim.solver=" + r.solver);
-    else if (r.solver != "wcsph")
-        throw UsageError("--solvers", "solver '" + r.solver +
-                                          "': this strata has no preset key sim.solver yet "
-                                          "(only wcsph)");
+                               "sim.duration=" + Num(duration, 9), "sim.solver=" + r.solver};
+    if (dtMax > 0) o.push_back("sim.dt_max=" + Num(dtMax, 9));
     return o;
 }
 
@@ -211,7 +202,7 @@ std::vector<RunSpec> PlanRuns(const SweepOptions& o) {
                         RunSpec r = Spec(scene, solver, s, cfl);
                         r.reference = solver == o.solvers.front() && s == finest && cfl == minCfl;
                         SceneConfig check = config;  // bad values fail now, not mid-sweep
-                        for (const std::string& kv : PresetOverrides(r, o.duration))
+                        for (const std::string& kv : PresetOverrides(r, o.duration, o.dtMax))
                             ApplyOverride(check, kv);
                         runs.push_back(r);
                     }
@@ -241,7 +232,7 @@ void RunPreset(const SweepOptions& o, RunResult& r) {
     e.preset = r.spec.scene;
     e.output = r.runDir;
     e.device = o.device;
-    e.overrides = PresetOverrides(r.spec, o.duration);
+    e.overrides = PresetOverrides(r.spec, o.duration, o.dtMax);
     // Step-loop timing from the progress callback, which runs after every step.
     using Clock = std::chrono::steady_clock;
     std::optional<Clock::time_point> firstStep, lastStep;
@@ -667,6 +658,9 @@ int main(int argc, char** argv) {
     app.add_option("--solvers", o.solvers, "Pressure solvers (wcsph; dfsph once it lands)")
         ->delimiter(',')
         ->capture_default_str();
+    app.add_option("--dt-max", o.dtMax,
+                   "Largest time step of the preset runs in s (0 = the preset's own, 5 ms: it "
+                   "caps both solvers' CFL steps at coarse spacings)");
     app.add_option("--duration", o.duration, "Simulated seconds of each preset run")
         ->capture_default_str();
     app.add_option("--out", o.out, "Output directory")->capture_default_str();

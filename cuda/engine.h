@@ -23,6 +23,7 @@ struct StepProbe {
 struct StepOutcome {
     bool dissolvedAny = false;
     int densityIterations = 0;  ///< DFSPH's density solve (0 for WCSPH)
+    int clampedAtDomain = 0;    ///< fluid particles kept from leaving the domain this step
     bool densityConverged = true;
 };
 

@@ -70,8 +70,8 @@ void RunKick(Exec& ex, int n, ParticleView p, float dt) {
     ex.For(n, [=] STRATA_HD(int i) { KickAt(i, p, dt); });
 }
 template <class Exec>
-void RunDrift(Exec& ex, int n, ParticleView p, StepConstants c, float dt) {
-    ex.For(n, [=] STRATA_HD(int i) { DriftAt(i, p, c, dt); });
+void RunDrift(Exec& ex, int n, ParticleView p, StepConstants c, float dt, int* clamped) {
+    ex.For(n, [=] STRATA_HD(int i) { DriftAt(i, p, c, dt, clamped); });
 }
 template <class Exec>
 void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, DissolutionParams d,
@@ -79,8 +79,8 @@ void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, D
     ex.For(n, [=] STRATA_HD(int i) { DissolveAt(i, p, g, c, d, dt, t, flag); });
 }
 template <class Exec>
-void RunIntegrate(Exec& ex, int n, ParticleView p, StepConstants c, float dt) {
-    ex.For(n, [=] STRATA_HD(int i) { IntegrateAt(i, p, c, dt); });
+void RunIntegrate(Exec& ex, int n, ParticleView p, StepConstants c, float dt, int* clamped) {
+    ex.For(n, [=] STRATA_HD(int i) { IntegrateAt(i, p, c, dt, clamped); });
 }
 template <class Exec>
 void RunNeighbourCount(Exec& ex, int n, ParticleView p, GridView g, float h2, int* counts) {
@@ -149,7 +149,7 @@ class EngineImpl final : public StepEngine {
         orderSorted_ = DeviceBuffer<uint32_t>(b, n);
         cellStart_ = DeviceBuffer<uint32_t>(b, cfg_.grid.CellCount());
         cellEnd_ = DeviceBuffer<uint32_t>(b, cfg_.grid.CellCount());
-        scalars_ = DeviceBuffer<int>(b, 2);
+        scalars_ = DeviceBuffer<int>(b, 3);
         if (dfsph) {
             ex_.Fill(reinterpret_cast<uint32_t*>(cur_.kSum.data()), 0u, 2 * n);
             invDiagonal_ = DeviceBuffer<float>(b, n);
@@ -202,16 +202,19 @@ class EngineImpl final : public StepEngine {
                         scalars_.data() + 1);
             out.dissolvedAny = ex_.ReadInt(scalars_.data() + 1) != 0;
         }
+        int* clamped = scalars_.data() + 2;
+        ex_.Fill(reinterpret_cast<uint32_t*>(clamped), 0u, 1);
         if (cfg_.solver == PressureSolver::Dfsph) {
             RunKick(ex_, active_, View(), dt);
             const SolveReport s = Solve(dt, false);
             out.densityIterations = s.iterations;
             out.densityConverged = s.converged;
-            RunDrift(ex_, active_, View(), cfg_.constants, dt);
+            RunDrift(ex_, active_, View(), cfg_.constants, dt, clamped);
             lastDt_ = dt;
         } else {
-            RunIntegrate(ex_, active_, View(), cfg_.constants, dt);
+            RunIntegrate(ex_, active_, View(), cfg_.constants, dt, clamped);
         }
+        out.clampedAtDomain = ex_.ReadInt(clamped);
         return out;
     }
 
@@ -336,7 +339,8 @@ class EngineImpl final : public StepEngine {
     DeviceBuffer<Vec4> acc_;
     DeviceBuffer<Vec2> stats_;
     DeviceBuffer<uint32_t> keys_, keysSorted_, order_, orderSorted_, cellStart_, cellEnd_;
-    DeviceBuffer<int> scalars_;  ///< [0] active count, [1] "something dissolved" flag
+    /// [0] active count, [1] "something dissolved" flag, [2] particles clamped at the domain
+    DeviceBuffer<int> scalars_;
     // DFSPH only (empty for WCSPH): 1 / a_i, k_i of the current iteration, per-particle residual.
     DeviceBuffer<float> invDiagonal_, k_;
     DeviceBuffer<double> residual_;

@@ -52,4 +52,14 @@ STRATA_HD inline float Norm2(Vec3 a) { return Dot(a, a); }
 STRATA_HD inline Vec3 Xyz(Vec4 a) { return {a.x, a.y, a.z}; }
 STRATA_HD inline Vec4 MakeVec4(Vec3 a, float w) { return {a.x, a.y, a.z, w}; }
 
+/// Integer atomic increment on either backend. Integer sums do not depend on the order of the
+/// additions, so counters stay deterministic (unlike float atomics, which the core never uses).
+STRATA_HD inline void AtomicIncrement(int* counter) {
+#if defined(__CUDA_ARCH__)
+    atomicAdd(counter, 1);
+#else
+    __atomic_fetch_add(counter, 1, __ATOMIC_RELAXED);
+#endif
+}
+
 }  // namespace strata

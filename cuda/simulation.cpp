@@ -205,6 +205,7 @@ void Simulation::Step(double timeLimit) {
     stats_.densityIterations += outcome.densityIterations;
     stats_.maxDensityIterations = std::max(stats_.maxDensityIterations, outcome.densityIterations);
     stats_.unconvergedSolves += !probe.divergenceConverged + !outcome.densityConverged;
+    stats_.clampedAtDomain += outcome.clampedAtDomain;
     stats_.time += dt;
     stats_.steps += 1;
     stats_.lastDt = dt;

@@ -28,6 +28,8 @@ struct TimeStepStats {
     long densityIterations = 0, divergenceIterations = 0;
     int maxDensityIterations = 0;
     long unconvergedSolves = 0;
+    /// Particle-steps in which water would have left the domain and was held on its face.
+    long clampedAtDomain = 0;
 };
 
 class Simulation {

@@ -170,8 +170,11 @@ STRATA_HD inline void KickAt(int i, const ParticleView& p, float dt) {
 }
 
 /// The position half: x += dt v for fluid particles, then the river's outflow-to-inflow
-/// recycling, periodic wrapping and the box walls' safety clamp.
-STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants& c, float dt) {
+/// recycling, periodic wrapping and the domain's safety clamp. Water that would leave the domain
+/// is kept on its face (its outward velocity removed) and counted in `*clamped`: nothing is
+/// lost silently, and the run reports how much water pressed against an open face.
+STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants& c, float dt,
+                              int* clamped) {
     Vec4 x4 = p.pos[i];
     if (KindOf(x4) != int(ParticleKind::Fluid)) return;
     Vec3 v = Xyz(p.vel[i]);
@@ -185,7 +188,8 @@ STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants&
         }
     }
     const Box& d = c.domain;
-    auto keepInside = [](float& xc, float& vc, float lo, float hi, bool periodic) {
+    bool outside = false;
+    auto keepInside = [&outside](float& xc, float& vc, float lo, float hi, bool periodic) {
         if (periodic) {
             const float len = hi - lo;
             if (xc < lo) xc += len;
@@ -195,23 +199,27 @@ STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants&
         if (xc < lo) {
             xc = lo;
             vc = vc < 0.0f ? 0.0f : vc;
+            outside = true;
         }
         if (xc > hi) {
             xc = hi;
             vc = vc > 0.0f ? 0.0f : vc;
+            outside = true;
         }
     };
     keepInside(x.x, v.x, d.lo.x, d.hi.x, c.periodicX);
     keepInside(x.y, v.y, d.lo.y, d.hi.y, c.periodicY);
     keepInside(x.z, v.z, d.lo.z, d.hi.z, false);
+    if (outside) AtomicIncrement(clamped);
     p.pos[i] = MakeVec4(x, x4.w);
     p.vel[i] = MakeVec4(v, 0.0f);
 }
 
 /// WCSPH's semi-implicit Euler step: the kick, then the drift.
-STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConstants& c, float dt) {
+STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConstants& c, float dt,
+                                  int* clamped) {
     KickAt(i, p, dt);
-    DriftAt(i, p, c, dt);
+    DriftAt(i, p, c, dt, clamped);
 }
 
 /// Eq. 3-4: a solute particle's excitation grows at

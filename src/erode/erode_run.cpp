@@ -1,6 +1,7 @@
 // The erode job: preset -> terrain -> particles -> simulation -> eroded heightmap, masks, solid.
 #include "src/erode/erode_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -107,7 +108,14 @@ std::string ErodeSummary::Text() const {
       << counts.shell << " rock shell, " << counts.boundary << " walls; "
       << double(counts.bytes) / (1 << 20) << " MiB\n";
     s << "simulated " << steps.time << " s in " << steps.steps << " steps (dt " << steps.dtMin
-      << ".." << steps.dtMax << " s), wall " << wallSeconds << " s\n";
+      << ".." << steps.dtMax << " s), wall " << wallSeconds << " s, solver " << config.sim.solver;
+    if (steps.densityIterations > 0)
+        s << " (" << double(steps.densityIterations) / double(std::max(steps.steps, 1L))
+          << " density iterations per step, " << steps.unconvergedSolves << " unconverged)";
+    s << "\n";
+    if (steps.clampedAtDomain > 0)
+        s << "water held at the domain's faces: " << steps.clampedAtDomain
+          << " particle-steps (it would have left the simulated box; none was lost)\n";
     s << "dissolved particles: " << eroded.dissolvedParticles << "\n";
     s << "layer                  sampled_m3  dissolved_m3  fraction\n";
     for (const LayerTally& t : eroded.layers) {

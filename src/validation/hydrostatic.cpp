@@ -95,6 +95,7 @@ ValidationResult RunHydrostatic(const ValidationOptions& options) {
     r.value = worst;
     r.target = "<=0.05 and density_error<0.01";
     r.pass = worst <= 0.05 && densityErr < 0.01;
+    r.figures = {{"pressure_error", worst}, {"density_error", densityErr}};
     if (!options.csvPath.empty()) WriteCsv(options.csvPath, "depth,p_sim,p_ref", rows);
     return r;
 }

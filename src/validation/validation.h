@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cuda/platform.h"
@@ -25,9 +26,12 @@ struct ValidationResult {
     bool pass = false;
     std::string metric;  ///< e.g. "max_rel_error"
     double value = 0.0;
-    std::string target;           ///< e.g. "<= 0.10"
-    std::string table;            ///< the comparison table, printed before the verdict
-    std::string Verdict() const;  ///< "PASS|FAIL NAME: metric=value target=..."
+    std::string target;  ///< e.g. "<= 0.10"
+    std::string table;   ///< the comparison table, printed before the verdict
+    /// Named figures besides the metric (e.g. hydrostatic's density_error), for tests.
+    std::vector<std::pair<std::string, double>> figures;
+    double Figure(const std::string& name) const;  ///< NaN when absent
+    std::string Verdict() const;                   ///< "PASS|FAIL NAME: metric=value target=..."
 };
 
 struct ValidationScene {

@@ -48,10 +48,40 @@ TEST(DrivingForces, RiverRecyclesOutflowToInflowWithTheInflowVelocity) {
     c.forces.river.inflowPlane = 0.5f;
     c.forces.river.outflowPlane = 9.9f;
     c.forces.river.inflowVelocity = {0.8f, 0, 0};
-    IntegrateAt(0, p, c, 0.1f);  // x = 9.95 + 0.1 = 10.05 > 9.9: back by 9.4
+    int clamped = 0;
+    IntegrateAt(0, p, c, 0.1f, &clamped);  // x = 9.95 + 0.1 = 10.05 > 9.9: back by 9.4
     EXPECT_NEAR(pos.x, 10.05f - 9.4f, 1e-5f);
     EXPECT_FLOAT_EQ(vel.x, 0.8f);
     EXPECT_FLOAT_EQ(vel.y, 0.0f);
+    EXPECT_EQ(clamped, 0);  // recycled, not clamped
+}
+
+/// Water thrown at a face of the domain that has no wall is held on the face, never lost, and
+/// every such particle-step is counted (the run reports it).
+TEST(Stability, WaterLeavingTheDomainIsCountedNotLost) {
+    const float d = 0.05f;
+    const Box domain{{0, 0, 0}, {1.0f, 0.4f, 1.0f}};
+    HostParticles p;
+    AddLattice(p, Box{{0.5f, 0, 0}, {0.9f, 0.4f, 0.3f}}, d, ParticleKind::Fluid);
+    for (Vec4& v : p.vel) v = {3.0f, 0, 0, 0};  // towards x = 1, where there is no wall
+    WallFaces faces;
+    faces.yLo = faces.yHi = faces.xHi = false;
+    AddBoxWalls(p, domain, d, 2, faces);
+    SimulationConfig c;
+    c.sph = MakeSphParams(d, 3.0f, domain);
+    c.sph.periodicY = true;
+    c.dissolution.enabled = false;
+    Simulation sim(c, p);
+    sim.AdvanceTo(0.3);
+    EXPECT_GT(sim.stats().clampedAtDomain, 0);
+    const HostParticles out = sim.Snapshot();
+    size_t fluid = 0;
+    for (const Vec4& x : out.pos) {
+        if (KindOf(x) != int(ParticleKind::Fluid)) continue;
+        ++fluid;
+        EXPECT_LE(x.x, domain.hi.x);
+    }
+    EXPECT_EQ(fluid, sim.fluidCount());
 }
 
 /// A small quasi-2-D dam break (periodic in y) for the stability checks.
