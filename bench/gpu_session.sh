@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# One device call: build (core-only + CUDA), GPU tests, benchmark (both pressure solvers),
-# validations, the finer coastal-arch, and an Nsight Compute summary of the step kernels.
-# Every stage runs under a share of one overall deadline, so a slow stage cannot eat the call.
-# Logs go to $OUT.
+# One device call: build (core-only + CUDA), GPU tests, benchmark (both pressure solvers), the
+# finer coastal-arch, the dam break at L/d = 100, an Nsight Compute summary of the step kernels
+# and, with the time left, the speed/error sweep. Every stage runs under a share of one overall
+# deadline, so a slow stage cannot eat the call. Logs go to stdout; $OUT gets only the few files
+# worth fetching (sweep CSV/Markdown, the dam-break series, the ncu report).
 set -uo pipefail
 out=${OUT:-/tmp/strata-gpu}
+logs=/tmp/strata-gpu-logs
+mkdir -p "$out" "$logs"
 deadline=${STRATA_GPU_DEADLINE:-560}
-bash bench/gpu_run.sh || exit 1
+OUT=$logs bash bench/gpu_run.sh || exit 1
 log() { echo "== $* (t = ${SECONDS} s)"; }
 # within N CMD...: runs CMD for at most N seconds, and never past the deadline.
 within() {
@@ -17,25 +20,29 @@ within() {
   timeout "$n" "$@"
 }
 log tests
-within 100 ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*' 2>&1 |
-  grep -E "OK|FAIL|CPU vs CUDA|SKIP" | tee "$out/gpu_tests.txt"
+within 80 ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*' 2>&1 |
+  grep -E "OK|FAIL|CPU vs CUDA|SKIP"
 log bench cuda wcsph
-within 90 ./build-gpu/strata_bench --device cuda --steps 50 | tee "$out/bench_cuda.txt"
+within 70 ./build-gpu/strata_bench --device cuda --steps 50
 log bench cuda dfsph
-within 60 ./build-gpu/strata_bench --device cuda --solver dfsph --sizes 1000000 4000000 --steps 30 |
-  tee -a "$out/bench_cuda.txt"
-log validations
-within 60 ./build-gpu/strata validate dam-break --device cuda --resolution 100 --csv "$out/dam_break_100.csv" | tail -7 | tee "$out/validate.txt"
-within 50 ./build-gpu/strata validate dam-break --device cuda --solver dfsph --resolution 100 | tail -7 | tee -a "$out/validate.txt"
-within 40 ./build-gpu/strata validate hydrostatic --device cuda --resolution 40 | tail -8 | tee -a "$out/validate.txt"
-within 40 ./build-gpu/strata validate hydrostatic --device cuda --solver dfsph --resolution 40 | tail -8 | tee -a "$out/validate.txt"
+within 45 ./build-gpu/strata_bench --device cuda --solver dfsph --sizes 1000000 4000000 --steps 20
 log coastal-arch finer
-within 130 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset coastal-arch --device cuda \
-  --set sim.spacing=0.15 "$out/arch_0.15" 2>&1 | grep -E "particles|simulated|arch|layer|  |wall" | tee -a "$out/arch.txt"
+within 120 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset coastal-arch --device cuda \
+  --set sim.spacing=0.15 "$logs/arch_0.15" 2>&1 | grep -E "particles|simulated|arch|layer|  |wall|held"
+log dam-break L/d 100
+within 50 ./build-gpu/strata validate dam-break --device cuda --resolution 100 --csv "$out/dam_break_100.csv" | tail -7
 log ncu
 if command -v ncu >/dev/null; then
-  within 80 ncu --launch-skip 200 --launch-count 14 --section SpeedOfLight --section MemoryWorkloadAnalysis \
+  within 60 ncu --launch-skip 200 --launch-count 14 --section SpeedOfLight --section MemoryWorkloadAnalysis \
     ./build-gpu/strata_bench --device cuda --sizes 1000000 --steps 20 > "$out/ncu.txt" 2>&1
-  grep -E "ForEachKernel|DeviceRadix|Memory Throughput|Compute \(SM\)|Duration|L1/TEX Hit|L2 Hit|DRAM Throughput" "$out/ncu.txt" | head -120
+  grep -E "ForEachKernel|DeviceRadix|Memory Throughput|Compute \(SM\)|Duration|DRAM Throughput" "$out/ncu.txt" | head -60
 fi
+log sweep
+within 150 ./build-gpu/strata_sweep --device cuda --spacings 0.3,0.2,0.15 --cfls 0.4,0.2 \
+  --solvers wcsph,dfsph --resolutions 20,40,60 --duration 8 --dt-max 0.02 --out "$logs/sweep" | grep -vE "^\s+ok" | tail -45
+cp "$logs"/sweep/sweep.csv "$out/sweep_gpu.csv" 2>/dev/null
+cp "$logs"/sweep/sweep.md "$out/sweep_gpu.md" 2>/dev/null
+log dfsph validations
+within 45 ./build-gpu/strata validate dam-break --device cuda --solver dfsph --resolution 100 | tail -7
+within 30 ./build-gpu/strata validate hydrostatic --device cuda --resolution 40 | tail -8
 log done

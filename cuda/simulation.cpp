@@ -108,6 +108,11 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
                     std::to_string(particles.size()) + " particles exceed the core's limit");
     if (!(sph.supportRadius > 0.0f) || !(sph.spacing > 0.0f))
         throw Error("scene", "particle spacing and support radius must be positive");
+    // Above 1 the explicit step outruns the information it integrates: at 1.5 the hard-cfl-edge
+    // scene finished without error but created ~20 % mechanical energy. Refused, not run.
+    if (!(sph.cflNumber > 0.0f && sph.cflNumber <= 1.0f))
+        throw Error("scene", "CFL number " + std::to_string(sph.cflNumber) +
+                                 " is outside (0, 1]: the run would be unstable or wrong");
     for (const Vec4& p : particles.pos) {
         const int k = KindOf(p);
         fluidCount_ += k == int(ParticleKind::Fluid);

@@ -113,6 +113,12 @@ std::string ErodeSummary::Text() const {
         s << " (" << double(steps.densityIterations) / double(std::max(steps.steps, 1L))
           << " density iterations per step, " << steps.unconvergedSolves << " unconverged)";
     s << "\n";
+    // WCSPH's density error grows as Mach^2: at c0 = 10 vmax it stays near 1 %.
+    const double mach = steps.maxSpeed / (10.0 * std::max(config.sim.maxSpeed, 0.1));
+    s << "fastest water " << steps.maxSpeed << " m/s = Mach " << mach << " (sound speed 10 x "
+      << "sim.max_speed)";
+    if (mach > 0.1) s << ": above 0.1, compression exceeds ~1 %; raise sim.max_speed";
+    s << "\n";
     if (steps.clampedAtDomain > 0)
         s << "water held at the domain's faces: " << steps.clampedAtDomain
           << " particle-steps (it would have left the simulated box; none was lost)\n";

@@ -9,121 +9,118 @@
 
 #include "cuda/simulation.h"
 #include "src/common/error.h"
+#include "src/validation/hard_cases.h"
 
 namespace strata {
 
 std::string ValidationResult::Verdict() const {
-  std::ostringstream s;
-  s << (pass ? "PASS " : "FAIL ") << name << ": " << metric << "=" << value
-    << " target=" << target;
-  return s.str();
+    std::ostringstream s;
+    s << (pass ? "PASS " : "FAIL ") << name << ": " << metric << "=" << value
+      << " target=" << target;
+    return s.str();
 }
 
-double ValidationResult::Figure(const std::string &figure) const {
-  for (const auto &[n, v] : figures)
-    if (n == figure)
-      return v;
-  return std::nan("");
+double ValidationResult::Figure(const std::string& figure) const {
+    for (const auto& [n, v] : figures)
+        if (n == figure) return v;
+    return std::nan("");
 }
 
-const std::vector<ValidationScene> &ValidationScenes() {
-  static const std::vector<ValidationScene> scenes = {
-      {"hydrostatic",
-       "water at rest in a tank: density error and pressure against rho g d",
-       20, 16, &RunHydrostatic, true},
-      {"dam-break",
-       "collapsing water column (L wide, 2L high) against Martin & Moyce 1952",
-       40, 20, &RunDamBreak, true},
-      {"shapes",
-       "sphere, cube and spiky cube of equal volume in stirred water: T(E0) vs "
-       "Eq. 7",
-       8, 8, &RunShapes},
-      {"calibrate",
-       "Eq. 7 fitted on the shapes sweep predicts a held-out cylinder's time",
-       8, 8, &RunCalibrate},
-      {"sampling",
-       "solute sampled 2x finer, fluid unchanged: dissolved fraction "
-       "difference",
-       8, 8, &RunSampling},
-      {"resolution",
-       "fluid and solute both 2x coarser: dissolved fraction difference", 8, 8,
-       &RunResolution},
-      {"timestep", "time step halved: change of the dissolution time", 8, 8,
-       &RunTimestep},
-      {"layers",
-       "three-layer block under a current: the weak middle layer recedes "
-       "fastest",
-       8, 6, &RunLayers},
-  };
-  return scenes;
+const std::vector<ValidationScene>& ValidationScenes() {
+    static const std::vector<ValidationScene> scenes = {
+        {"hydrostatic", "water at rest in a tank: density error and pressure against rho g d", 20,
+         16, &RunHydrostatic, true},
+        {"dam-break", "collapsing water column (L wide, 2L high) against Martin & Moyce 1952", 40,
+         20, &RunDamBreak, true},
+        {"shapes", "sphere, cube and spiky cube of equal volume in stirred water: T(E0) vs Eq. 7",
+         8, 8, &RunShapes},
+        {"calibrate", "Eq. 7 fitted on the shapes sweep predicts a held-out cylinder's time", 8, 8,
+         &RunCalibrate},
+        {"sampling", "solute sampled 2x finer, fluid unchanged: dissolved fraction difference", 8,
+         8, &RunSampling},
+        {"resolution", "fluid and solute both 2x coarser: dissolved fraction difference", 8, 8,
+         &RunResolution},
+        {"timestep", "time step halved: change of the dissolution time", 8, 8, &RunTimestep},
+        {"layers", "three-layer block under a current: the weak middle layer recedes fastest", 8, 6,
+         &RunLayers},
+        {"hard-waves", "violent waves (3x coastal-arch, 1 s period) against a vertical cliff", 12,
+         8, &RunHardWaves},
+        {"hard-impact", "water block falling 4 m onto rock at 8.9 m/s: survives, no energy created",
+         20, 10, &RunHardImpact},
+        {"hard-strata", "a bed thinner than the spacing, a bed of E0 = 0 and one of E0 = infinity",
+         20, 12, &RunHardStrata},
+        {"hard-utm", "one headland at the origin and at 500 km E, 5000 km N: identical results", 8,
+         5, &RunHardUtm},
+        {"hard-terrain",
+         "nodata holes, a 20 m spike, a 5 m pit, flat ground; impossible ones refused", 12, 8,
+         &RunHardTerrain},
+        {"hard-long-run",
+         "tiny tank at rest for 100k steps: density error bounded, no energy growth", 6, 6,
+         &RunHardLongRun},
+        {"hard-cfl-edge", "coarse dam break at CFL 0.8-1.0: stable or a clear error, never garbage",
+         10, 6, &RunHardCflEdge},
+    };
+    return scenes;
 }
 
-ValidationResult RunValidation(const std::string &name,
-                               const ValidationOptions &options) {
-  std::string names;
-  for (const ValidationScene &s : ValidationScenes()) {
-    if (name == s.name) {
-      ValidationOptions o = options;
-      if (o.resolution <= 0)
-        o.resolution = s.defaultResolution;
-      if (o.solver != PressureSolver::Wcsph && !s.solverChoice)
-        throw UsageError(
-            "--solver",
-            "validation '" + name +
-                "' runs WCSPH only (its tank is calibrated for it)");
-      return s.run(o);
+ValidationResult RunValidation(const std::string& name, const ValidationOptions& options) {
+    std::string names;
+    for (const ValidationScene& s : ValidationScenes()) {
+        if (name == s.name) {
+            ValidationOptions o = options;
+            if (o.resolution <= 0) o.resolution = s.defaultResolution;
+            if (o.solver != PressureSolver::Wcsph && !s.solverChoice)
+                throw UsageError(
+                    "--solver",
+                    "validation '" + name + "' runs WCSPH only (its tank is calibrated for it)");
+            return s.run(o);
+        }
+        names += std::string(names.empty() ? "" : ", ") + s.name;
     }
-    names += std::string(names.empty() ? "" : ", ") + s.name;
-  }
-  throw UsageError("validate",
-                   "unknown validation '" + name + "' (known: " + names + ")");
+    throw UsageError("validate", "unknown validation '" + name + "' (known: " + names + ")");
 }
 
-ValidationResult RunValidationAtCiSize(const std::string &name) {
-  for (const ValidationScene &s : ValidationScenes())
-    if (name == s.name) {
-      ValidationOptions o;
-      o.resolution = s.ciResolution;
-      return s.run(o);
+ValidationResult RunValidationAtCiSize(const std::string& name) {
+    for (const ValidationScene& s : ValidationScenes())
+        if (name == s.name) {
+            ValidationOptions o;
+            o.resolution = s.ciResolution;
+            return s.run(o);
+        }
+    return RunValidation(name, {});  // throws the unknown-name UsageError
+}
+
+std::string SolverIterations(const TimeStepStats& s) {
+    if (s.densityIterations == 0 || s.steps == 0) return "";
+    std::ostringstream o;
+    o.precision(3);
+    o << " (" << double(s.densityIterations) / double(s.steps) << " density / "
+      << double(s.divergenceIterations) / double(s.steps)
+      << " divergence iterations per step, at most " << s.maxDensityIterations << ", "
+      << s.unconvergedSolves << " unconverged)";
+    return o.str();
+}
+
+void WriteCsv(const std::string& path, const std::string& header,
+              const std::vector<std::vector<double>>& rows) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp);
+        if (!out) throw Error(path, "cannot write CSV file");
+        out << header << "\n";
+        out.precision(9);
+        for (const auto& row : rows) {
+            for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
+            out << "\n";
+        }
+        if (!out) throw Error(path, "write failed");
     }
-  return RunValidation(name, {}); // throws the unknown-name UsageError
-}
-
-std::string SolverIterations(const TimeStepStats &s) {
-  if (s.densityIterations == 0 || s.steps == 0)
-    return "";
-  std::ostringstream o;
-  o.precision(3);
-  o << " (" << double(s.densityIterations) / double(s.steps) << " density / "
-    << double(s.divergenceIterations) / double(s.steps)
-    << " divergence iterations per step, at most " << s.maxDensityIterations
-    << ", " << s.unconvergedSolves << " unconverged)";
-  return o.str();
-}
-
-void WriteCsv(const std::string &path, const std::string &header,
-              const std::vector<std::vector<double>> &rows) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out)
-      throw Error(path, "cannot write CSV file");
-    out << header << "\n";
-    out.precision(9);
-    for (const auto &row : rows) {
-      for (size_t i = 0; i < row.size(); ++i)
-        out << (i ? "," : "") << row[i];
-      out << "\n";
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::filesystem::remove(tmp);
+        throw Error(path, "cannot move CSV into place: " + ec.message());
     }
-    if (!out)
-      throw Error(path, "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw Error(path, "cannot move CSV into place: " + ec.message());
-  }
 }
 
-} // namespace strata
+}  // namespace strata

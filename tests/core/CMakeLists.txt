@@ -18,3 +18,12 @@ add_test(NAME strata_dissolution_tests COMMAND strata_dissolution_tests)
 # (the same runs take 1.8x longer with the default active wait; the results are identical).
 set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 1800
   ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# The hard cases of issue 6 at CI size (violent waves, impact, degenerate strata, UTM, awkward
+# terrain, a 100k-step run, the CFL edge): one process per case.
+add_executable(strata_hard_case_tests hard_cases_test.cpp)
+target_include_directories(strata_hard_case_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_hard_case_tests PRIVATE strata_validation strata_scene strata_core
+  GTest::gtest_main)
+gtest_discover_tests(strata_hard_case_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)

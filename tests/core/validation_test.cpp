@@ -35,7 +35,7 @@ TEST(Validation, HydrostaticWithDfsphKeepsDensity) {
 }
 
 TEST(Validation, DamBreakWithDfsph) {
-    const ValidationResult r = RunDfsph("dam-break", 16);
+    const ValidationResult r = RunDfsph("dam-break", 20);
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 

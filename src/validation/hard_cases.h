@@ -1,0 +1,163 @@
+// The hard cases (issue 6): scenes at the edge of what the solver handles, and the shared
+// bookkeeping that says whether a run stayed physical: density error, speed, energy, non-finite
+// values, particle counts, and any strata::Error the solver stopped with.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cuda/simulation.h"
+#include "src/strata/strata_model.h"
+#include "src/terrain/heightfield.h"
+#include "src/validation/validation.h"
+
+namespace strata {
+
+/// What one snapshot says about the fluid.
+struct FluidStats {
+    size_t fluid = 0;      ///< fluid particles
+    size_t dissolved = 0;  ///< particles of kind Dissolved
+    size_t nonFinite = 0;  ///< particles with a NaN/inf position, velocity or fluid density
+    size_t outside = 0;    ///< fluid particles outside the domain box (half a spacing slack)
+    /// Largest compression max((rho - rho0) / rho0) over the fluid. This is the WCSPH density
+    /// error: a deficit is not one, because the summation density of a particle at the free
+    /// surface or in a spray is truncated by the missing neighbours (alone it reads rho0 / pi).
+    double compression = 0.0;
+    double deficit = 0.0;  ///< largest (rho0 - rho) / rho0: free surface and spray, reported only
+    double meanCompression = 0.0;  ///< mean of max(rho - rho0, 0) / rho0 over the fluid
+    double maxSpeed = 0.0;
+    double kinetic = 0.0;    ///< J
+    double potential = 0.0;  ///< J, m |g| (z - zRef)
+    double Mechanical() const { return kinetic + potential; }
+};
+
+/// Statistics of a snapshot (creation order or not) under `sph`; potential energy above zRef.
+FluidStats MeasureFluid(const HostParticles& snap, const SphParams& sph, float zRef);
+
+/// When a monitored run takes snapshots, and what it does with them.
+struct MonitorOptions {
+    double sampleInterval = 0.05;  ///< s of simulated time between snapshots (0 = by steps)
+    long sampleSteps = 0;          ///< or every this many steps (0 = by time)
+    long maxSteps = 0;             ///< stop after this many steps (0 = run to the end time)
+    float zRef = 0.0f;             ///< potential energy reference height (m)
+    /// Called with every snapshot (also the initial one and the last one).
+    std::function<void(const Simulation&, const HostParticles&, const FluidStats&)> onSample;
+};
+
+/// What the solver did in one run, and the worst of what its snapshots showed.
+struct RunRecord {
+    std::string label;
+    size_t fluid = 0, solid = 0;  ///< at the start
+    long steps = 0;
+    double time = 0.0;
+    float dtMin = 0.0f, dtMax = 0.0f;
+    float maxSpeed = 0.0f;  ///< largest |v| of any step (the time step's probe, not a sample)
+    int samples = 0;
+    double worstCompression = 0.0, worstDeficit = 0.0;
+    double worstMeanCompression = 0.0;  ///< worst snapshot's mean compression
+    double worstCompressionTime = 0.0;  ///< s, when the worst compression was sampled
+    size_t nonFinite = 0;               ///< worst snapshot
+    size_t outside = 0;                 ///< worst snapshot
+    long fluidChange = 0;               ///< largest |fluid count - initial| over the snapshots
+    long particleChange = 0;            ///< largest |all particles - initial|
+    double energyStart = 0.0, energyEnd = 0.0, energyMax = 0.0;  ///< kinetic + potential (J)
+    double potentialStart = 0.0;
+    size_t dissolvedEnd = 0;
+    bool threw = false;  ///< the solver stopped with a strata::Error
+    std::string error;   ///< its message
+    HostParticles last;  ///< the last snapshot (creation order)
+
+    /// Largest growth of kinetic + potential energy over the start, as a fraction of the
+    /// starting potential energy (the energy scale of a fluid at rest above zRef).
+    double EnergyGrowth() const;
+    /// Finished, finite, nothing lost, nothing outside the domain.
+    bool Clean() const {
+        return !threw && nonFinite == 0 && fluidChange == 0 && particleChange == 0 && outside == 0;
+    }
+    /// One table row (see RunTableHeader).
+    std::string Row() const;
+};
+
+std::string RunTableHeader();
+
+/// Builds the simulation and advances it to `endTime` (or `maxSteps`), taking snapshots; a
+/// strata::Error from the constructor or a step is recorded, not thrown.
+RunRecord RunMonitored(const std::string& label, const SimulationConfig& config,
+                       const HostParticles& particles, double endTime,
+                       const MonitorOptions& monitor);
+
+/// One physical requirement of a hard case, measured.
+struct HardCheck {
+    std::string what;
+    double value = 0.0;
+    std::string target;
+    bool pass = false;
+    /// A known open problem (the scene FAILs on it): why, and the value the test suite holds
+    /// it to meanwhile, so that it cannot get worse unnoticed.
+    std::string openProblem;
+    double guard = 0.0;
+};
+
+/// A hard case's table, runs and checks; becomes the ValidationResult (all checks must pass).
+struct HardCaseReport {
+    std::string name;
+    std::string header;  ///< first table lines: the scene
+    std::vector<RunRecord> runs;
+    std::vector<HardCheck> checks;
+    std::string notes;  ///< lines after the checks
+
+    void Check(const std::string& what, double value, const std::string& target, bool pass) {
+        checks.push_back({what, value, target, pass, "", 0.0});
+    }
+    /// A check that is a known open problem where it fails: `why`, and the test's guard.
+    void CheckOpen(const std::string& what, double value, const std::string& target, bool pass,
+                   const std::string& why, double guard) {
+        checks.push_back({what, value, target, pass, pass ? "" : why, guard});
+    }
+    /// Table: header, runs, checks (each marked ok/FAIL), notes. The verdict's metric is the
+    /// first check's; the target adds how many checks passed. Writes the runs to csvPath.
+    ValidationResult ToResult(const ValidationOptions& options) const;
+};
+
+/// An in-memory heightfield of width x height cells of `cell` metres, z(x, y) in the local
+/// frame (x = col * cell, y = (height - 1 - row) * cell), every cell valid, no georeferencing.
+Heightfield MakeHeightfield(int width, int height, double cell,
+                            const std::function<double(double, double)>& z);
+
+/// The strata of presets/coastal-arch.toml (cap sandstone, shale, limestone, bedrock), with
+/// the shale's top at `shaleTop` and the others shifted with it.
+std::vector<LayerSpec> CoastalArchLayers(double shaleTop = 4.6);
+
+/// Joukowsky's water hammer through Tait: an impact at speed v on a rigid wall raises the
+/// pressure by rho0 c0 v, a compression of (1 + gamma v / c0)^(1/gamma) - 1 (7.9 % at v = c0 /
+/// 10). No particle of a stable run is compressed beyond the hammer of its fastest flow.
+double WaterHammerCompression(const SphParams& sph, double speed);
+
+/// Dissolved rock volume per layer (m^3): dissolved particles times the rock voxel volume.
+std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, double voxelVolume);
+
+/// A number with `digits` significant digits, for tables and targets.
+std::string Num(double v, int digits = 3);
+
+/// The hard cases, each measured (tests read the checks) and as a validation scene.
+HardCaseReport MeasureHardWaves(const ValidationOptions& options);
+HardCaseReport MeasureHardImpact(const ValidationOptions& options);
+HardCaseReport MeasureHardStrata(const ValidationOptions& options);
+HardCaseReport MeasureHardUtm(const ValidationOptions& options);
+HardCaseReport MeasureHardTerrain(const ValidationOptions& options);
+HardCaseReport MeasureHardLongRun(const ValidationOptions& options);
+HardCaseReport MeasureHardCflEdge(const ValidationOptions& options);
+ValidationResult RunHardWaves(const ValidationOptions& options);
+ValidationResult RunHardImpact(const ValidationOptions& options);
+ValidationResult RunHardStrata(const ValidationOptions& options);
+ValidationResult RunHardUtm(const ValidationOptions& options);
+ValidationResult RunHardTerrain(const ValidationOptions& options);
+ValidationResult RunHardLongRun(const ValidationOptions& options);
+ValidationResult RunHardCflEdge(const ValidationOptions& options);
+
+/// Measures the named hard case on the CPU at its CI resolution (ValidationScenes()), as the
+/// test suite does; throws strata::UsageError for a name that is not a hard case.
+HardCaseReport MeasureHardCaseAtCiSize(const std::string& name);
+
+}  // namespace strata

@@ -1,0 +1,116 @@
+// `hard-impact`: a block of water released 4 m above a rock floor falls freely and slams into it
+// at sqrt(2 g H) = 8.9 m/s (quasi-2-D, periodic in y). It must survive: no NaN, no energy
+// created, compression within the water hammer of the impact, splash speeds bounded.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "src/scene/lattice.h"
+#include "src/validation/hard_cases.h"
+
+namespace strata {
+
+namespace {
+constexpr float kBlock = 0.5f;   ///< m: side of the block (x and z)
+constexpr float kDrop = 4.0f;    ///< m: the block's bottom above the rock
+constexpr float kRockE0 = 0.3f;  ///< m^2/s: the coastal-arch cap sandstone
+}  // namespace
+
+HardCaseReport MeasureHardImpact(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 20;
+    const float g = 9.81f, d = kBlock / float(res);
+    const float thickness = 8.0f * d;  // periodic in y
+    const float width = 4.0f * kBlock, top = kDrop + kBlock + 0.5f;
+    const float x0 = 0.5f * (width - kBlock);
+    // The domain's floor is the rock's top (z = 0): three rows of erodible rock over two of
+    // bedrock, on the fluid lattice so the water meets it as it meets a wall.
+    const Box domain{{0, 0, 0}, {width, thickness, top}};
+    HostParticles particles;
+    AddLattice(particles, Box{{0, 0, -3 * d}, {width, thickness, 0}}, d, ParticleKind::Solute, 0,
+               kRockE0);
+    AddLattice(particles, Box{{0, 0, -5 * d}, {width, thickness, -3 * d}}, d,
+               ParticleKind::Boundary, 1);
+    const size_t rock = particles.Count(ParticleKind::Solute);
+    AddLattice(particles, Box{{x0, 0, kDrop}, {x0 + kBlock, thickness, kDrop + kBlock}}, d,
+               ParticleKind::Fluid);
+    WallFaces faces;
+    faces.yLo = faces.yHi = faces.zLo = false;
+    AddBoxWalls(particles, domain, d, 2, faces);
+
+    const double vImpact = std::sqrt(2.0 * g * kDrop);
+    SimulationConfig config;
+    config.backend = options.backend;
+    config.sph = MakeSphParams(d, float(vImpact), domain);  // c0 = 10 v_impact
+    config.sph.periodicY = true;
+    if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
+    config.dissolution.enabled = true;
+    config.dissolution.soluteSpacing = d;
+
+    // Contact: the first sample with fluid within one support radius of the rock's top row
+    // (at -d/2). Until then the block falls freely: every particle at g t.
+    const float contactZ = config.sph.supportRadius - 0.5f * d;
+    double contactTime = -1.0, contactSpeed = 0.0, freeFallError = 0.0;
+    MonitorOptions m;
+    m.sampleSteps = 4;  // about 1 ms: the water hammer crosses the block in 6 ms
+    m.zRef = 0.0f;
+    m.onSample = [&](const Simulation& s, const HostParticles& snap, const FluidStats& f) {
+        if (contactTime >= 0.0) return;
+        float lowest = 1e30f;
+        for (size_t i = 0; i < snap.size(); ++i)
+            if (KindOf(snap.pos[i]) == int(ParticleKind::Fluid))
+                lowest = std::min(lowest, snap.pos[i].z);
+        if (s.time() > 0.0)
+            freeFallError = std::max(freeFallError, std::fabs(f.maxSpeed / (g * s.time()) - 1.0));
+        if (lowest < contactZ) {
+            contactTime = s.time();
+            contactSpeed = f.maxSpeed;
+        }
+    };
+    const double fallTime = std::sqrt(2.0 * kDrop / g);
+    const double endTime = fallTime + 0.4;
+    HardCaseReport rep;
+    rep.name = "hard-impact";
+    rep.runs.push_back(RunMonitored("impact", config, particles, endTime, m));
+    const RunRecord& run = rep.runs.back();
+
+    const SphParams& sph = config.sph;
+    // The water hammer of the impact speed is 7.9 % at c0 = 10 v; the splash jets are faster
+    // than the block and hit the side walls, so the bound is the hammer of the fastest flow.
+    const double hammer = WaterHammerCompression(sph, run.maxSpeed);
+    // The fastest a splash can leave: the impact speed plus the Bernoulli speed of the water
+    // hammer's pressure, sqrt(2 c0 v) (the jets of a flat impact are driven by that pressure).
+    const double jetBound = vImpact + std::sqrt(2.0 * sph.soundSpeed * vImpact);
+    size_t dissolved = 0;
+    for (size_t i = 0; i < run.last.size(); ++i) dissolved += run.last.dissolvedAt[i] >= 0.0f;
+
+    std::ostringstream t;
+    t << "hard-impact: a " << kBlock << " m block of water (" << run.fluid
+      << " fluid particles, spacing " << d << " m, " << res << " across) released " << kDrop
+      << " m above " << rock << " rock particles (E0 = " << kRockE0
+      << " m^2/s), quasi-2-D; c0 = " << sph.soundSpeed << " m/s, " << endTime << " s, device "
+      << DeviceDescription(options.backend) << "\n";
+    rep.header = t.str();
+    rep.Check("finished clean", run.Clean(), "1 (no error, no NaN, nothing lost)", run.Clean());
+    rep.Check("free fall |v / (g t) - 1| before contact", freeFallError, "<= 0.01",
+              contactTime > 0.0 && freeFallError <= 0.01);
+    rep.Check("energy above its start", run.EnergyGrowth(), "<= 0.01 of E_pot (none created)",
+              run.EnergyGrowth() <= 0.01);
+    rep.Check("worst particle compression", run.worstCompression,
+              "<= water hammer at vmax, (1 + gamma vmax / c0)^(1/gamma) - 1 = " + Num(hammer),
+              run.worstCompression <= hammer);
+    rep.Check("max speed", run.maxSpeed,
+              "<= v + sqrt(2 c0 v) = " + Num(jetBound) + " m/s (splash jets)",
+              run.maxSpeed <= jetBound);
+    std::ostringstream n;
+    n << "  impact speed at first contact (t = " << contactTime << " s) " << contactSpeed
+      << " m/s vs sqrt(2 g H) = " << vImpact << " m/s; max speed " << run.maxSpeed
+      << " m/s = " << run.maxSpeed / vImpact << " sqrt(2 g H)\n";
+    n << "  worst compression at t = " << run.worstCompressionTime
+      << " s (the water hammer of the impact speed alone is "
+      << WaterHammerCompression(sph, vImpact) << "); worst mean " << run.worstMeanCompression
+      << "; rock dissolved by the impact: " << dissolved << " of " << rock << " particles\n";
+    rep.notes = n.str();
+    return rep;
+}
+
+}  // namespace strata

@@ -1,0 +1,106 @@
+// `hard-long-run`: a tiny hydrostatic tank (a few hundred particles) run for 100k steps. The
+// density error must stay bounded and kinetic + potential energy must not grow (the fluid is
+// viscous and at rest: energy can only be dissipated or stored as compression).
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "src/scene/lattice.h"
+#include "src/validation/hard_cases.h"
+
+namespace strata {
+
+namespace {
+constexpr long kSteps = 100000;
+constexpr float kDepth = 0.3f;  ///< m of water: the tank is a cube of this side
+}  // namespace
+
+HardCaseReport MeasureHardLongRun(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 6;
+    const float g = 9.81f, d = kDepth / float(res);
+    const Box water{{0, 0, 0}, {kDepth, kDepth, kDepth}};
+    const Box domain{{0, 0, 0}, {kDepth, kDepth, 2.0f * kDepth}};
+    HostParticles particles;
+    AddLattice(particles, water, d, ParticleKind::Fluid);
+    AddBoxWalls(particles, domain, d, 2, WallFaces{});
+
+    SimulationConfig config;
+    config.backend = options.backend;
+    // c0 = 10 sqrt(2 g H), the presets' rule; the default viscosity (no extra damping).
+    config.sph = MakeSphParams(d, std::sqrt(2.0f * g * kDepth), domain);
+    if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
+    config.dissolution.enabled = false;
+
+    // Energy and density per 1000-step sample, to tell a secular drift from the settling.
+    std::vector<double> energy, compression;
+    MonitorOptions m;
+    m.sampleSteps = 1000;
+    m.maxSteps = kSteps;
+    m.zRef = 0.0f;
+    m.onSample = [&](const Simulation&, const HostParticles&, const FluidStats& f) {
+        energy.push_back(f.Mechanical());
+        compression.push_back(f.compression);
+    };
+    HardCaseReport rep;
+    rep.name = "hard-long-run";
+    rep.runs.push_back(RunMonitored("tank", config, particles, 1e9, m));
+    const RunRecord& run = rep.runs.back();
+
+    // Hydrostatic compression at the floor under Tait: (1 + gamma rho0 g H / (rho0 c0^2))^(1/
+    // gamma) - 1 (0.49 % at c0 = 10 sqrt(2 g H)). A column released from the uncompressed
+    // lattice overshoots to twice its static compression (a suddenly applied load), so the worst
+    // compression of a tank that stays at rest is at most twice the static one.
+    const SphParams& sph = config.sph;
+    const double staticCompression =
+        std::pow(1.0 + sph.gamma * g * kDepth / (sph.soundSpeed * sph.soundSpeed),
+                 1.0 / sph.gamma) -
+        1.0;
+    // After settling (the second quarter) against the end (the last quarter): the mean
+    // energy of each window, so that the sloshing between samples does not read as a trend.
+    auto windowMean = [&](double from, double to) {
+        const size_t a = size_t(from * energy.size()), b = size_t(to * energy.size());
+        double sum = 0.0;
+        for (size_t i = a; i < b; ++i) sum += energy[i];
+        return b > a ? sum / double(b - a) : 0.0;
+    };
+    double lateCompression = 0.0;
+    for (size_t i = energy.size() / 2; i < compression.size(); ++i)
+        lateCompression = std::max(lateCompression, compression[i]);
+    const double scale = std::fabs(run.potentialStart);
+    const double trend = (windowMean(0.75, 1.0) - windowMean(0.25, 0.5)) / scale;
+    const double finalDrift = (run.energyEnd - run.energyStart) / scale;
+    const double vScale = std::sqrt(2.0 * g * kDepth);
+    const FluidStats last = MeasureFluid(run.last, sph, 0.0f);
+    const double rmsSpeed =
+        last.fluid ? std::sqrt(2.0 * last.kinetic / (sph.particleMass * double(last.fluid))) : 0.0;
+
+    std::ostringstream t;
+    t << "hard-long-run: " << run.fluid << " fluid + " << run.solid << " wall particles, " << kDepth
+      << " m cube of water, spacing " << d << " m, c0 = " << sph.soundSpeed << " m/s, cfl "
+      << sph.cflNumber << ", " << kSteps << " steps, device " << DeviceDescription(options.backend)
+      << "\n";
+    rep.header = t.str();
+    rep.Check("steps run", double(run.steps), "= " + std::to_string(kSteps) + ", no error",
+              run.steps == kSteps && run.Clean());
+    rep.Check("worst compression", run.worstCompression,
+              "<= 2 x hydrostatic floor compression = " + Num(2 * staticCompression),
+              run.worstCompression <= 2.0 * staticCompression);
+    // A closed viscous tank released from rest cannot gain kinetic + potential energy; 1e-4 of
+    // the potential energy is the float round-off of the positions it is summed from.
+    rep.Check("energy above its start", run.EnergyGrowth(), "<= 1e-4 of E_pot",
+              run.EnergyGrowth() <= 1e-4);
+    // Secular drift: the window means differ by the sampling noise of the sloshing (about
+    // 5e-4 of E_pot for 25 samples each); an instability pumping energy in exceeds 1e-3.
+    rep.Check("energy trend, last vs second quarter", trend, "<= 1e-3 of E_pot", trend <= 1e-3);
+    std::ostringstream n;
+    n << "  energy drift start->end " << finalDrift << " of E_pot (negative: dissipated or "
+      << "stored as compression); hydrostatic floor compression " << staticCompression
+      << ", worst in the second half " << lateCompression << "\n";
+    n << "  residual motion at the end: max speed " << last.maxSpeed << " m/s, rms " << rmsSpeed
+      << " m/s (" << 100.0 * last.maxSpeed / vScale
+      << " % of sqrt(2 g H)): the default viscosity does not bring the tank to rest\n";
+    rep.notes = n.str();
+    return rep;
+}
+
+}  // namespace strata

@@ -1,0 +1,202 @@
+// `hard-terrain`: heightfields real DEMs hand strata. Nodata holes (masked, reported, never
+// sampled), a single-cell spike 20 m up and a single-cell pit 5 m down (DEM artefacts), and
+// perfectly flat ground each build a scene and run a second of waves without NaN or blow-up;
+// flat ground above the water and a heightfield that is all nodata are impossible scenes and
+// must be refused with a clear strata::Error.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "src/common/error.h"
+#include "src/export/eroded_surface.h"
+#include "src/scene/scene_builder.h"
+#include "src/validation/hard_cases.h"
+
+namespace strata {
+
+namespace {
+constexpr int kCols = 41, kRows = 21;  ///< 4 x 2 m at 0.1 m cells
+constexpr double kCell = 0.1;
+constexpr double kLevel = 1.2, kSplash = 0.6;  ///< m
+constexpr double kAmplitude = 2.5, kPeriod = 2.0;
+constexpr double kDuration = 1.0;  ///< s
+
+/// A sea bed at 0.5 m running up a beach to 2 m at the far end.
+double Beach(double x, double) { return x < 2.5 ? 0.5 : 0.5 + (x - 2.5); }
+
+int Col(double x) { return int(std::lround(x / kCell)); }
+int Row(double y) { return kRows - 1 - int(std::lround(y / kCell)); }
+
+SceneConfig Config(int res, float cfl) {
+    SceneConfig c;
+    c.name = "hard-terrain";
+    c.water.level = kLevel;
+    c.water.splashHeight = kSplash;
+    c.forces.waveAmplitude = kAmplitude;
+    c.forces.wavePeriod = kPeriod;
+    c.forces.waveDirection = 90.0;
+    c.sim.spacing = 1.0 / res;
+    c.sim.erosionDepth = 0.4;
+    c.sim.maxSpeed = 3.0;  // A T / pi = 1.6 m/s of sloshing plus sqrt(g depth)
+    if (cfl > 0.0f) c.sim.cfl = cfl;
+    c.layers = CoastalArchLayers(1.0);
+    return c;
+}
+
+/// What one terrain gave: the build (or its refusal) and the run.
+struct TerrainCase {
+    std::string label;
+    bool built = false;
+    std::string refusal;  ///< the strata::Error of an impossible scene
+    SceneEstimate counts;
+    size_t maskedInput = 0, maskedColumns = 0, particlesInMasked = 0, fluidInMaskedAtEnd = 0;
+    bool nodataKept = true;  ///< the eroded heightmap keeps every nodata cell's bits and mask
+    double speedBound = 0.0, hammer = 0.0;
+    RunRecord run;
+};
+
+TerrainCase RunTerrain(const std::string& label, const SceneConfig& c, const Heightfield& hf,
+                       Backend backend) {
+    TerrainCase t;
+    t.label = label;
+    for (uint8_t v : hf.valid) t.maskedInput += v == 0;
+    BuiltScene scene;
+    try {
+        scene = BuildScene(c, hf, backend);
+    } catch (const Error& e) {
+        t.refusal = e.what();
+        return t;
+    }
+    t.built = true;
+    t.counts = scene.counts;
+    const RockLattice& L = scene.lattice;
+    auto masked = [&](Vec4 x) {
+        const int i = std::clamp(int(x.x / L.spacing), 0, L.nx - 1);
+        const int j = std::clamp(int(x.y / L.spacing), 0, L.ny - 1);
+        const float s = L.surface[L.Column(i, j)];
+        return s != s;
+    };
+    for (float s : L.surface) t.maskedColumns += s != s;
+    for (const Vec4& x : scene.particles.pos)
+        t.particlesInMasked += KindOf(x) != int(ParticleKind::Boundary) && masked(x);
+    MonitorOptions m;
+    m.sampleInterval = 0.02;
+    m.zRef = float(L.zLow);
+    t.run = RunMonitored(label, scene.sim, scene.particles, kDuration, m);
+    for (const Vec4& x : t.run.last.pos)
+        t.fluidInMaskedAtEnd += KindOf(x) == int(ParticleKind::Fluid) && masked(x);
+    // A parcel falls at most from the ceiling to the lattice floor, and the waves add at most
+    // A T / pi in a half period.
+    t.speedBound =
+        std::sqrt(2.0 * 9.81 * (kLevel + kSplash - L.zLow)) + kAmplitude * kPeriod / M_PI;
+    t.hammer = WaterHammerCompression(scene.sim.sph, t.run.maxSpeed);
+    const Heightfield eroded = ErodedHeightfield(hf, ComputeErodedSurface(scene, t.run.last));
+    for (size_t i = 0; i < hf.CellCount(); ++i)
+        if (!hf.valid[i])
+            t.nodataKept = t.nodataKept && !eroded.valid[i] &&
+                           std::memcmp(&eroded.z[i], &hf.z[i], sizeof(float)) == 0;
+    return t;
+}
+
+void Invalidate(Heightfield& hf, int col, int row) {
+    hf.valid[hf.Index(col, row)] = 0;
+    hf.z[hf.Index(col, row)] = -9999.0f;  // the raster's nodata value, as a reader leaves it
+    hf.masked.nodata += 1;
+}
+}  // namespace
+
+HardCaseReport MeasureHardTerrain(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 12;
+    const SceneConfig c = Config(res, options.cfl);
+    std::vector<TerrainCase> cases;
+
+    Heightfield holes = MakeHeightfield(kCols, kRows, kCell, Beach);
+    holes.nodata = -9999.0;
+    for (int col = Col(1.0); col < Col(1.4); ++col)  // a 4 x 4-cell hole under the water
+        for (int row = Row(1.1); row < Row(0.7); ++row) Invalidate(holes, col, row);
+    Invalidate(holes, Col(3.0), Row(0.5));  // one cell on the beach
+    for (int row = 0; row < kRows; ++row) Invalidate(holes, kCols - 1, row);  // an edge strip
+    cases.push_back(RunTerrain("nodata holes", c, holes, options.backend));
+
+    Heightfield spike = MakeHeightfield(kCols, kRows, kCell, Beach);
+    spike.z[spike.Index(Col(1.5), Row(1.0))] = 20.0f;
+    cases.push_back(RunTerrain("spike 20 m up", c, spike, options.backend));
+
+    Heightfield pit = MakeHeightfield(kCols, kRows, kCell, Beach);
+    pit.z[pit.Index(Col(1.5), Row(1.0))] = -5.0f;
+    cases.push_back(RunTerrain("pit 5 m down", c, pit, options.backend));
+
+    const Heightfield flat =
+        MakeHeightfield(kCols, kRows, kCell, [](double, double) { return 0.8; });
+    cases.push_back(RunTerrain("flat", c, flat, options.backend));
+
+    const Heightfield dry =
+        MakeHeightfield(kCols, kRows, kCell, [](double, double) { return 1.5; });
+    cases.push_back(RunTerrain("flat above water", c, dry, options.backend));
+
+    Heightfield none = MakeHeightfield(kCols, kRows, kCell, Beach);
+    for (int row = 0; row < kRows; ++row)
+        for (int col = 0; col < kCols; ++col) Invalidate(none, col, row);
+    cases.push_back(RunTerrain("all nodata", c, none, options.backend));
+
+    HardCaseReport rep;
+    rep.name = "hard-terrain";
+    std::ostringstream t, n;
+    t << "hard-terrain: 4 x 2 m beach, " << kCell << " m cells, spacing " << c.sim.spacing
+      << " m, waves " << kAmplitude << " m/s^2 every " << kPeriod << " s for " << kDuration
+      << " s, device " << DeviceDescription(options.backend) << "\n";
+    t << "  terrain            fluid  rock   walls  nodata_cells  masked_columns  refused\n";
+    for (const TerrainCase& k : cases) {
+        std::string name = k.label;
+        name.resize(17, ' ');
+        t << "  " << name << "  " << k.counts.fluid << "  " << k.counts.solute + k.counts.shell
+          << "  " << k.counts.boundary << "  " << k.maskedInput << "  " << k.maskedColumns << "  "
+          << (k.built ? "-" : k.refusal) << "\n";
+        if (k.built) rep.runs.push_back(k.run);
+    }
+    rep.header = t.str();
+    for (const TerrainCase& k : cases) {
+        if (!k.built) continue;
+        rep.Check(k.label + ": finished clean", k.run.Clean(), "1 (no error, no NaN, nothing lost)",
+                  k.run.Clean());
+        rep.Check(k.label + ": max speed", k.run.maxSpeed,
+                  "<= sqrt(2 g H) + A T / pi = " + Num(k.speedBound) + " m/s",
+                  k.run.maxSpeed <= k.speedBound);
+        rep.Check(k.label + ": mean compression", k.run.worstMeanCompression, "<= 0.01",
+                  k.run.worstMeanCompression <= 0.01);
+        rep.Check(k.label + ": worst particle compression", k.run.worstCompression,
+                  "<= water hammer at vmax = " + Num(k.hammer), k.run.worstCompression <= k.hammer);
+    }
+    const TerrainCase& h = cases[0];
+    rep.Check("nodata: masked lattice columns", double(h.maskedColumns),
+              "> 0, with " + std::to_string(h.maskedInput) + " nodata cells reported",
+              h.maskedColumns > 0);
+    rep.Check("nodata: rock or water sampled in a masked column", double(h.particlesInMasked), "0",
+              h.particlesInMasked == 0);
+    rep.Check("nodata: cells kept bit for bit in the eroded heightmap", h.nodataKept, "1",
+              h.nodataKept);
+    // Masked means not simulated: a nodata column has no rock, so it is an open shaft down to
+    // the lattice floor and the water pours into it (1.5 m here, landing at ~5 m/s), eroding
+    // the valid columns around it from a pit that is not in the terrain.
+    const double poured = double(h.fluidInMaskedAtEnd) / std::max<double>(h.counts.fluid, 1.0);
+    rep.CheckOpen("nodata: fraction of the water inside masked columns at the end", poured, "0",
+                  h.fluidInMaskedAtEnd == 0,
+                  "nodata columns are open shafts the water falls into; the scene builder "
+                  "should close them (solid or wall particles up to the neighbours' height)",
+                  0.2);
+    const TerrainCase& d = cases[4];
+    const bool dryRefused = !d.built && d.refusal.find("water.level") != std::string::npos;
+    rep.Check("flat above water refused naming water.level", dryRefused, "1", dryRefused);
+    const TerrainCase& z = cases[5];
+    const bool noneRefused = !z.built && z.refusal.find("no valid heights") != std::string::npos;
+    rep.Check("all nodata refused", noneRefused, "1", noneRefused);
+    n << "  nodata columns hold neither rock nor water at the start; " << h.fluidInMaskedAtEnd
+      << " of " << h.counts.fluid << " fluid particles are in them after " << kDuration << " s\n";
+    n << "  the pit deepens the lattice: " << cases[2].counts.boundary << " wall particles vs "
+      << cases[1].counts.boundary << " with the spike instead\n";
+    rep.notes = n.str();
+    return rep;
+}
+
+}  // namespace strata

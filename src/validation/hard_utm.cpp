@@ -1,0 +1,165 @@
+// `hard-utm`: the same headland georeferenced at the origin and at UTM-sized coordinates
+// (500 km E, 5000 km N). strata simulates in the grid's local frame, so the particles, the
+// dissolved rock and the eroded heightmap must be identical bit for bit; in float32, absolute
+// coordinates there would be quantised to 0.5 m, coarser than the particle spacing.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "src/export/eroded_surface.h"
+#include "src/scene/scene_builder.h"
+#include "src/scene/terrain_generators.h"
+#include "src/validation/hard_cases.h"
+
+namespace strata {
+
+namespace {
+constexpr double kEasting = 500000.0, kNorthing = 5000000.0;  ///< m, the UTM false easting
+constexpr double kDuration = 2.0;                             ///< s
+
+struct UtmRun {
+    RunRecord run;
+    SceneEstimate counts;
+    HostParticles initial;
+    std::vector<double> dissolved;  ///< m^3 per layer
+    Heightfield eroded;
+};
+
+UtmRun Erode(const std::string& label, const SceneConfig& c, const Heightfield& hf,
+             Backend backend) {
+    UtmRun u;
+    const BuiltScene scene = BuildScene(c, hf, backend);
+    u.counts = scene.counts;
+    u.initial = scene.particles;
+    MonitorOptions m;
+    m.sampleInterval = 0.1;
+    m.zRef = float(c.water.level);
+    u.run = RunMonitored(label, scene.sim, scene.particles, kDuration, m);
+    const ErodedSurface e = ComputeErodedSurface(scene, u.run.last);
+    for (const LayerTally& l : e.layers) u.dissolved.push_back(l.dissolvedVolume);
+    u.eroded = ErodedHeightfield(hf, e);
+    return u;
+}
+
+bool SamePositions(const HostParticles& a, const HostParticles& b) {
+    return a.size() == b.size() &&
+           std::memcmp(a.pos.data(), b.pos.data(), a.pos.size() * sizeof(Vec4)) == 0;
+}
+}  // namespace
+
+HardCaseReport MeasureHardUtm(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 8;
+    SceneConfig c;
+    c.name = "hard-utm";
+    c.terrain.kind = "headland";
+    c.terrain.sizeX = 12;
+    c.terrain.sizeY = 10;
+    c.terrain.cellSize = 0.25;
+    c.terrain.height = 6;
+    c.terrain.width = 3;
+    c.terrain.neck = 2;
+    c.water.level = 3.0;
+    c.water.splashHeight = 1.0;
+    c.forces.waveAmplitude = 2.5;  // coastal-arch's sea
+    c.forces.wavePeriod = 3.0;
+    c.sim.spacing = c.terrain.neck / res;  // particles across the neck
+    c.sim.erosionDepth = 1.2;
+    c.sim.maxSpeed = 3.0;
+    if (options.cfl > 0.0f) c.sim.cfl = options.cfl;
+    // The coastal-arch beds with the shale's top tilted and warped: the layer model is
+    // evaluated at local coordinates too (its dip is about the terrain's local origin).
+    c.layers = CoastalArchLayers(4.1);
+    c.layers[1].dipDegrees = 2.0;
+    c.layers[1].dipDirectionDegrees = 45.0;
+    c.layers[1].noiseAmplitude = 0.2;
+    c.layers[1].noiseWavelength = 3.0;
+    // A soft shale (clay-like), so that two seconds of waves dissolve enough to compare.
+    c.layers[1].activationEnergy = 0.002;
+
+    const Heightfield local = GenerateTerrain(c.terrain, c.seed);
+    Heightfield utm = local;
+    utm.geo.hasGeotransform = true;
+    utm.geo.geotransform = {kEasting - 0.5 * local.cellSizeX,
+                            local.cellSizeX,
+                            0.0,
+                            kNorthing + (local.height - 0.5) * local.cellSizeY,
+                            0.0,
+                            -local.cellSizeY};
+    c.terrain.kind.clear();  // the scene is built from the heightfields given
+
+    const UtmRun a = Erode("local origin", c, local, options.backend);
+    const UtmRun b = Erode("500 km E, 5000 km N", c, utm, options.backend);
+    // Heights stay absolute: the same terrain 1000 m up (water and beds with it) rounds its
+    // particle heights to float32 steps of 6e-5 m instead of 4e-7 m. Reported, not required.
+    constexpr double kRaise = 1000.0;
+    Heightfield raised = utm;
+    for (float& z : raised.z) z = float(z + kRaise);
+    SceneConfig cr = c;
+    cr.water.level += kRaise;
+    for (LayerSpec& l : cr.layers) l.topElevation += kRaise;
+    const UtmRun r = Erode("same, 1000 m up", cr, raised, options.backend);
+
+    const bool sameCounts =
+        a.counts.fluid == b.counts.fluid && a.counts.solute == b.counts.solute &&
+        a.counts.shell == b.counts.shell && a.counts.boundary == b.counts.boundary;
+    double maxHeightDiff = 0.0, maxVolumeDiff = 0.0, dissolvedTotal = 0.0;
+    for (size_t i = 0; i < a.dissolved.size(); ++i) {
+        maxVolumeDiff = std::max(maxVolumeDiff, std::fabs(a.dissolved[i] - b.dissolved[i]));
+        dissolvedTotal += a.dissolved[i];
+    }
+    for (size_t i = 0; i < a.eroded.z.size(); ++i)
+        maxHeightDiff = std::max(maxHeightDiff, double(std::fabs(a.eroded.z[i] - b.eroded.z[i])));
+    const bool sameBits =
+        std::memcmp(a.eroded.z.data(), b.eroded.z.data(), a.eroded.z.size() * sizeof(float)) == 0;
+    size_t lowered = 0;
+    for (size_t i = 0; i < a.eroded.z.size(); ++i) lowered += a.eroded.z[i] != local.z[i];
+    // What float32 absolute coordinates would cost there: the gap between adjacent floats.
+    const double ulpNorth = double(std::nextafter(float(kNorthing), 1e30f)) - kNorthing;
+
+    HardCaseReport rep;
+    rep.name = "hard-utm";
+    rep.runs = {a.run, b.run, r.run};
+    double raisedHeightDiff = 0.0, raisedVolume = 0.0;
+    for (size_t i = 0; i < a.eroded.z.size(); ++i)
+        raisedHeightDiff = std::max(
+            raisedHeightDiff, std::fabs(double(r.eroded.z[i]) - kRaise - double(a.eroded.z[i])));
+    for (double v : r.dissolved) raisedVolume += v;
+    std::ostringstream t;
+    t << "hard-utm: headland " << c.terrain.sizeX << " x " << c.terrain.sizeY << " m, "
+      << a.counts.fluid << " fluid + " << a.counts.solute << " erodible rock + " << a.counts.shell
+      << " rock shell + " << a.counts.boundary << " wall particles, spacing " << c.sim.spacing
+      << " m, coastal-arch waves for " << kDuration << " s, device "
+      << DeviceDescription(options.backend) << "\n";
+    t << "  a float32 coordinate at " << kNorthing / 1000 << " km N is quantised to " << ulpNorth
+      << " m (spacing " << c.sim.spacing << " m): only a local frame can hold the particles\n";
+    rep.header = t.str();
+    rep.Check("particle counts differ", !sameCounts, "0 (identical)", sameCounts);
+    rep.Check("initial positions differ", !SamePositions(a.initial, b.initial),
+              "0 (identical bits)", SamePositions(a.initial, b.initial));
+    rep.Check("both finished clean", a.run.Clean() && b.run.Clean(), "1",
+              a.run.Clean() && b.run.Clean());
+    rep.Check("rock dissolved", dissolvedTotal, "> 0 m^3 (the comparison is not empty)",
+              dissolvedTotal > 0.0);
+    rep.Check("dissolved volume difference, worst layer", maxVolumeDiff, "<= 1e-9 m^3",
+              maxVolumeDiff <= 1e-9);
+    rep.Check("eroded height difference", maxHeightDiff, "<= 1e-6 m", maxHeightDiff <= 1e-6);
+    const bool geoKept =
+        b.eroded.geo.geotransform == utm.geo.geotransform && b.eroded.geo.hasGeotransform;
+    rep.Check("georeferencing carried to the eroded heightmap", geoKept, "1", geoKept);
+    std::ostringstream n;
+    n << "  eroded heightmaps bit-identical: " << (sameBits ? "yes" : "no") << "; " << lowered
+      << " of " << local.CellCount() << " cells lowered; dissolved (m^3):";
+    for (size_t i = 0; i < a.dissolved.size(); ++i)
+        n << " " << c.layers[i].name << " " << a.dissolved[i] << ";";
+    n << "\n";
+    n << "  1000 m up: " << r.counts.fluid << " fluid + " << r.counts.solute << " erodible rock ("
+      << (r.counts.fluid == a.counts.fluid && r.counts.solute == a.counts.solute ? "same"
+                                                                                 : "different")
+      << " counts), " << raisedVolume << " m^3 dissolved (vs " << dissolvedTotal
+      << "), eroded heights differ by up to " << raisedHeightDiff << " m\n";
+    rep.notes = n.str();
+    return rep;
+}
+
+}  // namespace strata
