@@ -50,7 +50,7 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
         for (int i = 0; i < L.nx; ++i) {
             const size_t col = L.Column(i, j);
             const float s = L.surface[col];
-            if (s != s) continue;
+            if (L.closed[col]) continue;  // nodata: stays nodata, its closure is not terrain
             int top = -1;
             bool loweredTop = false;
             for (int k = 0; k < L.nz; ++k) {

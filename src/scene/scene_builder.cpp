@@ -38,6 +38,33 @@ struct Classified {
     int erodeVoxels = 0;            ///< erosion depth in voxels
 };
 
+/// Gives every invalid (NaN) column the mean height of its valid 8-neighbours, growing inwards
+/// one ring per pass until none is left, and marks it closed.
+void CloseInvalidColumns(RockLattice& L) {
+    L.closed.assign(L.surface.size(), 0);
+    for (size_t c = 0; c < L.surface.size(); ++c) L.closed[c] = L.surface[c] != L.surface[c];
+    for (bool open = true; open;) {
+        open = false;
+        std::vector<float> next = L.surface;
+        for (int j = 0; j < L.ny; ++j)
+            for (int i = 0; i < L.nx; ++i) {
+                if (L.surface[L.Column(i, j)] == L.surface[L.Column(i, j)]) continue;
+                double sum = 0.0;
+                int n = 0;
+                for (int b = std::max(j - 1, 0); b <= std::min(j + 1, L.ny - 1); ++b)
+                    for (int a = std::max(i - 1, 0); a <= std::min(i + 1, L.nx - 1); ++a) {
+                        const float s = L.surface[L.Column(a, b)];
+                        if (s == s) sum += s, ++n;
+                    }
+                if (n > 0)
+                    next[L.Column(i, j)] = float(sum / n);
+                else
+                    open = true;
+            }
+        L.surface.swap(next);
+    }
+}
+
 Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     Classified c;
     RockLattice& L = c.lattice;
@@ -65,6 +92,7 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
             if (s == s) lo = std::min(lo, s), hi = std::max(hi, s);
         }
     if (lo > hi) throw Error(terrain.sourcePath, "the terrain has no valid heights to sample");
+    CloseInvalidColumns(L);
     const double ceiling = config.water.level + config.water.splashHeight;
     L.zLow = std::min(lo, config.water.level) - config.sim.erosionDepth - 3 * d;
     L.nz = int(std::ceil((std::max(hi, ceiling) - L.zLow) / d)) + 1;
@@ -82,8 +110,7 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     for (int k = 0; k < nz; ++k)
         for (int j = 0; j < L.ny; ++j)
             for (int i = 0; i < L.nx; ++i) {
-                const float s = L.surface[L.Column(i, j)];
-                if (s != s || L.Rock(i, j, k)) continue;
+                if (L.Rock(i, j, k)) continue;
                 c.distance[L.Voxel(i, j, k)] = 0;
                 queue.push_back(L.Voxel(i, j, k));
             }
@@ -147,8 +174,9 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                 const float s = L.surface[L.Column(i, j)];
                 const int layer = strata.LayerAt(L.X(i), L.Y(j), L.Z(k), s);
                 const LayerSpec& spec = strata.layers()[size_t(layer)];
-                const bool active = spec.erodible && dist <= c.erodeVoxels;
-                const bool shell = !active && dist <= (spec.erodible ? c.erodeVoxels + 2 : 2);
+                const bool erodible = spec.erodible && !L.closed[L.Column(i, j)];
+                const bool active = erodible && dist <= c.erodeVoxels;
+                const bool shell = !active && dist <= (erodible ? c.erodeVoxels + 2 : 2);
                 if (!active && !shell) continue;
                 (active ? e.solute : e.shell) += 1;
                 if (!p) continue;
@@ -173,7 +201,7 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                 const int ci = std::min(int(x.x / L.spacing), L.nx - 1);
                 const int cj = std::min(int(x.y / L.spacing), L.ny - 1);
                 const float s = L.surface[L.Column(ci, cj)];
-                if (s != s || x.z < s || !ClearOfRock(L, x, df)) continue;
+                if (x.z < s || !ClearOfRock(L, x, df)) continue;
                 e.fluid += 1;
                 if (!p) continue;
                 p->Add(x, ParticleKind::Fluid);

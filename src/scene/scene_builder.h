@@ -22,7 +22,11 @@ struct RockLattice {
     double spacing = 0.0;
     double zLow = 0.0;
     int simTopK = 0;             ///< voxels k < simTopK lie below water level + splash height
-    std::vector<float> surface;  ///< terrain height per column (NaN where the terrain is invalid)
+    std::vector<float> surface;  ///< terrain height per column (closure height where `closed`)
+    /// 1 where the terrain is invalid (nodata): the column is closed with non-erodible rock up
+    /// to the mean height of its nearest valid neighbours, so water cannot pour into a hole the
+    /// real terrain does not have; nothing there dissolves and the output keeps the nodata.
+    std::vector<uint8_t> closed;
     std::vector<int> voxelOfParticle;  ///< per particle id: voxel index, -1 for fluid/walls
 
     size_t Column(int i, int j) const { return size_t(j) * size_t(nx) + size_t(i); }
@@ -32,7 +36,7 @@ struct RockLattice {
     double Z(int k) const { return zLow + (k + 0.5) * spacing; }
     bool Rock(int i, int j, int k) const {
         const float s = surface[Column(i, j)];
-        return s == s && Z(k) < s;  // NaN columns hold no rock
+        return Z(k) < s;
     }
 };
 

@@ -4,6 +4,7 @@
 // flat ground above the water and a heightfield that is all nodata are impossible scenes and
 // must be refused with a clear strata::Error.
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -74,12 +75,18 @@ TerrainCase RunTerrain(const std::string& label, const SceneConfig& c, const Hei
     auto masked = [&](Vec4 x) {
         const int i = std::clamp(int(x.x / L.spacing), 0, L.nx - 1);
         const int j = std::clamp(int(x.y / L.spacing), 0, L.ny - 1);
-        const float s = L.surface[L.Column(i, j)];
-        return s != s;
+        // Inside the closure (water above it, over the hole, is where it should be).
+        return L.closed[L.Column(i, j)] != 0 && x.z < L.surface[L.Column(i, j)];
     };
-    for (float s : L.surface) t.maskedColumns += s != s;
-    for (const Vec4& x : scene.particles.pos)
-        t.particlesInMasked += KindOf(x) != int(ParticleKind::Boundary) && masked(x);
+    for (uint8_t closed : L.closed) t.maskedColumns += closed;
+    // A closed column holds only rock that never dissolves (E0 = FLT_MAX) and no water.
+    for (size_t i = 0; i < scene.particles.size(); ++i) {
+        const Vec4 x = scene.particles.pos[i];
+        const bool erodibleOrWater =
+            KindOf(x) == int(ParticleKind::Fluid) ||
+            (KindOf(x) == int(ParticleKind::Solute) && scene.particles.activation[i] < FLT_MAX);
+        t.particlesInMasked += erodibleOrWater && masked(x);
+    }
     MonitorOptions m;
     m.sampleInterval = 0.02;
     m.zRef = float(L.zLow);
@@ -172,27 +179,24 @@ HardCaseReport MeasureHardTerrain(const ValidationOptions& options) {
     rep.Check("nodata: masked lattice columns", double(h.maskedColumns),
               "> 0, with " + std::to_string(h.maskedInput) + " nodata cells reported",
               h.maskedColumns > 0);
-    rep.Check("nodata: rock or water sampled in a masked column", double(h.particlesInMasked), "0",
-              h.particlesInMasked == 0);
+    rep.Check("nodata: erodible rock or water sampled in a closed column",
+              double(h.particlesInMasked), "0", h.particlesInMasked == 0);
     rep.Check("nodata: cells kept bit for bit in the eroded heightmap", h.nodataKept, "1",
               h.nodataKept);
-    // Masked means not simulated: a nodata column has no rock, so it is an open shaft down to
-    // the lattice floor and the water pours into it (1.5 m here, landing at ~5 m/s), eroding
-    // the valid columns around it from a pit that is not in the terrain.
+    // A nodata column is closed with non-erodible rock up to its neighbours' mean height: were
+    // it open, it would be a shaft down to the lattice floor the water pours into (10 % of the
+    // water at CI size, landing at ~5 m/s, before the closure was added).
     const double poured = double(h.fluidInMaskedAtEnd) / std::max<double>(h.counts.fluid, 1.0);
-    rep.CheckOpen("nodata: fraction of the water inside masked columns at the end", poured, "0",
-                  h.fluidInMaskedAtEnd == 0,
-                  "nodata columns are open shafts the water falls into; the scene builder "
-                  "should close them (solid or wall particles up to the neighbours' height)",
-                  0.2);
+    rep.Check("nodata: fraction of the water inside closed columns at the end", poured, "0",
+              h.fluidInMaskedAtEnd == 0);
     const TerrainCase& d = cases[4];
     const bool dryRefused = !d.built && d.refusal.find("water.level") != std::string::npos;
     rep.Check("flat above water refused naming water.level", dryRefused, "1", dryRefused);
     const TerrainCase& z = cases[5];
     const bool noneRefused = !z.built && z.refusal.find("no valid heights") != std::string::npos;
     rep.Check("all nodata refused", noneRefused, "1", noneRefused);
-    n << "  nodata columns hold neither rock nor water at the start; " << h.fluidInMaskedAtEnd
-      << " of " << h.counts.fluid << " fluid particles are in them after " << kDuration << " s\n";
+    n << "  nodata columns are closed with non-erodible rock; " << h.fluidInMaskedAtEnd << " of "
+      << h.counts.fluid << " fluid particles are in them after " << kDuration << " s\n";
     n << "  the pit deepens the lattice: " << cases[2].counts.boundary << " wall particles vs "
       << cases[1].counts.boundary << " with the spike instead\n";
     rep.notes = n.str();
