@@ -196,13 +196,15 @@ void Simulation::Step(double timeLimit) {
     // The adaptive dt is recorded before a step is shortened to land on timeLimit.
     stats_.dtMin = stats_.steps == 0 ? dt : std::min(stats_.dtMin, dt);
     stats_.dtMax = std::max(stats_.dtMax, dt);
-    // Land on timeLimit without a sliver of a last step: DFSPH's density solve corrects an
-    // error within one step, so its velocities scale as 1 / dt and a tiny dt would fling the
-    // water; two near-equal steps replace a full one plus a sliver.
+    // Land on timeLimit. DFSPH must not take a sliver of a last step: its density solve corrects
+    // an error within one step, so its velocities scale as 1 / dt and a tiny dt would fling the
+    // water; two near-equal steps replace a full one plus a sliver. (WCSPH keeps the plain
+    // rule: its stirred-tank dissolution times, T95 in particular, move by several percent
+    // with any perturbation of the step sequence, e.g. 0.4 % -> 8.8 % in `timestep`.)
     const double remaining = timeLimit - stats_.time;
     if (remaining > 0.0 && remaining <= double(dt))
         dt = float(remaining);
-    else if (remaining > 0.0 && remaining < 2.0 * double(dt))
+    else if (dfsph && remaining > 0.0 && remaining < 2.0 * double(dt))
         dt = float(0.5 * remaining);
     const StepOutcome outcome = engine_->FinishStep(dt, float(stats_.time));
     solidChanged_ = outcome.dissolvedAny;
