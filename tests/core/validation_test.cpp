@@ -27,8 +27,9 @@ ValidationResult RunDfsph(const std::string& name, int resolution) {
 }
 
 /// DFSPH keeps the water incompressible (density error ~0.1 % at res 16), but the pressure it
-/// reports (rho^2 times the solves' k sums) reads 13-34 % below rho g d at res 16: a known
-/// shortfall of the readout (README, Limits), so only the density is asserted here.
+/// reports (rho^2 times the solves' k sums) does not follow rho g d (0.66-0.87 x at res 16,
+/// 1.3-1.6 x at res 10): a known shortfall of the readout (README, Limits), so only the
+/// density is asserted here.
 TEST(Validation, HydrostaticWithDfsphKeepsDensity) {
     const ValidationResult r = RunDfsph("hydrostatic", 12);
     EXPECT_LT(r.Figure("density_error"), 0.01) << r.table << r.Verdict();
