@@ -16,6 +16,7 @@
 #include "neighbour_grid.h"
 #include "particles.h"
 #include "sph_params.h"
+#include "step_functions.h"
 
 namespace strata {
 
@@ -69,18 +70,10 @@ STRATA_HD inline void DfsphFactorAt(int i, const ParticleView& p, const GridView
 /// (positive: compressing) of particle i at the current velocities.
 STRATA_HD inline float CompressionRateAt(int i, const ParticleView& p, const GridView& g,
                                          const StepConstants& c, int* neighbours) {
-    const Vec3 xi = Xyz(p.pos[i]);
     const Vec3 vi = Xyz(p.vel[i]);
     float rate = 0.0f;
     int count = 0;
-    ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
-        if (j == uint32_t(i)) return;
-        const Vec4 xj4 = p.pos[j];
-        const int kj = KindOf(xj4);
-        if (kj == int(ParticleKind::Dissolved)) return;
-        const Vec3 rij = xi - (Xyz(xj4) + shift);
-        const float r2 = Norm2(rij);
-        if (r2 >= c.kernel.h2) return;
+    ForEachNeighbourInSupport(i, p, g, c, [&](uint32_t j, int kj, Vec3 rij, float r2) {
         ++count;
         const Vec3 gw = CubicGradW(rij, sqrtf(r2), c.kernel);
         if (kj == int(ParticleKind::Fluid))
@@ -141,16 +134,8 @@ STRATA_HD inline void DfsphCorrectVelocityAt(int i, const ParticleView& p, const
     const Vec4 xi4 = p.pos[i];
     if (KindOf(xi4) != int(ParticleKind::Fluid)) return;
     const float ki = k[i];
-    const Vec3 xi = Xyz(xi4);
     Vec3 dv{0.0f, 0.0f, 0.0f};
-    ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
-        if (j == uint32_t(i)) return;
-        const Vec4 xj4 = p.pos[j];
-        const int kj = KindOf(xj4);
-        if (kj == int(ParticleKind::Dissolved)) return;
-        const Vec3 rij = xi - (Xyz(xj4) + shift);
-        const float r2 = Norm2(rij);
-        if (r2 >= c.kernel.h2) return;
+    ForEachNeighbourInSupport(i, p, g, c, [&](uint32_t j, int kj, Vec3 rij, float r2) {
         const Vec3 gw = CubicGradW(rij, sqrtf(r2), c.kernel);
         const float coef = kj == int(ParticleKind::Fluid) ? c.mass * (ki + k[j]) : p.rhoP[j].x * ki;
         dv += (-dt * coef) * gw;

@@ -10,6 +10,24 @@
 
 namespace strata {
 
+/// Calls f(j, kind_j, r_ij, |r_ij|^2) for every other particle j within the support radius of
+/// particle i (dissolved ones are not neighbours), r_ij = x_i - x_j through periodic images.
+template <class F>
+STRATA_HD inline void ForEachNeighbourInSupport(int i, const ParticleView& p, const GridView& g,
+                                                const StepConstants& c, F&& f) {
+    const Vec3 xi = Xyz(p.pos[i]);
+    ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
+        if (j == uint32_t(i)) return;
+        const Vec4 xj4 = p.pos[j];
+        const int kj = KindOf(xj4);
+        if (kj == int(ParticleKind::Dissolved)) return;
+        const Vec3 rij = xi - (Xyz(xj4) + shift);
+        const float r2 = Norm2(rij);
+        if (r2 >= c.kernel.h2) return;
+        f(j, kj, rij, r2);
+    });
+}
+
 /// Keys for the per-step counting/radix sort: the cell, or the sentinel for dissolved ones.
 STRATA_HD inline uint32_t SortKeyAt(int i, const ParticleView& p, const GridSpec& g) {
     const Vec4 x = p.pos[i];
@@ -126,14 +144,7 @@ STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridVie
     const float h = c.kernel.h;
     const float eta2 = 0.01f * h * h;
     Vec3 a = c.gravity + DrivingAcceleration(xi, vi, t, c.forces);
-    ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
-        if (j == uint32_t(i)) return;
-        const Vec4 xj4 = p.pos[j];
-        const int kj = KindOf(xj4);
-        if (kj == int(ParticleKind::Dissolved)) return;
-        const Vec3 rij = xi - (Xyz(xj4) + shift);
-        const float r2 = Norm2(rij);
-        if (r2 >= c.kernel.h2) return;
+    ForEachNeighbourInSupport(i, p, g, c, [&](uint32_t j, int kj, Vec3 rij, float r2) {
         const float r = sqrtf(r2);
         const Vec3 gradW = CubicGradW(rij, r, c.kernel);
         const Vec3 vij = vi - Xyz(p.vel[j]);
