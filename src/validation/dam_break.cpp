@@ -6,6 +6,7 @@
 
 #include "cuda/simulation.h"
 #include "src/scene/lattice.h"
+#include "src/validation/dam_break_scene.h"
 #include "src/validation/validation.h"
 
 namespace strata {
@@ -27,30 +28,36 @@ double Interpolate(const std::vector<std::vector<double>>& series, double t) {
 }
 }  // namespace
 
+DamBreakScene MakeDamBreakScene(float L, int res, float tankLength, Backend backend) {
+    const float g = 9.81f, d = L / float(res);
+    const float thickness = 8.0f * d;  // quasi-2-D: periodic in y
+    const Box column{{0, 0, 0}, {L, thickness, 2.0f * L}};
+    const Box domain{{0, 0, 0}, {tankLength, thickness, 3.0f * L}};
+    DamBreakScene s;
+    AddLattice(s.particles, column, d, ParticleKind::Fluid);
+    WallFaces faces;
+    faces.yLo = faces.yHi = false;
+    AddBoxWalls(s.particles, domain, d, 2, faces);
+    s.config.backend = backend;
+    s.config.sph = MakeSphParams(d, std::sqrt(2.0f * g * 2.0f * L), domain);
+    s.config.sph.periodicY = true;
+    s.config.dissolution.enabled = false;
+    return s;
+}
+
 ValidationResult RunDamBreak(const ValidationOptions& options) {
     const int res = options.resolution > 0 ? options.resolution : 40;
     const float L = 0.5f, g = 9.81f;
     const float d = L / float(res);
-    const float thickness = 8.0f * d;  // quasi-2-D: periodic in y
-    const Box column{{0, 0, 0}, {L, thickness, 2.0f * L}};
-    const Box domain{{0, 0, 0}, {5.0f * L, thickness, 3.0f * L}};
-    HostParticles particles;
-    AddLattice(particles, column, d, ParticleKind::Fluid);
-    WallFaces faces;
-    faces.yLo = faces.yHi = false;
-    AddBoxWalls(particles, domain, d, 2, faces);
-
-    SimulationConfig config;
-    config.backend = options.backend;
-    config.sph = MakeSphParams(d, std::sqrt(2.0f * g * 2.0f * L), domain);
-    config.sph.periodicY = true;
+    DamBreakScene scene = MakeDamBreakScene(L, res, 5.0f * L, options.backend);
+    const HostParticles& particles = scene.particles;
+    SimulationConfig& config = scene.config;
     config.sph.viscosityAlpha = 0.02f;
     // No-slip tank floor, as in the experiment: a wall viscosity fixed in m^2/s (the value
     // alpha_b = 0.1 gives at L/d = 20), so refining the particles does not thin the friction.
     config.sph.wallViscosity = 0.1f * (2.0f * L / 20.0f) * config.sph.soundSpeed * 0.125f;
     if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
     config.sph.solver = options.solver;
-    config.dissolution.enabled = false;
     Simulation sim(config, particles);
 
     const double timeScale = std::sqrt(2.0 * g / L);  // T = t * timeScale

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "src/scene/lattice.h"
+#include "src/validation/dam_break_scene.h"
 #include "src/validation/hard_cases.h"
 
 namespace strata {
@@ -28,21 +29,10 @@ bool NamesTheStep(const std::string& message) {
 
 HardCaseReport MeasureHardCflEdge(const ValidationOptions& options) {
     const int res = options.resolution > 0 ? options.resolution : 10;
-    const float g = 9.81f, L = kColumn, d = L / float(res);
-    const float thickness = 8.0f * d;  // quasi-2-D: periodic in y
-    const Box column{{0, 0, 0}, {L, thickness, 2.0f * L}};
-    const Box domain{{0, 0, 0}, {3.0f * L, thickness, 3.0f * L}};
-    HostParticles particles;
-    AddLattice(particles, column, d, ParticleKind::Fluid);
-    WallFaces faces;
-    faces.yLo = faces.yHi = false;
-    AddBoxWalls(particles, domain, d, 2, faces);
-
-    SimulationConfig config;
-    config.backend = options.backend;
-    config.sph = MakeSphParams(d, std::sqrt(2.0f * g * 2.0f * L), domain);
-    config.sph.periodicY = true;
-    config.dissolution.enabled = false;
+    const float L = kColumn, d = L / float(res);
+    const DamBreakScene scene = MakeDamBreakScene(L, res, 3.0f * L, options.backend);
+    const HostParticles& particles = scene.particles;
+    const SimulationConfig& config = scene.config;
 
     // The front reaches the far wall at t = 0.33 s; by 1 s the run-up has fallen back.
     const double endTime = 1.0;
