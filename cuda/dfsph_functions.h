@@ -40,6 +40,8 @@ STRATA_HD inline void DfsphFactorAt(int i, const ParticleView& p, const GridView
     const Vec3 xi = Xyz(xi4);
     float rhoFluid = 0.0f, rhoSolid = 0.0f, sumSquares = 0.0f;
     Vec3 sumGrad{0.0f, 0.0f, 0.0f};
+    // Not ForEachNeighbourInSupport: the density includes the particle itself, summed in cell
+    // order like DensityAt's.
     ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
         const Vec4 xj4 = p.pos[j];
         const int kj = KindOf(xj4);

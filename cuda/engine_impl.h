@@ -196,14 +196,12 @@ class EngineImpl final : public StepEngine {
 
     StepOutcome FinishStep(float dt, float time) override {
         StepOutcome out;
-        if (cfg_.dissolution.enabled) {
-            ex_.Fill(reinterpret_cast<uint32_t*>(scalars_.data() + 1), 0u, 1);
-            RunDissolve(ex_, active_, View(), Grid(), cfg_.constants, cfg_.dissolution, dt, time,
-                        scalars_.data() + 1);
-            out.dissolvedAny = ex_.ReadInt(scalars_.data() + 1) != 0;
-        }
+        int* dissolvedFlag = scalars_.data() + 1;
         int* clamped = scalars_.data() + 2;
-        ex_.Fill(reinterpret_cast<uint32_t*>(clamped), 0u, 1);
+        ex_.Fill(reinterpret_cast<uint32_t*>(dissolvedFlag), 0u, 2);
+        if (cfg_.dissolution.enabled)
+            RunDissolve(ex_, active_, View(), Grid(), cfg_.constants, cfg_.dissolution, dt, time,
+                        dissolvedFlag);
         if (cfg_.solver == PressureSolver::Dfsph) {
             RunKick(ex_, active_, View(), dt);
             const SolveReport s = Solve(dt, false);
@@ -214,7 +212,10 @@ class EngineImpl final : public StepEngine {
         } else {
             RunIntegrate(ex_, active_, View(), cfg_.constants, dt, clamped);
         }
-        out.clampedAtDomain = ex_.ReadInt(clamped);
+        int counters[2];  // one read for both: the dissolved flag and the clamp count
+        ex_.ReadInts(dissolvedFlag, counters, 2);
+        out.dissolvedAny = counters[0] != 0;
+        out.clampedAtDomain = counters[1];
         return out;
     }
 

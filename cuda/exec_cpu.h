@@ -64,6 +64,7 @@ class CpuExec {
 
     void Fill(uint32_t* p, uint32_t value, size_t n) { std::fill(p, p + n, value); }
     int ReadInt(const int* p) { return *p; }
+    void ReadInts(const int* p, int* out, int n) { std::copy(p, p + n, out); }
 
   private:
     std::vector<uint32_t> histogram_;

@@ -90,6 +90,11 @@ class CudaExec {
         StrataCudaCheck(cudaMemcpy(&v, p, sizeof(int), cudaMemcpyDeviceToHost), "read scalar");
         return v;
     }
+    /// Several counters in one transfer (one synchronisation instead of one each).
+    void ReadInts(const int* p, int* out, int n) {
+        StrataCudaCheck(cudaMemcpy(out, p, sizeof(int) * size_t(n), cudaMemcpyDeviceToHost),
+                        "read scalars");
+    }
 
   private:
     void Reserve(size_t bytes) {
