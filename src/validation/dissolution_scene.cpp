@@ -211,6 +211,28 @@ void WriteRunPairCsv(const std::string& path, const DissolutionRun& a, const Dis
     WriteCsv(path, "case,t,dissolved_fraction", rows);
 }
 
+ValidationResult FractionDifferenceVerdict(const std::string& name, const std::string& header,
+                                           const std::string& labelA, const DissolutionRun& a,
+                                           const std::string& labelB, const DissolutionRun& b,
+                                           double target, const ValidationOptions& options) {
+    const double diff = MaxFractionDifference(a, b);
+    ValidationResult r;
+    r.name = name;
+    std::ostringstream t;
+    t << header << ", device " << DeviceDescription(options.backend) << "\n";
+    t << CompareRuns(labelA, a, labelB, b);
+    t << "  max |dissolved fraction difference| over the run = " << diff << "\n";
+    r.table = t.str();
+    r.metric = "max_fraction_difference";
+    r.value = diff;
+    std::ostringstream tg;
+    tg << "<=" << target;
+    r.target = tg.str();
+    r.pass = diff <= target;
+    if (!options.csvPath.empty()) WriteRunPairCsv(options.csvPath, a, b);
+    return r;
+}
+
 const char* RockShapeName(RockShape shape) {
     switch (shape) {
         case RockShape::Sphere:

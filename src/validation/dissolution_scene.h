@@ -106,6 +106,13 @@ std::string CompareRuns(const std::string& labelA, const DissolutionRun& a,
 /// Writes both runs' dissolved fraction against time as rows (case, t, fraction), case 0 = a.
 void WriteRunPairCsv(const std::string& path, const DissolutionRun& a, const DissolutionRun& b);
 
+/// The verdict of a two-run comparison by the largest dissolved-fraction difference over the
+/// run (`sampling`, `resolution`): `header` opens the table, CSV of both runs on request.
+ValidationResult FractionDifferenceVerdict(const std::string& name, const std::string& header,
+                                           const std::string& labelA, const DissolutionRun& a,
+                                           const std::string& labelB, const DissolutionRun& b,
+                                           double target, const ValidationOptions& options);
+
 /// The rocks of the paper's Fig. 4, all of volume L^3, and a cylinder held out of fits.
 enum class RockShape { Sphere, Cube, SpikyCube, Cylinder };
 

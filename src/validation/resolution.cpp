@@ -14,23 +14,11 @@ ValidationResult RunResolution(const ValidationOptions& options) {
         SimulateShape({RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend});
     const DissolutionRun& preview =
         SimulateShape({RockShape::Sphere, kReferenceActivation, res / 2, 1, 1.0f, options.backend});
-    const double diff = MaxFractionDifference(full, preview);
-
-    ValidationResult r;
-    r.name = "resolution";
-    std::ostringstream t;
-    t << "resolution: sphere at E0 = " << kReferenceActivation
-      << " m^2/s in the stirred tank, L/d = " << res << " and " << res / 2 << ", device "
-      << DeviceDescription(options.backend) << "\n";
-    t << CompareRuns("L/d=" + std::to_string(res), full, "L/d=" + std::to_string(res / 2), preview);
-    t << "  max |dissolved fraction difference| over the run = " << diff << "\n";
-    r.table = t.str();
-    r.metric = "max_fraction_difference";
-    r.value = diff;
-    r.target = "<=0.10";
-    r.pass = diff <= 0.10;
-    if (!options.csvPath.empty()) WriteRunPairCsv(options.csvPath, full, preview);
-    return r;
+    std::ostringstream header;
+    header << "resolution: sphere at E0 = " << kReferenceActivation
+           << " m^2/s in the stirred tank, L/d = " << res << " and " << res / 2;
+    return FractionDifferenceVerdict("resolution", header.str(), "L/d=" + std::to_string(res), full,
+                                     "L/d=" + std::to_string(res / 2), preview, 0.10, options);
 }
 
 }  // namespace strata

@@ -14,23 +14,11 @@ ValidationResult RunSampling(const ValidationOptions& options) {
         SimulateShape({RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend});
     const DissolutionRun& fine =
         SimulateShape({RockShape::Sphere, kReferenceActivation, res, 2, 1.0f, options.backend});
-    const double diff = MaxFractionDifference(coarse, fine);
-
-    ValidationResult r;
-    r.name = "sampling";
-    std::ostringstream t;
-    t << "sampling: sphere at E0 = " << kReferenceActivation
-      << " m^2/s in the stirred tank, L/d = " << res << ", solute spacing d and d/2, device "
-      << DeviceDescription(options.backend) << "\n";
-    t << CompareRuns("solute_d  ", coarse, "solute_d/2", fine);
-    t << "  max |dissolved fraction difference| over the run = " << diff << "\n";
-    r.table = t.str();
-    r.metric = "max_fraction_difference";
-    r.value = diff;
-    r.target = "<=0.02";
-    r.pass = diff <= 0.02;
-    if (!options.csvPath.empty()) WriteRunPairCsv(options.csvPath, coarse, fine);
-    return r;
+    std::ostringstream header;
+    header << "sampling: sphere at E0 = " << kReferenceActivation
+           << " m^2/s in the stirred tank, L/d = " << res << ", solute spacing d and d/2";
+    return FractionDifferenceVerdict("sampling", header.str(), "solute_d  ", coarse, "solute_d/2",
+                                     fine, 0.02, options);
 }
 
 }  // namespace strata
