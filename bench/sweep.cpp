@@ -20,7 +20,6 @@
 
 #include "src/common/error.h"
 #include "src/erode/erode_run.h"
-#include "src/params/param_table.h"
 #include "src/params/preset_io.h"
 #include "src/scene/terrain_generators.h"
 #include "src/terrain/atomic_file.h"
@@ -655,7 +654,7 @@ int main(int argc, char** argv) {
     app.add_option("--cfls", o.cfls, "CFL numbers of the adaptive time step")
         ->delimiter(',')
         ->capture_default_str();
-    app.add_option("--solvers", o.solvers, "Pressure solvers (wcsph; dfsph once it lands)")
+    app.add_option("--solvers", o.solvers, "Pressure solvers (wcsph, dfsph)")
         ->delimiter(',')
         ->capture_default_str();
     app.add_option("--dt-max", o.dtMax,
@@ -671,20 +670,17 @@ int main(int argc, char** argv) {
         "CFL number, run with the first solver listed. Every run of the scene is compared with\n"
         "it (heightmap RMSE on the input grid, eroded volume per layer, arch present), so all\n"
         "solvers are measured against one common answer; the dam break is also compared with\n"
-        "the experiment (front max_rel_error, Martin & Moyce 1952). The core caps the step at\n"
-        "5 ms: in the presets a CFL number matters only where cfl * 2 d / (c0 + v) < 5 ms\n"
-        "(c0 = 30 m/s: d < 0.2 m at CFL 0.4, d < 0.8 m at CFL 0.1); the dt columns show it.\n"
+        "the experiment (front max_rel_error, Martin & Moyce 1952). The presets cap the step at\n"
+        "sim.dt_max = 5 ms: there a CFL number matters only where cfl * 2 d / (c0 + v) < 5 ms\n"
+        "(c0 = 30 m/s: d < 0.2 m at CFL 0.4); lift the cap with --dt-max. The dt columns show it.\n"
         "Wall times are only comparable between runs on equally loaded cores.\n\n"
-        "The defaults are the CPU sweep: 2 presets x 3 spacings x 2 CFL numbers, 6 s simulated,\n"
-        "and the dam break at L/d 12, 16, 20: 18 runs, about 4e8 particle-steps; 5 minutes on\n"
-        "2 idle cores, 15-45 when other jobs share them (the load1 column tells):\n"
-        "  strata_sweep --device cpu --out out/sweep-cpu\n"
+        "The defaults: 2 presets x 3 spacings x 2 CFL numbers x 2 solvers, 6 s simulated, and\n"
+        "the dam break at L/d 12, 16, 20. The measured CPU sweep (36 runs, 379 s on 2 cores):\n"
+        "  strata_sweep --device cpu --cfls 0.4,0.2 --dt-max 0.02 --out out/sweep-cpu\n"
         "A finer grid for one GPU (H100), the coastal-arch preset's full 16 s:\n"
         "  strata_sweep --device cuda --spacings 0.4,0.3,0.2,0.15 --cfls 0.4,0.2,0.1 \\\n"
         "    --resolutions 20,40,80,120 --duration 16 --out out/sweep-gpu\n"
-        "(where one call has a time limit, run it per scene: --scenes coastal-arch, ...).\n"
-        "Add --solvers wcsph,dfsph once DFSPH is in (preset key sim.solver; the dam break's\n"
-        "SetDamBreakSolver in bench/sweep.cpp).");
+        "(where one call has a time limit, run it per scene: --scenes coastal-arch, ...).");
     CLI11_PARSE(app, argc, argv);
     strata::Deduplicate(o.scenes);  // a value given twice would run twice into one directory
     strata::Deduplicate(o.spacings);
