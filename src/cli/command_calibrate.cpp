@@ -9,6 +9,7 @@
 #include "src/common/error.h"
 #include "src/validation/calibration.h"
 #include "src/validation/dissolution_scene.h"
+#include "src/validation/ensemble.h"
 
 namespace strata::cli {
 
@@ -17,6 +18,7 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
         std::vector<std::string> shapes{"sphere", "cube", "spiky"};
         std::vector<float> activations = SweepActivations();
         int resolution = 8;
+        int realizations = 1;
         std::string device = "auto", csv, targetShape = "cube";
         double targetTime = 0.0, surface = 0.0;
     };
@@ -32,6 +34,11 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
     sub->add_option("--resolution", opts->resolution,
                     "Fluid particles across the rock's side L = 0.1 m (even; multiples of 8 "
                     "sample the spiky cube exactly)")
+        ->capture_default_str();
+    sub->add_option("--realizations", opts->realizations,
+                    "Runs per case, each with its own sub-micron start perturbation; T is their "
+                    "mean (the stirred tank is chaotic: one run's T95 scatters by ~5 %)")
+        ->check(CLI::Range(1, 64))
         ->capture_default_str();
     sub->add_option("--device", opts->device, "auto|cpu|cuda")->capture_default_str();
     sub->add_option("--target-time", opts->targetTime,
@@ -63,12 +70,14 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
         std::vector<DissolutionSample> samples;
         for (RockShape shape : shapes)
             for (float e0 : opts->activations) {
-                samples.push_back(
-                    MeasureDissolutionTimes({shape}, {e0}, opts->resolution, backend).front());
+                samples.push_back(MeasureDissolutionTimes({shape}, {e0}, opts->resolution, backend,
+                                                          opts->realizations)
+                                      .front());
                 const DissolutionSample& s = samples.back();
                 if (!global.quiet)
                     std::cout << "  " << RockShapeName(shape) << "  " << s.surface << "  " << e0
-                              << "  " << s.time << std::endl;
+                              << "  " << Estimate{s.time, s.timeStandardError}.Format()
+                              << std::endl;
                 if (!std::isfinite(s.time)) {
                     std::ostringstream m;
                     m << RockShapeName(shape) << " at E0 = " << e0

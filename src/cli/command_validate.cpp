@@ -19,6 +19,8 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
     struct Options {
         std::string name, device = "auto", csv;
         int resolution = 0;
+        int realizations = 0;
+        int soluteRefinement = 1;
         float cfl = 0.0f;
         std::string solver = "wcsph";
         bool list = false;
@@ -30,6 +32,14 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
     sub->add_option("--csv", opts->csv, "Write the simulated series to this CSV file");
     sub->add_option("--resolution", opts->resolution,
                     "Particles across the scene's reference length (0 = default)");
+    sub->add_option("--realizations", opts->realizations,
+                    "Realizations per case of the dissolution checks, each with its own "
+                    "sub-micron start perturbation (0 = default)")
+        ->check(CLI::Range(0, 64));
+    sub->add_option("--solute-refinement", opts->soluteRefinement,
+                    "sampling: compare solute spacings d/N and d/2N (fluid spacing d)")
+        ->check(CLI::Range(1, 8))
+        ->capture_default_str();
     sub->add_option("--cfl", opts->cfl, "CFL number of the adaptive time step (0 = default)")
         ->check(CLI::Range(0.0f, 1.0f));
     sub->add_option("--solver", opts->solver, "Pressure solver: wcsph|dfsph (fluid scenes)")
@@ -38,8 +48,11 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
     sub->callback([opts, &global] {
         if (opts->list || opts->name.empty()) {
             for (const ValidationScene& s : ValidationScenes())
-                std::cout << s.name << "  (default resolution " << s.defaultResolution << ")  "
-                          << s.description << "\n";
+                std::cout << s.name << "  (default resolution " << s.defaultResolution
+                          << (s.defaultRealizations > 1
+                                  ? ", " + std::to_string(s.defaultRealizations) + " realizations"
+                                  : std::string())
+                          << ")  " << s.description << "\n";
             if (opts->name.empty() && !opts->list)
                 throw UsageError("validate", "give a validation name");
             return;
@@ -47,6 +60,8 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
         ValidationOptions vo;
         vo.backend = ResolveBackend(opts->device);
         vo.resolution = opts->resolution;
+        vo.realizations = opts->realizations;
+        vo.soluteRefinement = opts->soluteRefinement;
         vo.csvPath = opts->csv;
         vo.cfl = opts->cfl;
         vo.solver = ParsePressureSolver(opts->solver, "--solver");

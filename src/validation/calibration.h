@@ -12,6 +12,7 @@ struct DissolutionSample {
     double activation = 0.0;
     double surface = 0.0;
     double time = 0.0;
+    double timeStandardError = 0.0;  ///< of a mean over realizations (NaN for one run)
 };
 
 /// T = exp(alpha E0) / (theta S), fitted by least squares on log T = alpha E0 - log theta - log S.

@@ -37,6 +37,25 @@ double SpikyScale() {
 const double kSphereRadius = std::cbrt(3.0 / (4.0 * kPi));
 const double kCylinderRadius = std::cbrt(1.0 / (2.0 * kPi));  // height = diameter
 
+/// Uniform in [-1, 1) from a seed and an index (splitmix64: the same bits on every platform).
+float SignedHash(uint64_t seed, uint64_t index) {
+    uint64_t z = seed * 0x9E3779B97F4A7C15ull + index + 0x632BE59BD9B4E019ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return float(double(z >> 11) * 0x1.0p-53 * 2.0 - 1.0);
+}
+
+/// Moves every fluid particle by up to jitter per axis, seeded by the realization.
+void PerturbFluid(HostParticles& p, size_t first, size_t count, int realization, float jitter) {
+    const uint64_t seed = uint64_t(realization);
+    for (size_t i = first; i < first + count; ++i) {
+        p.pos[i].x += jitter * SignedHash(seed, 3 * i);
+        p.pos[i].y += jitter * SignedHash(seed, 3 * i + 1);
+        p.pos[i].z += jitter * SignedHash(seed, 3 * i + 2);
+    }
+}
+
 /// Rounds a length in units of L to a whole number of fluid spacings (at least `minimum`).
 int Cells(float lengthL, int resolution, int minimum = 1) {
     return std::max(minimum, int(std::lround(lengthL * float(resolution))));
@@ -91,19 +110,31 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
         if (!domain.Contains(x)) return -1;
         return rock.layerAt((1.0f / kRockLength) * (x - centre));
     };
+    // The fluid takes the fluid-lattice cells whose centres lie outside the rock; the rock
+    // takes the others whole, at any solute spacing: a solute point belongs to the layer at the
+    // centre of the fluid cell holding it. Classifying each point of a finer solute lattice by
+    // itself would put 5 % more rock (L/d = 8, d/2) inside cells the water already fills, and
+    // those doubly covered particles, nearest the water, dissolve first.
+    auto cellLayerAt = [&](Vec3 x) {
+        auto cell = [d](float lo, float v) { return lo + (std::floor((v - lo) / d) + 0.5f) * d; };
+        return layerAt({cell(domain.lo.x, x.x), cell(domain.lo.y, x.y), cell(domain.lo.z, x.z)});
+    };
 
     TankScene scene;
     HostParticles& p = scene.particles;
     AddLattice(p, rockBox, ds, ParticleKind::Solute, 0, 0.0f,
-               [&](Vec3 x) { return layerAt(x) >= 0; });
+               [&](Vec3 x) { return cellLayerAt(x) >= 0; });
     scene.rockCount = p.size();
     if (scene.rockCount == 0) throw Error("dissolution scene", "the rock has no particles");
     for (size_t i = 0; i < scene.rockCount; ++i) {
-        p.layer[i] = layerAt(Xyz(p.pos[i]));
+        p.layer[i] = cellLayerAt(Xyz(p.pos[i]));
         p.activation[i] = rock.activation.at(size_t(p.layer[i]));
     }
     scene.fluidCount = AddLattice(p, domain, d, ParticleKind::Fluid, -1, 0.0f,
                                   [&](Vec3 x) { return layerAt(x) < 0; });
+    if (tank.realization > 0)
+        PerturbFluid(p, scene.rockCount, scene.fluidCount, tank.realization,
+                     kRealizationJitter * d);
     WallFaces faces;
     faces.xLo = faces.xHi = faces.yLo = faces.yHi = false;
     faces.zHi = true;  // the lid: the tank is completely filled
@@ -188,59 +219,6 @@ double MaxFractionDifference(const DissolutionRun& a, const DissolutionRun& b) {
     return worst;
 }
 
-std::vector<std::vector<double>> FractionSeries(const DissolutionRun& run, int samples) {
-    std::vector<std::vector<double>> rows;
-    for (int k = 0; k < samples; ++k) {
-        const double t = run.endTime * k / double(samples - 1);
-        rows.push_back({t, run.FractionAt(t)});
-    }
-    return rows;
-}
-
-std::string CompareRuns(const std::string& labelA, const DissolutionRun& a,
-                        const std::string& labelB, const DissolutionRun& b) {
-    std::ostringstream t;
-    t.precision(4);
-    t << "  case  particles  solute_spacing_m  fluid_spacing_m  T50_s  T95_s\n";
-    for (const auto& [label, run] : {std::pair{&labelA, &a}, std::pair{&labelB, &b}})
-        t << "  " << *label << "  " << run->RockCount() << "  " << run->soluteSpacing << "  "
-          << run->fluidSpacing << "  " << run->TimeToFraction(0.5) << "  "
-          << run->TimeToFraction(kDissolvedFraction) << "\n";
-    t << "  " << labelA << ": " << a.Describe() << "\n";
-    t << "  " << labelB << ": " << b.Describe() << "\n";
-    return t.str();
-}
-
-void WriteRunPairCsv(const std::string& path, const DissolutionRun& a, const DissolutionRun& b) {
-    std::vector<std::vector<double>> rows;
-    for (const DissolutionRun* run : {&a, &b})
-        for (const auto& row : FractionSeries(*run, 201))
-            rows.push_back({run == &a ? 0.0 : 1.0, row[0], row[1]});
-    WriteCsv(path, "case,t,dissolved_fraction", rows);
-}
-
-ValidationResult FractionDifferenceVerdict(const std::string& name, const std::string& header,
-                                           const std::string& labelA, const DissolutionRun& a,
-                                           const std::string& labelB, const DissolutionRun& b,
-                                           double target, const ValidationOptions& options) {
-    const double diff = MaxFractionDifference(a, b);
-    ValidationResult r;
-    r.name = name;
-    std::ostringstream t;
-    t << header << ", device " << DeviceDescription(options.backend) << "\n";
-    t << CompareRuns(labelA, a, labelB, b);
-    t << "  max |dissolved fraction difference| over the run = " << diff << "\n";
-    r.table = t.str();
-    r.metric = "max_fraction_difference";
-    r.value = diff;
-    std::ostringstream tg;
-    tg << "<=" << target;
-    r.target = tg.str();
-    r.pass = diff <= target;
-    if (!options.csvPath.empty()) WriteRunPairCsv(options.csvPath, a, b);
-    return r;
-}
-
 const char* RockShapeName(RockShape shape) {
     switch (shape) {
         case RockShape::Sphere:
@@ -322,6 +300,7 @@ const DissolutionRun& SimulateShape(const ShapeCase& c) {
         tank.soluteRefinement = c.soluteRefinement;
         tank.dtScale = c.dtScale;
         tank.backend = c.backend;
+        tank.realization = c.realization;
         RockSpec rock;
         rock.layerAt = [shape = c.shape](Vec3 u) { return InsideRockShape(shape, u) ? 0 : -1; };
         rock.activation = {0.0f};
@@ -337,23 +316,6 @@ const DissolutionRun& SimulateShape(const ShapeCase& c) {
     return done.emplace(c, std::move(run)).first->second;
 }
 
-std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
-                                                       const std::vector<float>& activations,
-                                                       int resolution, Backend backend) {
-    std::vector<DissolutionSample> samples;
-    for (RockShape shape : shapes)
-        for (float e0 : activations) {
-            ShapeCase c;
-            c.shape = shape;
-            c.activation = e0;
-            c.resolution = resolution;
-            c.backend = backend;
-            const DissolutionRun& run = SimulateShape(c);
-            samples.push_back({e0, UnitSurfaceArea(shape), run.TimeToFraction(kDissolvedFraction)});
-        }
-    return samples;
-}
-
 const std::vector<float>& SweepActivations() {
     static const std::vector<float> e0 = {0.5e-4f, 1.0e-4f, 1.5e-4f, 2.0e-4f};
     return e0;
@@ -363,6 +325,13 @@ int SceneResolution(const ValidationOptions& options, const std::string& scene) 
     if (options.resolution > 0) return options.resolution;
     for (const ValidationScene& s : ValidationScenes())
         if (scene == s.name) return s.defaultResolution;
+    throw Error("validate", "no scene " + scene);
+}
+
+int SceneRealizations(const ValidationOptions& options, const std::string& scene) {
+    if (options.realizations > 0) return options.realizations;
+    for (const ValidationScene& s : ValidationScenes())
+        if (scene == s.name) return s.defaultRealizations;
     throw Error("validate", "no scene " + scene);
 }
 

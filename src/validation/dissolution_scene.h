@@ -37,7 +37,14 @@ struct TankSetup {
     Stirring stirring = Stirring::CurrentAndWaves;
     Vec3 size{2.5f, 2.5f, 2.0f};  ///< tank interior in units of L (rounded to even cell counts)
     Backend backend = Backend::Cpu;
+    /// 0: the water on its lattice; k > 0: every fluid particle moved by a seeded offset of at
+    /// most kRealizationJitter spacings per axis, another realization of the same chaotic flow.
+    int realization = 0;
 };
+
+/// Start perturbation of a realization, in fluid spacings: far below any length the flow or
+/// the rock resolves, so realizations differ only through the flow's chaos.
+constexpr float kRealizationJitter = 1e-3f;
 
 /// The rock: which layer a point belongs to, and each layer's activation energy.
 struct RockSpec {
@@ -99,23 +106,6 @@ DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits);
 /// the paper's Sec. 4.2, there at most 3.4 % of the sphere volume).
 double MaxFractionDifference(const DissolutionRun& a, const DissolutionRun& b);
 
-/// Dissolved fraction against time, `samples` rows of (t, fraction) from 0 to the run's end.
-std::vector<std::vector<double>> FractionSeries(const DissolutionRun& run, int samples);
-
-/// Table rows for two runs of one rock: particles, spacings, T50, T95 (s) and each run's line.
-std::string CompareRuns(const std::string& labelA, const DissolutionRun& a,
-                        const std::string& labelB, const DissolutionRun& b);
-
-/// Writes both runs' dissolved fraction against time as rows (case, t, fraction), case 0 = a.
-void WriteRunPairCsv(const std::string& path, const DissolutionRun& a, const DissolutionRun& b);
-
-/// The verdict of a two-run comparison by the largest dissolved-fraction difference over the
-/// run (`sampling`, `resolution`): `header` opens the table, CSV of both runs on request.
-ValidationResult FractionDifferenceVerdict(const std::string& name, const std::string& header,
-                                           const std::string& labelA, const DissolutionRun& a,
-                                           const std::string& labelB, const DissolutionRun& b,
-                                           double target, const ValidationOptions& options);
-
 /// The rocks of the paper's Fig. 4, all of volume L^3, and a cylinder held out of fits.
 enum class RockShape { Sphere, Cube, SpikyCube, Cylinder };
 
@@ -135,6 +125,7 @@ struct ShapeCase {
     int soluteRefinement = 1;
     float dtScale = 1.0f;
     Backend backend = Backend::Cpu;
+    int realization = 0;  ///< TankSetup::realization
     auto operator<=>(const ShapeCase&) const = default;
 };
 
@@ -151,11 +142,6 @@ constexpr double kDissolvedFraction = 0.95;
 /// running them all does, share the run.
 const DissolutionRun& SimulateShape(const ShapeCase& c);
 
-/// Eq. 7 samples (E0, S, T) for every shape at every activation energy.
-std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
-                                                       const std::vector<float>& activations,
-                                                       int resolution, Backend backend);
-
 /// The activation energies (m^2/s) of the `shapes` sweep. A factor of 4, the range over which a
 /// user tunes a rock's hardness: in this stirred tank (flow 0.5 m/s past a 0.1 m rock, one flow
 /// past it every 0.2 s) the rock lasts from about one to eight flows past it.
@@ -167,5 +153,7 @@ constexpr float kReferenceActivation = 1.0e-4f;
 
 /// The scene's resolution: the option when given, else the scene's default from the registry.
 int SceneResolution(const ValidationOptions& options, const std::string& scene);
+/// Realizations per case: the option when given, else the scene's default from the registry.
+int SceneRealizations(const ValidationOptions& options, const std::string& scene);
 
 }  // namespace strata

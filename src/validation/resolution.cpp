@@ -8,19 +8,22 @@
 #include <sstream>
 
 #include "src/validation/dissolution_scene.h"
+#include "src/validation/ensemble.h"
 #include "src/validation/validation.h"
 
 namespace strata {
 
 ValidationResult RunResolution(const ValidationOptions& options) {
     const int res = SceneResolution(options, "resolution");
-    const DissolutionRun& full =
-        SimulateShape({RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend});
-    const DissolutionRun& preview =
-        SimulateShape({RockShape::Sphere, kReferenceActivation, res / 2, 1, 1.0f, options.backend});
+    const int k = SceneRealizations(options, "resolution");
+    const Ensemble full = SimulateEnsemble(
+        {RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend}, k);
+    const Ensemble preview = SimulateEnsemble(
+        {RockShape::Sphere, kReferenceActivation, res / 2, 1, 1.0f, options.backend}, k);
     std::ostringstream header;
     header << "resolution: sphere at E0 = " << kReferenceActivation
-           << " m^2/s in the stirred tank, L/d = " << res << " and " << res / 2;
+           << " m^2/s in the stirred tank, L/d = " << res << " and " << res / 2 << ", " << k
+           << " realizations each";
     return FractionDifferenceVerdict("resolution", header.str(), "L/d=" + std::to_string(res), full,
                                      "L/d=" + std::to_string(res / 2), preview, 0.10, options);
 }

@@ -1,23 +1,37 @@
 // `sampling`: the paper's Sec. 4.2. The same sphere with its solute sampled at two spacings 2x
-// apart (the fluid unchanged, DissolutionParams::soluteSpacing set to each), in the same stirred
-// water; the dissolved volume fraction is compared over the whole run (paper: at most 3.4 %).
+// apart (the fluid unchanged, DissolutionParams::soluteSpacing set to each; both rocks fill the
+// same fluid-lattice cells, so they have the same volume), in the same stirred water; the mean
+// dissolved volume fraction over the realizations is compared over the whole run (paper: at
+// most 3.4 %, one run each).
+//
+// Measured (L/d = 8, CPU): solute d against d/2 (8 realizations each) 11.4 % +- 1.4 %, the finer
+// rock slower (T50 0.160 +- 0.002 s against 0.190 +- 0.002 s); d/2 against d/4 (4 each)
+// 5.3 % +- 1.6 % (T50 0.186 against 0.206 s). The difference halves with each halving of the
+// solute spacing: the model converges at first order in the solute spacing, and the solute at
+// the fluid spacing is not yet converged.
 #include <sstream>
 
 #include "src/validation/dissolution_scene.h"
+#include "src/validation/ensemble.h"
 #include "src/validation/validation.h"
 
 namespace strata {
 
 ValidationResult RunSampling(const ValidationOptions& options) {
     const int res = SceneResolution(options, "sampling");
-    const DissolutionRun& coarse =
-        SimulateShape({RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend});
-    const DissolutionRun& fine =
-        SimulateShape({RockShape::Sphere, kReferenceActivation, res, 2, 1.0f, options.backend});
+    const int k = SceneRealizations(options, "sampling");
+    const int n = options.soluteRefinement;
+    const Ensemble coarse = SimulateEnsemble(
+        {RockShape::Sphere, kReferenceActivation, res, n, 1.0f, options.backend}, k);
+    const Ensemble fine = SimulateEnsemble(
+        {RockShape::Sphere, kReferenceActivation, res, 2 * n, 1.0f, options.backend}, k);
+    const std::string a = n == 1 ? "d" : "d/" + std::to_string(n);
+    const std::string b = "d/" + std::to_string(2 * n);
     std::ostringstream header;
     header << "sampling: sphere at E0 = " << kReferenceActivation
-           << " m^2/s in the stirred tank, L/d = " << res << ", solute spacing d and d/2";
-    return FractionDifferenceVerdict("sampling", header.str(), "solute_d  ", coarse, "solute_d/2",
+           << " m^2/s in the stirred tank, L/d = " << res << ", solute spacing " << a << " and "
+           << b << " (fluid d), " << k << " realizations each";
+    return FractionDifferenceVerdict("sampling", header.str(), "solute_" + a, coarse, "solute_" + b,
                                      fine, 0.02, options);
 }
 

@@ -9,7 +9,8 @@
 //   1e-4, and faster below, where each dissolved particle's hole fills with water that hits its
 //   neighbours: log T against E0 is concave, so the exponential of Eq. 5 fits the factor-4 sweep
 //   with R^2 of about 0.88, not 0.95. A wider sweep fits it worse.
-// - T hardly depends on the shape, and the sphere is the fastest (5-17 %). Eq. 3 counts water
+// - T hardly depends on the shape, and the sphere is the fastest (2-9 %, beyond the standard
+//   errors of about 1 % over 3 realizations; one run alone scatters by ~5 %). Eq. 3 counts water
 //   running *at* a particle (Eq. 4's v_l), so a rock dissolves at the rate the flow delivers
 //   kinetic energy to its upstream and side faces, about its cross-section, not its surface
 //   area: the spiky cube's extra faces lie in the sheltered corners between spikes and core, and
@@ -21,17 +22,19 @@
 
 #include "src/validation/calibration.h"
 #include "src/validation/dissolution_scene.h"
+#include "src/validation/ensemble.h"
 #include "src/validation/validation.h"
 
 namespace strata {
 
 ValidationResult RunShapes(const ValidationOptions& options) {
     const int res = SceneResolution(options, "shapes");
+    const int k = SceneRealizations(options, "shapes");
     const std::vector<RockShape> shapes = {RockShape::Sphere, RockShape::Cube,
                                            RockShape::SpikyCube};
     const std::vector<float>& e0 = SweepActivations();
     const std::vector<DissolutionSample> samples =
-        MeasureDissolutionTimes(shapes, e0, res, options.backend);
+        MeasureDissolutionTimes(shapes, e0, res, options.backend, k);
     bool finished = true;
     for (const DissolutionSample& s : samples) finished = finished && std::isfinite(s.time);
 
@@ -42,8 +45,9 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     std::ostringstream t;
     t.precision(4);
     t << "shapes: equal-volume rocks (L = " << kRockLength << " m) in a stirred tank, L/d = " << res
-      << ", T = time to " << 100 * kDissolvedFraction << " % dissolved, device "
-      << DeviceDescription(options.backend) << "\n";
+      << ", T = time to " << 100 * kDissolvedFraction << " % dissolved";
+    if (k > 1) t << " (mean +- standard error over " << k << " realizations)";
+    t << ", device " << DeviceDescription(options.backend) << "\n";
     t << "  shape     S(V=1)  particles\n";
     for (RockShape shape : shapes) {
         const DissolutionRun& run = SimulateShape({shape, e0[0], res, 1, 1.0f, options.backend});
@@ -59,11 +63,16 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     t << "  E0_m2/s  T_sphere  T_cube  T_spiky   Eq.7: T_sphere  T_cube  T_spiky\n";
     int ordered = 0;
     const size_t n = e0.size();
-    for (size_t k = 0; k < n; ++k) {
-        const double ts = samples[k].time, tc = samples[n + k].time, tk = samples[2 * n + k].time;
+    for (size_t j = 0; j < n; ++j) {
+        const double ts = samples[j].time, tc = samples[n + j].time, tk = samples[2 * n + j].time;
         ordered += ts > tc && tc > tk;
-        t << "  " << e0[k] << "  " << ts << "  " << tc << "  " << tk << "   ";
-        for (int s = 0; s < 3; ++s) t << "  " << fit.Time(e0[k], samples[s * n + k].surface);
+        t << "  " << e0[j];
+        for (int s = 0; s < 3; ++s) {
+            const DissolutionSample& m = samples[s * n + j];
+            t << "  " << Estimate{m.time, m.timeStandardError}.Format();
+        }
+        t << "   ";
+        for (int s = 0; s < 3; ++s) t << "  " << fit.Time(e0[j], samples[s * n + j].surface);
         t << "\n";
     }
     t << "  fit: alpha = " << fit.alpha << " s/m^2, theta = " << fit.theta
@@ -79,12 +88,14 @@ ValidationResult RunShapes(const ValidationOptions& options) {
         std::vector<std::vector<double>> rows;
         for (size_t s = 0; s < shapes.size(); ++s)
             for (float e : e0) {
-                const DissolutionRun& run =
-                    SimulateShape({shapes[s], e, res, 1, 1.0f, options.backend});
-                for (const auto& row : FractionSeries(run, 101))
-                    rows.push_back({double(s), e, row[0], row[1]});
+                const Ensemble runs =
+                    SimulateEnsemble({shapes[s], e, res, 1, 1.0f, options.backend}, k);
+                for (const std::vector<double>& row : runs.FractionSeries(101))
+                    rows.push_back({double(s), e, row[0], row[1], row[2]});
             }
-        WriteCsv(options.csvPath, "shape(0=sphere;1=cube;2=spiky),E0,t,dissolved_fraction", rows);
+        WriteCsv(options.csvPath,
+                 "shape(0=sphere;1=cube;2=spiky),E0,t,mean_dissolved_fraction,standard_error",
+                 rows);
     }
     return r;
 }
@@ -94,9 +105,10 @@ ValidationResult RunShapes(const ValidationOptions& options) {
 // centre of the calibrated range. The cylinder is simulated at that E0 and its time compared.
 ValidationResult RunCalibrate(const ValidationOptions& options) {
     const int res = SceneResolution(options, "calibrate");
+    const int k = SceneRealizations(options, "calibrate");
     const std::vector<DissolutionSample> samples =
         MeasureDissolutionTimes({RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube},
-                                SweepActivations(), res, options.backend);
+                                SweepActivations(), res, options.backend, k);
     ValidationResult r;
     r.name = "calibrate";
     r.metric = "rel_error";
@@ -111,26 +123,31 @@ ValidationResult RunCalibrate(const ValidationOptions& options) {
     const double target = std::exp(meanLog);
     const double surface = UnitSurfaceArea(RockShape::Cylinder);
     const float e0 = float(fit.Activation(target, surface));
-    const DissolutionRun& run =
-        SimulateShape({RockShape::Cylinder, e0, res, 1, 1.0f, options.backend});
-    const double simulated = run.TimeToFraction(kDissolvedFraction);
-    const double err = std::fabs(simulated - target) / target;
+    const Ensemble cylinder =
+        SimulateEnsemble({RockShape::Cylinder, e0, res, 1, 1.0f, options.backend}, k);
+    const Estimate simulated = cylinder.TimeToFraction(kDissolvedFraction);
+    const double err = std::fabs(simulated.mean - target) / target;
 
     std::ostringstream t;
     t.precision(4);
-    t << "calibrate: Eq. 7 fitted on sphere, cube and spiky cube (" << samples.size()
-      << " runs, L/d = " << res << "), device " << DeviceDescription(options.backend) << "\n";
+    t << "calibrate: Eq. 7 fitted on sphere, cube and spiky cube (" << samples.size() << " cases x "
+      << k << " realizations, L/d = " << res << "), device " << DeviceDescription(options.backend)
+      << "\n";
     t << "  fit: alpha = " << fit.alpha << " s/m^2, theta = " << fit.theta
       << " 1/s, R^2 of log T = " << fit.r2 << "\n";
     t << "  held-out cylinder: S = " << surface << ", target T = " << target
       << " s -> E0 = ln(T theta S) / alpha = " << e0 << " m^2/s\n";
-    t << "  simulated T = " << simulated << " s, rel_error = " << err << "\n";
-    t << "  cylinder: " << run.Describe() << "\n";
+    t << "  simulated T = " << simulated.Format() << " s, rel_error = " << err;
+    if (std::isfinite(simulated.standardError)) t << " +- " << simulated.standardError / target;
+    t << "\n";
+    t << "  cylinder: " << cylinder.run(0).Describe() << "\n";
     r.table = t.str();
     r.value = std::isfinite(err) ? err : 1.0;
     r.pass = err <= 0.15;
-    if (!options.csvPath.empty())
-        WriteCsv(options.csvPath, "t,dissolved_fraction", FractionSeries(run, 101));
+    if (!options.csvPath.empty()) {
+        WriteCsv(options.csvPath, "t,mean_dissolved_fraction,standard_error",
+                 cylinder.FractionSeries(101));
+    }
     return r;
 }
 

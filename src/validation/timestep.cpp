@@ -1,54 +1,61 @@
 // `timestep`: the same sphere in the same stirred tank with the time step halved (CFL number,
 // force number and dtMax all halved). Eq. 3 accumulates a rate times dt, so the dissolution
-// time should not follow the step.
+// time should not follow the step. A changed step sequence perturbs the chaotic flow like any
+// other perturbation, so the times compared are means over realizations, with their standard
+// errors.
 #include <cmath>
 #include <sstream>
 
 #include "src/validation/dissolution_scene.h"
+#include "src/validation/ensemble.h"
 #include "src/validation/validation.h"
 
 namespace strata {
 
+namespace {
+/// |b - a| / a and its standard error (independent ensembles, first order).
+Estimate RelativeChange(const Estimate& a, const Estimate& b) {
+    const double change = std::fabs(b.mean - a.mean) / a.mean;
+    const double se =
+        std::hypot(a.standardError, b.standardError) / a.mean;  // NaN with one realization
+    return {change, se};
+}
+}  // namespace
+
 ValidationResult RunTimestep(const ValidationOptions& options) {
     const int res = SceneResolution(options, "timestep");
-    const DissolutionRun& base =
-        SimulateShape({RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend});
-    const DissolutionRun& half =
-        SimulateShape({RockShape::Sphere, kReferenceActivation, res, 1, 0.5f, options.backend});
-    const double tBase = base.TimeToFraction(kDissolvedFraction);
-    const double tHalf = half.TimeToFraction(kDissolvedFraction);
-    const double change = std::fabs(tHalf - tBase) / tBase;
-    // Not part of the verdict: a third step size between the two shows how much T95 moves under
-    // any perturbation of the step sequence, not only under halving (the metric counts the
-    // last 5 % of the particles, a few dozen at L/d = 8).
-    const DissolutionRun& between =
-        SimulateShape({RockShape::Sphere, kReferenceActivation, res, 1, 0.75f, options.backend});
-    const double tBetween = between.TimeToFraction(kDissolvedFraction);
+    const int k = SceneRealizations(options, "timestep");
+    auto ensemble = [&](float dtScale) {
+        return SimulateEnsemble(
+            {RockShape::Sphere, kReferenceActivation, res, 1, dtScale, options.backend}, k);
+    };
+    const Ensemble base = ensemble(1.0f), half = ensemble(0.5f);
+    const Estimate change = RelativeChange(base.TimeToFraction(kDissolvedFraction),
+                                           half.TimeToFraction(kDissolvedFraction));
+    const Estimate meanChange = RelativeChange(base.MeanTimeOfFirst(kDissolvedFraction),
+                                               half.MeanTimeOfFirst(kDissolvedFraction));
+    const EnsembleDifference curves = MaxMeanFractionDifference(base, half);
 
     ValidationResult r;
     r.name = "timestep";
     std::ostringstream t;
     t << "timestep: sphere at E0 = " << kReferenceActivation
-      << " m^2/s in the stirred tank, L/d = " << res << ", dt and dt/2, device "
-      << DeviceDescription(options.backend) << "\n";
-    t << CompareRuns("dt  ", base, "dt/2", half);
-    t << "  T95 change = " << change
-      << ", max |dissolved fraction difference| = " << MaxFractionDifference(base, half) << "\n";
-    const double meanBase = base.MeanTimeOfFirst(kDissolvedFraction);
-    const double meanHalf = half.MeanTimeOfFirst(kDissolvedFraction);
-    const double meanBetween = between.MeanTimeOfFirst(kDissolvedFraction);
-    t << "  mean dissolution time of the first 95 %: dt " << meanBase << " s, dt/2 " << meanHalf
-      << " s (change " << std::fabs(meanHalf - meanBase) / meanBase << "), dt x 0.75 "
-      << meanBetween << " s (change " << std::fabs(meanBetween - meanBase) / meanBase << ")\n";
-    t << "  perturbation check, dt x 0.75: T50 = " << between.TimeToFraction(0.5)
-      << " s, T95 = " << tBetween
-      << " s, T95 change against dt = " << std::fabs(tBetween - tBase) / tBase << "\n";
+      << " m^2/s in the stirred tank, L/d = " << res << ", dt and dt/2, " << k
+      << " realizations each, device " << DeviceDescription(options.backend) << "\n";
+    t << CompareEnsembles("dt  ", base, "dt/2", half);
+    t << "  T95 change = " << change.Format() << "; mean dissolution time of the first 95 %: dt "
+      << base.MeanTimeOfFirst(kDissolvedFraction).Format() << " s, dt/2 "
+      << half.MeanTimeOfFirst(kDissolvedFraction).Format() << " s (change " << meanChange.Format()
+      << "); max |mean dissolved fraction difference| = " << curves.value << "\n";
     r.table = t.str();
     r.metric = "rel_change_T95";
-    r.value = std::isfinite(change) ? change : 1.0;
+    r.value = std::isfinite(change.mean) ? change.mean : 1.0;
     r.target = "<=0.03";
-    r.pass = change <= 0.03;
-    if (!options.csvPath.empty()) WriteRunPairCsv(options.csvPath, base, half);
+    r.figures = {{"standard_error", change.standardError},
+                 {"mean_time_change", meanChange.mean},
+                 {"mean_time_change_standard_error", meanChange.standardError}};
+    r.pass = r.value <= 0.03;
+    if (!options.csvPath.empty()) WriteEnsemblePairCsv(options.csvPath, base, half);
     return r;
 }
 

@@ -26,6 +26,18 @@ double ValidationResult::Figure(const std::string& figure) const {
     return std::nan("");
 }
 
+namespace {
+// Realizations per case of the two-case dissolution checks: their stirred tank is chaotic (a
+// single run's dissolved fraction wanders by about 4 % between realizations at L/d = 8), so
+// each case is an ensemble; 8 realizations bring the standard error of a difference of means
+// to about 1 %, 4 (the test suite's) to about 1.5 %.
+constexpr int kDissolutionRealizations = 8;
+constexpr int kDissolutionCiRealizations = 4;
+// The 12-case sweep of `shapes` and `calibrate`: 3 realizations (about 6 minutes on 2 cores); the
+// test suite runs one, its regression guard.
+constexpr int kSweepRealizations = 3;
+}  // namespace
+
 const std::vector<ValidationScene>& ValidationScenes() {
     static const std::vector<ValidationScene> scenes = {
         {"hydrostatic", "water at rest in a tank: density error and pressure against rho g d", 20,
@@ -33,14 +45,15 @@ const std::vector<ValidationScene>& ValidationScenes() {
         {"dam-break", "collapsing water column (L wide, 2L high) against Martin & Moyce 1952", 40,
          20, &RunDamBreak, true},
         {"shapes", "sphere, cube and spiky cube of equal volume in stirred water: T(E0) vs Eq. 7",
-         8, 8, &RunShapes},
+         8, 8, &RunShapes, false, kSweepRealizations, 1},
         {"calibrate", "Eq. 7 fitted on the shapes sweep predicts a held-out cylinder's time", 8, 8,
-         &RunCalibrate},
+         &RunCalibrate, false, kSweepRealizations, 1},
         {"sampling", "solute sampled 2x finer, fluid unchanged: dissolved fraction difference", 8,
-         8, &RunSampling},
+         8, &RunSampling, false, kDissolutionRealizations, kDissolutionCiRealizations},
         {"resolution", "fluid and solute both 2x coarser: dissolved fraction difference", 8, 8,
-         &RunResolution},
-        {"timestep", "time step halved: change of the dissolution time", 8, 8, &RunTimestep},
+         &RunResolution, false, kDissolutionRealizations, kDissolutionCiRealizations},
+        {"timestep", "time step halved: change of the dissolution time", 8, 8, &RunTimestep, false,
+         kDissolutionRealizations, kDissolutionCiRealizations},
         {"layers", "three-layer block under a current: the weak middle layer recedes fastest", 8, 6,
          &RunLayers},
         {"hard-waves", "violent waves (3x coastal-arch, 1 s period) against a vertical cliff", 12,
@@ -69,6 +82,9 @@ ValidationResult RunValidation(const std::string& name, const ValidationOptions&
         if (name == s.name) {
             ValidationOptions o = options;
             if (o.resolution <= 0) o.resolution = s.defaultResolution;
+            if (o.realizations <= 0) o.realizations = s.defaultRealizations;
+            if (o.soluteRefinement != 1 && name != "sampling")
+                throw UsageError("--solute-refinement", "only the 'sampling' validation has it");
             if (o.solver != PressureSolver::Wcsph && !s.solverChoice)
                 throw UsageError(
                     "--solver",
@@ -85,6 +101,7 @@ ValidationResult RunValidationAtCiSize(const std::string& name) {
         if (name == s.name) {
             ValidationOptions o;
             o.resolution = s.ciResolution;
+            o.realizations = s.ciRealizations;
             return s.run(o);
         }
     return RunValidation(name, {});  // throws the unknown-name UsageError

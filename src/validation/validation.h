@@ -19,6 +19,10 @@ struct ValidationOptions {
     float cfl = 0.0f;     ///< CFL number of the adaptive time step (0 = the scene's default)
     PressureSolver solver = PressureSolver::Wcsph;
     bool quiet = false;
+    /// Realizations per case of the dissolution checks (0 = the scene's default).
+    int realizations = 0;
+    /// `sampling` only: compares solute spacings d/N and d/(2N) (N = 1: d and d/2).
+    int soluteRefinement = 1;
 };
 
 struct ValidationResult {
@@ -41,6 +45,9 @@ struct ValidationScene {
     int ciResolution;       ///< the size the test suite runs
     ValidationResult (*run)(const ValidationOptions&);
     bool solverChoice = false;  ///< honours ValidationOptions::solver (else WCSPH only)
+    /// Realizations per case (dissolution checks compare ensemble means; 1 elsewhere).
+    int defaultRealizations = 1;
+    int ciRealizations = 1;
 };
 
 /// Every validation scene, in a fixed order.

@@ -30,6 +30,15 @@ TEST(Cli, UnknownValidationIsAUsageError) {
     EXPECT_TRUE(Contains(r.output, "no-such")) << r.output;
 }
 
+TEST(Cli, SoluteRefinementBelongsToSamplingOnly) {
+    const RunResult r = RunStrata("validate timestep --solute-refinement 2");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_TRUE(Contains(r.output, "--solute-refinement")) << r.output;
+    EXPECT_TRUE(Contains(r.output, "sampling")) << r.output;
+    const RunResult none = RunStrata("validate sampling --realizations 0 --solute-refinement 9");
+    EXPECT_EQ(none.exitCode, 2) << none.output;  // outside 1..8
+}
+
 TEST(Cli, PresetsListNamesEveryBuiltin) {
     const RunResult r = RunStrata("presets list");
     EXPECT_EQ(r.exitCode, 0) << r.output;

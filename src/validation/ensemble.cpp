@@ -1,0 +1,195 @@
+// Ensemble statistics of dissolution runs and the two-case comparison the dissolution checks
+// share.
+#include "src/validation/ensemble.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "src/common/error.h"
+
+namespace strata {
+
+std::string Estimate::Format() const {
+    std::ostringstream s;
+    s.precision(4);
+    s << mean;
+    if (std::isfinite(standardError)) s << " +- " << standardError;
+    return s.str();
+}
+
+Estimate EstimateOf(const std::vector<double>& values) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (values.empty()) return {nan, nan};
+    double sum = 0.0;
+    for (double v : values) sum += v;
+    const double n = double(values.size());
+    const double mean = sum / n;
+    if (values.size() < 2) return {mean, nan};
+    double squares = 0.0;
+    for (double v : values) squares += (v - mean) * (v - mean);
+    return {mean, std::sqrt(squares / (n - 1.0) / n)};
+}
+
+Ensemble::Ensemble(std::vector<const DissolutionRun*> runs) : runs_(std::move(runs)) {
+    if (runs_.empty()) throw Error("ensemble", "an ensemble needs at least one run");
+}
+
+double Ensemble::EndTime() const {
+    double end = runs_[0]->endTime;
+    for (const DissolutionRun* r : runs_) end = std::min(end, r->endTime);
+    return end;
+}
+
+Estimate Ensemble::FractionAt(double t) const {
+    std::vector<double> v;
+    for (const DissolutionRun* r : runs_) v.push_back(r->FractionAt(t));
+    return EstimateOf(v);
+}
+
+Estimate Ensemble::TimeToFraction(double f) const {
+    std::vector<double> v;
+    for (const DissolutionRun* r : runs_) v.push_back(r->TimeToFraction(f));
+    return EstimateOf(v);
+}
+
+Estimate Ensemble::MeanTimeOfFirst(double f) const {
+    std::vector<double> v;
+    for (const DissolutionRun* r : runs_) v.push_back(r->MeanTimeOfFirst(f));
+    return EstimateOf(v);
+}
+
+double Ensemble::RealizationSpread() const {
+    if (runs_.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+    double sum = 0.0;
+    int pairs = 0;
+    for (size_t i = 0; i < runs_.size(); ++i)
+        for (size_t j = i + 1; j < runs_.size(); ++j, ++pairs)
+            sum += MaxFractionDifference(*runs_[i], *runs_[j]);
+    return sum / double(pairs);
+}
+
+std::vector<std::vector<double>> Ensemble::FractionSeries(int samples) const {
+    std::vector<std::vector<double>> rows;
+    const double end = EndTime();
+    for (int k = 0; k < samples; ++k) {
+        const double t = end * k / double(samples - 1);
+        const Estimate f = FractionAt(t);
+        rows.push_back({t, f.mean, f.standardError});
+    }
+    return rows;
+}
+
+std::vector<double> Ensemble::StepTimes() const {
+    const double end = EndTime();
+    std::vector<double> times;
+    for (const DissolutionRun* r : runs_)
+        for (double t : r->sortedTimes)
+            if (t <= end) times.push_back(t);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    return times;
+}
+
+Ensemble SimulateEnsemble(ShapeCase c, int count) {
+    if (count < 1) throw UsageError("--realizations", "needs at least 1 realization");
+    std::vector<const DissolutionRun*> runs;
+    for (int k = 0; k < count; ++k) {
+        c.realization = k;
+        runs.push_back(&SimulateShape(c));
+    }
+    return Ensemble(std::move(runs));
+}
+
+std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
+                                                       const std::vector<float>& activations,
+                                                       int resolution, Backend backend,
+                                                       int realizations) {
+    std::vector<DissolutionSample> samples;
+    for (RockShape shape : shapes)
+        for (float e0 : activations) {
+            ShapeCase c;
+            c.shape = shape;
+            c.activation = e0;
+            c.resolution = resolution;
+            c.backend = backend;
+            const Estimate t = SimulateEnsemble(c, realizations).TimeToFraction(kDissolvedFraction);
+            samples.push_back({e0, UnitSurfaceArea(shape), t.mean, t.standardError});
+        }
+    return samples;
+}
+
+EnsembleDifference MaxMeanFractionDifference(const Ensemble& a, const Ensemble& b) {
+    // Both means are right-continuous step functions: the largest gap opens at one of their
+    // steps.
+    EnsembleDifference worst;
+    const double end = std::min(a.EndTime(), b.EndTime());
+    for (const Ensemble* e : {&a, &b})
+        for (double t : e->StepTimes()) {
+            if (t > end) break;
+            const Estimate fa = a.FractionAt(t), fb = b.FractionAt(t);
+            const double d = std::fabs(fa.mean - fb.mean);
+            if (d > worst.value)
+                worst = {d, t,
+                         std::sqrt(fa.standardError * fa.standardError +
+                                   fb.standardError * fb.standardError)};
+        }
+    return worst;
+}
+
+std::string CompareEnsembles(const std::string& labelA, const Ensemble& a,
+                             const std::string& labelB, const Ensemble& b) {
+    std::ostringstream t;
+    t.precision(4);
+    t << "  case  realizations  particles  solute_spacing_m  fluid_spacing_m  T50_s  T95_s  "
+         "realization_spread\n";
+    for (const auto& [label, e] : {std::pair{&labelA, &a}, std::pair{&labelB, &b}})
+        t << "  " << *label << "  " << e->size() << "  " << e->run(0).RockCount() << "  "
+          << e->run(0).soluteSpacing << "  " << e->run(0).fluidSpacing << "  "
+          << e->TimeToFraction(0.5).Format() << "  "
+          << e->TimeToFraction(kDissolvedFraction).Format() << "  " << e->RealizationSpread()
+          << "\n";
+    t << "  " << labelA << ": " << a.run(0).Describe() << "\n";
+    t << "  " << labelB << ": " << b.run(0).Describe() << "\n";
+    t << "  (T +- standard error of the mean over the realizations; realization_spread = mean "
+         "largest dissolved-fraction difference between two realizations of the same case)\n";
+    return t.str();
+}
+
+void WriteEnsemblePairCsv(const std::string& path, const Ensemble& a, const Ensemble& b) {
+    std::vector<std::vector<double>> rows;
+    for (const Ensemble* e : {&a, &b})
+        for (const std::vector<double>& row : e->FractionSeries(201))
+            rows.push_back({e == &a ? 0.0 : 1.0, row[0], row[1], row[2]});
+    WriteCsv(path, "case,t,mean_dissolved_fraction,standard_error", rows);
+}
+
+ValidationResult FractionDifferenceVerdict(const std::string& name, const std::string& header,
+                                           const std::string& labelA, const Ensemble& a,
+                                           const std::string& labelB, const Ensemble& b,
+                                           double target, const ValidationOptions& options) {
+    const EnsembleDifference diff = MaxMeanFractionDifference(a, b);
+    ValidationResult r;
+    r.name = name;
+    std::ostringstream t;
+    t << header << ", device " << DeviceDescription(options.backend) << "\n";
+    t << CompareEnsembles(labelA, a, labelB, b);
+    t << "  max |mean dissolved fraction difference| over the run = " << diff.value;
+    if (std::isfinite(diff.standardError)) t << " +- " << diff.standardError;
+    t << " (at t = " << diff.time << " s)\n";
+    r.table = t.str();
+    r.metric = "max_fraction_difference";
+    r.value = diff.value;
+    r.figures = {{"standard_error", diff.standardError},
+                 {"realization_spread_a", a.RealizationSpread()},
+                 {"realization_spread_b", b.RealizationSpread()}};
+    std::ostringstream tg;
+    tg << "<=" << target;
+    r.target = tg.str();
+    r.pass = diff.value <= target;
+    if (!options.csvPath.empty()) WriteEnsemblePairCsv(options.csvPath, a, b);
+    return r;
+}
+
+}  // namespace strata
