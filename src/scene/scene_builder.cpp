@@ -135,8 +135,7 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     return c;
 }
 
-/// True when no rock voxel centre lies closer than `clearance` to x (fluid keeps one fluid
-/// spacing from the rock, as it does from the walls).
+/// True when no rock voxel centre lies closer than `clearance` to x.
 bool ClearOfRock(const RockLattice& L, Vec3 x, double clearance) {
     const int r = int(std::ceil(clearance / L.spacing));
     const int ci = int(std::floor(x.x / L.spacing)), cj = int(std::floor(x.y / L.spacing));
@@ -186,8 +185,14 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                        active ? float(spec.activationEnergy) : FLT_MAX);
                 voxelOf->push_back(int(L.Voxel(i, j, k)));
             }
-    // Water: the fluid lattice below the water level, clear of rock.
+    // Water: the fluid lattice below the water level, clear of rock. A fluid particle stands
+    // for the cell of half a fluid spacing about it and a rock particle for half a solute
+    // spacing, so water keeps (df + ds) / 2 from rock centres and the two fill the space
+    // without overlap or gap at any solute spacing (one spacing when they are equal, as the
+    // walls are). A finer solute at a clearance of df left a void of (df - ds) / 2 between
+    // water and rock; a coarser one overlapped the water's cells.
     const double df = config.sim.spacing;
+    const double clearance = 0.5 * (df + L.spacing);
     const double sizeX = L.nx * L.spacing, sizeY = L.ny * L.spacing;
     const Box water{{0.0f, 0.0f, float(L.zLow)},
                     {float(sizeX), float(sizeY), float(config.water.level)}};
@@ -201,7 +206,7 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                 const int ci = std::min(int(x.x / L.spacing), L.nx - 1);
                 const int cj = std::min(int(x.y / L.spacing), L.ny - 1);
                 const float s = L.surface[L.Column(ci, cj)];
-                if (x.z < s || !ClearOfRock(L, x, df)) continue;
+                if (x.z < s || !ClearOfRock(L, x, clearance)) continue;
                 e.fluid += 1;
                 if (!p) continue;
                 p->Add(x, ParticleKind::Fluid);

@@ -108,6 +108,31 @@ TEST(Scene, RockIsSampledOnlyWithinReachOfTheWater) {
     EXPECT_LT(double(rock), 0.8 * fullVolume * cell / std::pow(s.lattice.spacing, 3));
 }
 
+// Water and rock fill the space between them without a gap or an overlap, whatever the solute
+// spacing: the nearest water particle sits (df + ds) / 2 from the rock's particles.
+TEST(Scene, WaterMeetsRockAtHalfTheSumOfTheSpacings) {
+    for (double ds : {0.4, 0.2, 0.8}) {
+        SceneConfig c = Headland();
+        c.sim.soluteSpacing = ds;
+        const BuiltScene s = BuildScene(c, GenerateTerrain(c.terrain, 1), Backend::Cpu);
+        std::vector<Vec3> rock, water;
+        for (size_t i = 0; i < s.particles.size(); ++i) {
+            const Vec4 x = s.particles.pos[i];
+            if (KindOf(x) == int(ParticleKind::Solute)) rock.push_back(Xyz(x));
+            if (KindOf(x) == int(ParticleKind::Fluid)) water.push_back(Xyz(x));
+        }
+        ASSERT_FALSE(water.empty());
+        double nearest = 1e30;
+        for (const Vec3& w : water)
+            for (const Vec3& r : rock) nearest = std::min(nearest, double(Norm2(w - r)));
+        const double expected = 0.5 * (c.sim.spacing + ds);
+        EXPECT_GE(std::sqrt(nearest), expected * (1 - 1e-3)) << "ds " << ds;
+        // The lattices are not aligned: somewhere along the shore water comes within a
+        // quarter spacing of the bound (measured: 0.332 for 0.3, 0.663 for 0.6).
+        EXPECT_LT(std::sqrt(nearest), expected + 0.25 * c.sim.spacing) << "ds " << ds;
+    }
+}
+
 TEST(Scene, ShellIsNonErodibleAndLayersCarryTheirEnergy) {
     const SceneConfig c = Headland();
     const BuiltScene s = BuildScene(c, GenerateTerrain(c.terrain, 1), Backend::Cpu);
