@@ -321,18 +321,21 @@ const std::vector<float>& SweepActivations() {
     return e0;
 }
 
-int SceneResolution(const ValidationOptions& options, const std::string& scene) {
-    if (options.resolution > 0) return options.resolution;
+namespace {
+const ValidationScene& RegisteredScene(const std::string& scene) {
     for (const ValidationScene& s : ValidationScenes())
-        if (scene == s.name) return s.defaultResolution;
+        if (scene == s.name) return s;
     throw Error("validate", "no scene " + scene);
+}
+}  // namespace
+
+int SceneResolution(const ValidationOptions& options, const std::string& scene) {
+    return options.resolution > 0 ? options.resolution : RegisteredScene(scene).defaultResolution;
 }
 
 int SceneRealizations(const ValidationOptions& options, const std::string& scene) {
-    if (options.realizations > 0) return options.realizations;
-    for (const ValidationScene& s : ValidationScenes())
-        if (scene == s.name) return s.defaultRealizations;
-    throw Error("validate", "no scene " + scene);
+    return options.realizations > 0 ? options.realizations
+                                    : RegisteredScene(scene).defaultRealizations;
 }
 
 }  // namespace strata

@@ -181,9 +181,7 @@ ValidationResult FractionDifferenceVerdict(const std::string& name, const std::s
     r.table = t.str();
     r.metric = "max_fraction_difference";
     r.value = diff.value;
-    r.figures = {{"standard_error", diff.standardError},
-                 {"realization_spread_a", a.RealizationSpread()},
-                 {"realization_spread_b", b.RealizationSpread()}};
+    r.figures = {{"standard_error", diff.standardError}};
     std::ostringstream tg;
     tg << "<=" << target;
     r.target = tg.str();
