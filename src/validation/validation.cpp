@@ -27,10 +27,10 @@ double ValidationResult::Figure(const std::string& figure) const {
 }
 
 namespace {
-// Realizations per case of the two-case dissolution checks: their stirred tank is chaotic (a
-// single run's dissolved fraction wanders by about 4 % between realizations at L/d = 8), so
-// each case is an ensemble; 8 realizations bring the standard error of a difference of means
-// to about 1 %, 4 (the test suite's) to about 1.5 %.
+// Realizations per case of the two-case dissolution checks: their stirred tank is chaotic (two
+// realizations' dissolved-fraction curves differ by 5-7 % at L/d = 8), so each case is an
+// ensemble; the standard error of `sampling`'s difference of means was 1.4 % with 8
+// realizations and 2.3 % with 4 (the test suite's).
 constexpr int kDissolutionRealizations = 8;
 constexpr int kDissolutionCiRealizations = 4;
 // The 12-case sweep of `shapes` and `calibrate`: 3 realizations (about 6 minutes on 2 cores); the
