@@ -4,11 +4,12 @@
 // dissolved volume fraction over the realizations is compared over the whole run (paper: at
 // most 3.4 %, one run each).
 //
-// Measured (L/d = 8, CPU): solute d against d/2 (8 realizations each) 11.4 % +- 1.4 %, the finer
-// rock slower (T50 0.160 +- 0.002 s against 0.190 +- 0.002 s); d/2 against d/4 (4 each)
-// 5.3 % +- 1.6 % (T50 0.186 against 0.206 s). The difference halves with each halving of the
-// solute spacing: the model converges at first order in the solute spacing, and the solute at
-// the fluid spacing is not yet converged.
+// Measured (L/d = 8, CPU, 8 realizations each): solute d against d/2 11.4 % +- 1.4 %, the finer
+// rock slower (T50 0.160 +- 0.002 s against 0.190 +- 0.002 s); d/2 against d/4
+// (`--solute-refinement 2`) 4.6 % +- 1.2 % (T50 0.190 against 0.198 +- 0.004 s). The
+// difference falls 2.5x per halving of the solute spacing and the T50 shift 4x (19 % then
+// 4.7 %): the solute at the fluid spacing is not converged (about 20 % fast at T50); at that
+// rate d/4 against d/8 would reach about 2 % (not run: 245,760 rock particles).
 #include <sstream>
 
 #include "src/validation/dissolution_scene.h"
