@@ -209,16 +209,6 @@ DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
     return run;
 }
 
-double MaxFractionDifference(const DissolutionRun& a, const DissolutionRun& b) {
-    // Both are right-continuous step functions: the largest gap opens at one of their steps.
-    const double end = std::min(a.endTime, b.endTime);
-    double worst = 0.0;
-    for (const DissolutionRun* r : {&a, &b})
-        for (double t : r->sortedTimes)
-            if (t <= end) worst = std::max(worst, std::fabs(a.FractionAt(t) - b.FractionAt(t)));
-    return worst;
-}
-
 const char* RockShapeName(RockShape shape) {
     switch (shape) {
         case RockShape::Sphere:

@@ -102,10 +102,6 @@ struct DissolutionRun {
 /// Runs a built tank with dissolution on (deterministic: same input, same bits).
 DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits);
 
-/// Largest |fraction_a(t) - fraction_b(t)| over the time both runs cover (the sampling metric of
-/// the paper's Sec. 4.2, there at most 3.4 % of the sphere volume).
-double MaxFractionDifference(const DissolutionRun& a, const DissolutionRun& b);
-
 /// The rocks of the paper's Fig. 4, all of volume L^3, and a cylinder held out of fits.
 enum class RockShape { Sphere, Cube, SpikyCube, Cylinder };
 

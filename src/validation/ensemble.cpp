@@ -42,22 +42,23 @@ double Ensemble::EndTime() const {
     return end;
 }
 
-Estimate Ensemble::FractionAt(double t) const {
+template <typename Statistic>
+Estimate Ensemble::Over(Statistic statistic) const {
     std::vector<double> v;
-    for (const DissolutionRun* r : runs_) v.push_back(r->FractionAt(t));
+    for (const DissolutionRun* r : runs_) v.push_back(statistic(*r));
     return EstimateOf(v);
+}
+
+Estimate Ensemble::FractionAt(double t) const {
+    return Over([t](const DissolutionRun& r) { return r.FractionAt(t); });
 }
 
 Estimate Ensemble::TimeToFraction(double f) const {
-    std::vector<double> v;
-    for (const DissolutionRun* r : runs_) v.push_back(r->TimeToFraction(f));
-    return EstimateOf(v);
+    return Over([f](const DissolutionRun& r) { return r.TimeToFraction(f); });
 }
 
 Estimate Ensemble::MeanTimeOfFirst(double f) const {
-    std::vector<double> v;
-    for (const DissolutionRun* r : runs_) v.push_back(r->MeanTimeOfFirst(f));
-    return EstimateOf(v);
+    return Over([f](const DissolutionRun& r) { return r.MeanTimeOfFirst(f); });
 }
 
 double Ensemble::RealizationSpread() const {
@@ -66,7 +67,7 @@ double Ensemble::RealizationSpread() const {
     int pairs = 0;
     for (size_t i = 0; i < runs_.size(); ++i)
         for (size_t j = i + 1; j < runs_.size(); ++j, ++pairs)
-            sum += MaxFractionDifference(*runs_[i], *runs_[j]);
+            sum += MaxMeanFractionDifference(Ensemble({runs_[i]}), Ensemble({runs_[j]})).value;
     return sum / double(pairs);
 }
 

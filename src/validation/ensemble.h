@@ -48,6 +48,10 @@ class Ensemble {
     std::vector<double> StepTimes() const;
 
   private:
+    /// A per-run statistic's mean and standard error over the realizations.
+    template <typename Statistic>
+    Estimate Over(Statistic statistic) const;
+
     std::vector<const DissolutionRun*> runs_;
 };
 
@@ -62,7 +66,8 @@ std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockSha
                                                        int realizations = 1);
 
 /// The largest difference of two ensembles' mean dissolved fraction over the time both cover,
-/// where it happens, and the standard error of the difference there.
+/// where it happens, and the standard error of the difference there (for one run each: the
+/// runs' own largest difference, the paper's Sec. 4.2 metric).
 struct EnsembleDifference {
     double value = 0.0;
     double time = 0.0;
