@@ -12,7 +12,7 @@ cmake -S . -B build-gpu -G Ninja -DSTRATA_CORE_ONLY=ON -DCMAKE_BUILD_TYPE=Releas
 ninja -C build-gpu strata_bench strata_core_tests > "$logs/build.log" 2>&1 || { grep -E "error" "$logs/build.log" | head -30; exit 1; }
 echo "build ok (t = ${SECONDS} s)"
 left=$((deadline - SECONDS))
-timeout $((left / 2)) ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinism*:*Cuda*:*Gpu*' 2>&1 |
+timeout $((left / 2)) env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinism*:*Cuda*:*Gpu*' 2>&1 |
   grep -E "OK|FAIL|CPU vs CUDA|SKIP|PASSED"
 echo "tests done (t = ${SECONDS} s)"
 left=$((deadline - SECONDS))

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# One device call: build (core-only + CUDA), GPU tests, benchmark (both pressure solvers), the
+# One device call: build (core-only + CUDA), GPU tests (each kernel checked: STRATA_CUDA_SYNC),
+# a compute-sanitizer memcheck of the GPU determinism test, benchmark (both pressure solvers), the
 # finer coastal-arch, the dam break at L/d = 100, an Nsight Compute summary of the step kernels
 # and, with the time left, the speed/error sweep. Every stage runs under a share of one overall
 # deadline, so a slow stage cannot eat the call. Logs go to stdout; $OUT gets only the few files
@@ -20,8 +21,13 @@ within() {
   timeout "$n" "$@"
 }
 log tests
-within 80 ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*' 2>&1 |
+within 80 env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*' 2>&1 |
   grep -E "OK|FAIL|CPU vs CUDA|SKIP"
+log compute-sanitizer memcheck
+if command -v compute-sanitizer >/dev/null; then
+  within 60 compute-sanitizer --tool memcheck --error-exitcode 3 ./build-gpu/tests/core/strata_core_tests \
+    --gtest_filter='*SameSceneSameBitsOnCuda*' 2>&1 | grep -E "ERROR SUMMARY|Invalid|OK|FAIL" | head -20
+fi
 log bench cuda wcsph
 within 70 ./build-gpu/strata_bench --device cuda --steps 50
 log bench cuda dfsph

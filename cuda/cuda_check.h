@@ -7,6 +7,8 @@
 
 namespace strata {
 void ThrowCudaError(cudaError_t code, const char* what);
+/// A C++ type name as written (typeid(T).name() is mangled).
+std::string DemangledName(const char* mangled);
 inline void StrataCudaCheck(cudaError_t code, const char* what) {
     if (code != cudaSuccess) ThrowCudaError(code, what);
 }

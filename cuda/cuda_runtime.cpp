@@ -2,7 +2,9 @@
 #include "cuda_runtime.h"
 
 #include <cuda_runtime_api.h>
+#include <cxxabi.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "../src/common/error.h"
@@ -12,6 +14,14 @@ namespace strata {
 
 void ThrowCudaError(cudaError_t code, const char* what) {
     throw Error("cuda", std::string(what) + " failed: " + cudaGetErrorString(code));
+}
+
+std::string DemangledName(const char* mangled) {
+    int status = 0;
+    char* name = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
+    const std::string result = status == 0 && name != nullptr ? name : mangled;
+    std::free(name);
+    return result;
 }
 
 namespace cuda_runtime {

@@ -1,8 +1,10 @@
 // CudaExec: kernel launch for EngineImpl's lambdas, CUB's stable radix sort and reductions.
 #pragma once
 
+#include <cstdlib>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
+#include <typeinfo>
 
 #include "cuda_check.h"
 #include "device_buffer.h"
@@ -24,16 +26,30 @@ struct Vec2Max {
 
 __global__ void FillKernel(uint32_t* p, uint32_t value, size_t n);
 
+inline bool SyncEachKernel() {
+    static const bool on = [] {
+        const char* v = std::getenv("STRATA_CUDA_SYNC");
+        return v != nullptr && *v != '\0' && *v != '0';
+    }();
+    return on;
+}
+
 class CudaExec {
   public:
     static constexpr Backend kBackend = Backend::Cuda;
     static constexpr int kBlock = 128;
 
+    /// A launch only reports launch errors; a fault inside the kernel surfaces at the next
+    /// blocking copy, under that copy's name. STRATA_CUDA_SYNC=1 waits for every kernel and
+    /// names the one that failed (by its lambda's type: the step function that launched it).
     template <class F>
     void For(int n, F f) {
         if (n <= 0) return;
         ForEachKernel<<<(n + kBlock - 1) / kBlock, kBlock>>>(n, f);
         StrataCudaCheck(cudaGetLastError(), "kernel launch");
+        if (!SyncEachKernel()) return;
+        const cudaError_t code = cudaDeviceSynchronize();
+        if (code != cudaSuccess) ThrowCudaError(code, DemangledName(typeid(F).name()).c_str());
     }
 
     /// CUB's LSD radix sort is stable: the same permutation as CpuExec's counting sort.

@@ -3,6 +3,8 @@
 // time should not follow the step. A changed step sequence perturbs the chaotic flow like any
 // other perturbation, so the times compared are means over realizations, with their standard
 // errors.
+// Measured (CPU, L/d = 8): T95 change 4.3 % +- 3.0 % over 8 realizations, 1.4 % +- 1.5 % over
+// 32 (13 min): within the 3 % target once the ensemble resolves it.
 #include <cmath>
 #include <sstream>
 
