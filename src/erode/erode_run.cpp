@@ -131,6 +131,7 @@ std::string ErodeSummary::Text() const {
           << (t.sampledVolume > 0 ? t.dissolvedVolume / t.sampledVolume : 0.0) << "\n";
     }
     s << "arch: " << (arch.found ? "FOUND" : "none") << " (" << arch.summary << ")\n";
+    s << "detached rock: " << detached.Summary() << "\n";
     for (const std::string& w : written) s << "wrote " << w << "\n";
     return s.str();
 }
@@ -242,6 +243,7 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     if (progress) progress({"exporting", 0.0, summary.steps.time, duration, summary.steps.steps});
     summary.eroded = ComputeErodedSurface(scene, final);
     summary.arch = FindArch(summary.eroded.solid);
+    summary.detached = FindDetachedRock(summary.eroded.solid);
     summary.config = config;
 
     // Heightmap at the input's own resolution and georeferencing.

@@ -36,6 +36,7 @@ struct ErodeSummary {
     std::string device;
     ErodedSurface eroded;
     ArchReport arch;
+    DetachedRock detached;             ///< rock cut loose by the erosion (left in place)
     std::vector<std::string> written;  ///< every file written
     std::string Text() const;          ///< the run summary (also written beside the outputs)
 };

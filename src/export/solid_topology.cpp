@@ -338,6 +338,24 @@ long long EulerCharacteristic(const OccupancyGrid& g) {
 
 TopologyReport AnalyzeTopology(const OccupancyGrid& g) { return Analyze(g, nullptr); }
 
+DetachedRock FindDetachedRock(const OccupancyGrid& g) {
+    const TopologyReport t = AnalyzeTopology(g);
+    DetachedRock d;
+    if (t.components <= 1) return d;
+    d.pieces = t.components - 1;
+    d.voxels = t.solidVoxels - t.largestComponentVoxels;
+    d.volume = double(d.voxels) * g.voxel * g.voxel * g.voxel;
+    return d;
+}
+
+std::string DetachedRock::Summary() const {
+    if (pieces == 0) return "none";
+    std::ostringstream s;
+    s << pieces << " piece(s), " << volume
+      << " m^3, cut loose from the terrain and left in place (no rigid-body motion)";
+    return s.str();
+}
+
 OccupancyGrid LargestComponent(const OccupancyGrid& g) {
     CheckGrid(g);
     OccupancyGrid out = g;
