@@ -339,7 +339,11 @@ long long EulerCharacteristic(const OccupancyGrid& g) {
 TopologyReport AnalyzeTopology(const OccupancyGrid& g) { return Analyze(g, nullptr); }
 
 DetachedRock FindDetachedRock(const OccupancyGrid& g) {
-    const TopologyReport t = AnalyzeTopology(g);
+    CheckGrid(g);
+    TopologyReport t;  // only the rock components: no air labelling or Euler count
+    const Runs runs = MakeRuns(g, true);
+    DisjointSets sets(runs.begin.size());
+    LabelRock(g, runs, sets, t);
     DetachedRock d;
     if (t.components <= 1) return d;
     d.pieces = t.components - 1;
