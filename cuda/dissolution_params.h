@@ -1,22 +1,44 @@
-// Parameters of the collision-energy dissolution model (Jiang, Southern & Zhang, Sec. 3.2-3.3).
+// Parameters of the dissolution models: the collision-energy model of Jiang, Southern & Zhang
+// (Sec. 3.2-3.3, `paper`) and strata's surface-rate form of it (`surface`, the default).
 #pragma once
 
 namespace strata {
 
-/// Normalisation choices (see ../shared paper NOTES and dissolution.h):
+/// How a rock particle's excitation turns into dissolution.
+enum class DissolutionModel {
+    /// Collision theory's rate law on the rock's wetted surface: the face recedes at
+    ///   w = Z exp(-E0 / e),  e = 1/2 |u_f|^2 (+ 1/2 eps^2),
+    /// u_f the kernel-filtered water velocity at the rock particle (relative to the rock), E0
+    /// the layer's activation energy (J/kg = m^2/s^2) and Z the rate constant (m/s): the
+    /// Arrhenius form k = Z exp(-E_a / kT) with the water's local kinetic energy in the place of
+    /// kT. Each particle carries a dissolved fraction xi, dxi/dt = 2 |grad c_f| w, where c_f is
+    /// the SPH colour field of the water: by the coarea formula the rock side of a face holds
+    /// half of the integral of |grad c_f| across it, so sum_s V_s dxi_s/dt = w * (wetted area)
+    /// at any fluid or solute spacing. A particle leaves the solid at xi = 1. The dissolution
+    /// time of a body follows as T = exp(E0 / e) V^(1/3) / (Z S): the paper's Eq. 7.
+    Surface,
+    /// The paper's Eq. 2-4 as written (normalisations in step_functions.h): E_s accumulates the
+    /// kernel-weighted kinetic energy of water moving towards the particle (m^2/s) and the
+    /// particle dissolves once E_s >= E0. Its rate depends on the spacing (README).
+    Paper,
+};
+
+/// Normalisation choices of the `paper` model (see ../shared paper NOTES):
 /// - Eq. 2 volume mass is used as the dimensionless ratio m_vs / (rho_s V/N): 1 inside the
 ///   solid, about 1/2 on a flat face, so the excitation is an energy per unit solute volume and
 ///   a particle's share does not depend on how finely the solute is sampled.
-/// - Eq. 3 accumulates a rate times dt: E_s += dt * 1/2 * phi_s * sum_f V_f (v_l + v_w + eps)^2
+/// - Eq. 3 accumulates a rate times dt: E_s += dt * 1/2 * phi_s * sum_f V_f (v_l + eps)^2
 ///   W_poly6, i.e. E_s is the time integral of the SPH-interpolated specific kinetic energy of
 ///   impinging water (unit m^2/s). The paper's (m_f/rho_f)^2 would make E depend on the fluid
 ///   particle volume; the single V_f keeps the sum an SPH interpolant of v_l^2.
 /// - Eq. 4 uses the unit direction (x_s - x_f)/|x_s - x_f|, so v_l is a velocity (m/s).
+/// Neither model has the rotation term v_w = w x r: the rock is static (no rotating bodies).
 struct DissolutionParams {
     bool enabled = true;
-    float soluteSpacing = 0.1f;   ///< lattice spacing of the solute (V/N = spacing^3)
-    float epsilon = 1e-5f;        ///< thermal term (m/s), paper's value
-    bool rotatingBodies = false;  ///< v_w = w x r only when a body rotates (none yet)
+    DissolutionModel model = DissolutionModel::Surface;
+    float soluteSpacing = 0.1f;  ///< lattice spacing of the solute (V/N = spacing^3)
+    float epsilon = 1e-5f;       ///< thermal term (m/s), paper's value
+    float rate = 0.1f;           ///< `surface`: Z, the recession speed at E0 = 0 (m/s)
 };
 
 }  // namespace strata

@@ -41,6 +41,8 @@ class StepEngine {
     virtual StepOutcome FinishStep(float dt, float time) = 0;
     virtual HostParticles Download() const = 0;
     virtual int ActiveCount() const = 0;
+    /// Rock volume still solid (m^3), an ordered sum: see SoluteVolumeAt.
+    virtual double SoluteVolume() = 0;
     /// Neighbours within h of each particle, indexed by creation id (-1 for dissolved ones).
     virtual std::vector<int> NeighbourCounts() = 0;
 };

@@ -31,8 +31,14 @@ void RunGather(Exec& ex, int n, const uint32_t* order, const T* src, T* dst) {
     ex.For(n, [=] STRATA_HD(int i) { dst[i] = src[order[i]]; });
 }
 template <class Exec>
-void RunSolidVolumes(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, float cellVol) {
-    ex.For(n, [=] STRATA_HD(int i) { SolidVolumeAt(i, p, g, c, cellVol); });
+void RunSolidVolumes(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, float cellVol,
+                     bool fading) {
+    ex.For(n, [=] STRATA_HD(int i) { SolidVolumeAt(i, p, g, c, cellVol, fading); });
+}
+template <class Exec>
+void RunSoluteVolumes(Exec& ex, int n, ParticleView p, DissolutionParams d, float cellVol,
+                      double* out) {
+    ex.For(n, [=] STRATA_HD(int i) { out[i] = SoluteVolumeAt(i, p, d, cellVol); });
 }
 template <class Exec>
 void RunDensity(Exec& ex, int n, ParticleView p, GridView g, StepConstants c) {
@@ -99,7 +105,8 @@ template <class Exec>
 struct SortedArrays {
     DeviceBuffer<Vec4> pos, vel;
     DeviceBuffer<Vec2> rhoP;
-    DeviceBuffer<float> solidFraction, energy, activation, dissolvedAt;
+    DeviceBuffer<Vec2> solidField;
+    DeviceBuffer<float> energy, activation, dissolvedAt;
     DeviceBuffer<int32_t> layer;
     DeviceBuffer<uint32_t> id;
     DeviceBuffer<Vec2> kSum;  ///< DFSPH only: the k sums of the density and divergence solves
@@ -109,7 +116,7 @@ struct SortedArrays {
         : pos(b, n),
           vel(b, n),
           rhoP(b, n),
-          solidFraction(b, n),
+          solidField(b, n),
           energy(b, n),
           activation(b, n),
           dissolvedAt(b, n),
@@ -121,7 +128,7 @@ struct SortedArrays {
         RunGather(ex, n, order, src.pos.data(), pos.data());
         RunGather(ex, n, order, src.vel.data(), vel.data());
         RunGather(ex, n, order, src.rhoP.data(), rhoP.data());
-        RunGather(ex, n, order, src.solidFraction.data(), solidFraction.data());
+        RunGather(ex, n, order, src.solidField.data(), solidField.data());
         RunGather(ex, n, order, src.energy.data(), energy.data());
         RunGather(ex, n, order, src.activation.data(), activation.data());
         RunGather(ex, n, order, src.dissolvedAt.data(), dissolvedAt.data());
@@ -165,7 +172,7 @@ class EngineImpl final : public StepEngine {
         cur_.layer.Upload(init.layer);
         cur_.id.Upload(init.id);
         ex_.Fill(reinterpret_cast<uint32_t*>(cur_.rhoP.data()), 0u, 2 * n);
-        ex_.Fill(reinterpret_cast<uint32_t*>(cur_.solidFraction.data()), 0u, n);
+        ex_.Fill(reinterpret_cast<uint32_t*>(cur_.solidField.data()), 0u, 2 * n);
     }
 
     StepProbe PrepareStep(float time, bool solidChanged) override {
@@ -173,7 +180,9 @@ class EngineImpl final : public StepEngine {
         StepProbe probe;
         probe.activeCount = active_;
         if (solidChanged)
-            RunSolidVolumes(ex_, active_, View(), Grid(), cfg_.constants, SoluteCellVolume());
+            RunSolidVolumes(
+                ex_, active_, View(), Grid(), cfg_.constants, SoluteCellVolume(),
+                cfg_.dissolution.enabled && cfg_.dissolution.model == DissolutionModel::Surface);
         const bool dfsph = cfg_.solver == PressureSolver::Dfsph;
         if (dfsph) {
             RunDfsphFactor(ex_, active_, View(), Grid(), cfg_.constants, invDiagonal_.data());
@@ -246,6 +255,14 @@ class EngineImpl final : public StepEngine {
     }
 
     int ActiveCount() const override { return active_; }
+
+    double SoluteVolume() override {
+        if (active_ == 0) return 0.0;
+        if (volume_.size() < size_t(n_)) volume_ = DeviceBuffer<double>(Exec::kBackend, size_t(n_));
+        RunSoluteVolumes(ex_, active_, View(), cfg_.dissolution, SoluteCellVolume(),
+                         volume_.data());
+        return ex_.Sum(volume_.data(), active_);
+    }
 
     std::vector<int> NeighbourCounts() override {
         SortByCell();
@@ -325,7 +342,7 @@ class EngineImpl final : public StepEngine {
                 cur_.vel.data(),
                 cur_.rhoP.data(),
                 acc_.data(),
-                cur_.solidFraction.data(),
+                cur_.solidField.data(),
                 cur_.energy.data(),
                 cur_.activation.data(),
                 cur_.layer.data(),
@@ -347,6 +364,7 @@ class EngineImpl final : public StepEngine {
     // DFSPH only (empty for WCSPH): 1 / a_i, k_i of the current iteration, per-particle residual.
     DeviceBuffer<float> invDiagonal_, k_;
     DeviceBuffer<double> residual_;
+    DeviceBuffer<double> volume_;  ///< per-particle rock volume for SoluteVolume (made on use)
     size_t fluidCount_ = 0;
     float lastDt_ = 0.0f;  ///< the step the divergence solve corrects after
 };

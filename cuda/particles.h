@@ -53,14 +53,17 @@ struct HostParticles {
 
 /// Non-owning structure-of-arrays view, passed by value into kernels.
 struct ParticleView {
-    int n;                 ///< particles in the arrays (active first, dissolved last)
-    Vec4* pos;             ///< x, y, z, kind
-    Vec4* vel;             ///< vx, vy, vz, unused
-    Vec2* rhoP;            ///< fluid: (density, p / density^2); solid: (Psi = rho0 * V_b, 0)
-    Vec4* acc;             ///< fluid acceleration; w unused
-    float* solidFraction;  ///< Eq. 2 volume mass over rest mass, m_vs / (rho_s V/N)
-    float* energy;         ///< Eq. 3 excitation
-    float* activation;     ///< E0
+    int n;       ///< particles in the arrays (active first, dissolved last)
+    Vec4* pos;   ///< x, y, z, kind
+    Vec4* vel;   ///< vx, vy, vz, unused
+    Vec2* rhoP;  ///< fluid: (density, p / density^2); solid: (Psi = rho0 * V_b, 0)
+    Vec4* acc;   ///< fluid acceleration; w unused
+    /// Solute: (phi_s, |grad phi_s|), the rock's own colour field phi = (V/N) sum_rock W at the
+    /// particle (Eq. 2's volume mass over rest mass, m_vs / (rho_s V/N)) and its gradient's
+    /// magnitude (1/m), recomputed whenever the solid changed.
+    Vec2* solidField;
+    float* energy;      ///< Eq. 3 excitation
+    float* activation;  ///< E0
     int32_t* layer;
     float* dissolvedAt;
     uint32_t* id;

@@ -42,6 +42,16 @@ const char* PressureSolverName(PressureSolver solver) {
     return solver == PressureSolver::Dfsph ? "dfsph" : "wcsph";
 }
 
+DissolutionModel ParseDissolutionModel(const std::string& name, const std::string& key) {
+    if (name == "surface") return DissolutionModel::Surface;
+    if (name == "paper") return DissolutionModel::Paper;
+    throw UsageError(key, "unknown dissolution model '" + name + "' (known: surface, paper)");
+}
+
+const char* DissolutionModelName(DissolutionModel model) {
+    return model == DissolutionModel::Paper ? "paper" : "surface";
+}
+
 size_t AvailableMemory(Backend backend) {
     if (backend == Backend::Cuda) return cuda_runtime::FreeMemory();
     const long pages = sysconf(_SC_AVPHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
@@ -138,8 +148,10 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     ec.constants.mass = sph.particleMass;
     ec.constants.stiffness = sph.Stiffness();
     ec.constants.gamma = sph.gamma;
+    ec.constants.backgroundPressure = sph.backgroundPressure;
     ec.constants.c0 = sph.soundSpeed;
     ec.constants.alpha = sph.viscosityAlpha;
+    ec.constants.viscosity = sph.viscosity;
     ec.constants.wallViscosity = sph.WallViscosity();
     ec.constants.boundaryVolume = sph.spacing * sph.spacing * sph.spacing;
     ec.constants.gravity = sph.gravity;
@@ -182,9 +194,9 @@ void Simulation::Step(double timeLimit) {
     float dt = dfsph ? (vmax > 0.0f ? sph.cflNumber * sph.spacing / vmax : sph.dtMax)
                      : sph.cflNumber * h / (sph.soundSpeed + vmax);
     if (amax > 0.0f) dt = std::min(dt, sph.forceNumber * std::sqrt(h / amax));
-    // Explicit viscosity (artificial and wall): dt <= 0.125 h^2 / nu (Morris et al. 1997).
-    const float nu =
-        std::max(sph.viscosityAlpha * h * sph.soundSpeed * 0.125f, sph.WallViscosity());
+    // Explicit viscosity (laminar, artificial and wall): dt <= 0.125 h^2 / nu (Morris et al.
+    // 1997).
+    const float nu = std::max({sph.viscosity + sph.ArtificialViscosity(), sph.WallViscosity()});
     if (nu > 0.0f) dt = std::min(dt, 0.125f * h * h / nu);
     dt = std::min(dt, sph.dtMax);
     if (dt < sph.dtMin) {

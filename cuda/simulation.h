@@ -49,6 +49,9 @@ class Simulation {
     /// All particles in creation order (dissolved ones carry their dissolution time).
     HostParticles Snapshot() const;
     int ActiveCount() const { return engine_->ActiveCount(); }
+    /// Rock volume still solid (m^3): under the `surface` model the undissolved fractions
+    /// count, so this falls continuously.
+    double SoluteVolume() const { return engine_->SoluteVolume(); }
     std::vector<int> NeighbourCounts() { return engine_->NeighbourCounts(); }
     const SimulationConfig& config() const { return config_; }
     const GridSpec& grid() const { return grid_; }
@@ -74,6 +77,9 @@ GridSpec MakeGrid(const SphParams& sph, const HostParticles& particles);
 /// "wcsph" or "dfsph"; anything else throws strata::UsageError naming `key`.
 PressureSolver ParsePressureSolver(const std::string& name, const std::string& key);
 const char* PressureSolverName(PressureSolver solver);
+/// "surface" or "paper"; anything else throws strata::UsageError naming `key`.
+DissolutionModel ParseDissolutionModel(const std::string& name, const std::string& key);
+const char* DissolutionModelName(DissolutionModel model);
 
 /// Free memory on the backend (bytes).
 size_t AvailableMemory(Backend backend);

@@ -23,6 +23,9 @@ struct CurrentForce {
     Box region{};
     Vec3 acceleration{};       ///< m/s^2
     float targetSpeed = 0.0f;  ///< m/s along acceleration; 0 = no governor
+    /// > 0: the push turns about +z once per rotationPeriod (s), so the flow comes from every
+    /// horizontal direction in turn (a stirred vessel); 0: a fixed direction.
+    float rotationPeriod = 0.0f;
 };
 
 /// Waves as an oscillating horizontal acceleration a(t) = A sin(2 pi t / T) d in a region
@@ -84,15 +87,27 @@ struct SphParams {
     /// c0, >= 10 x the largest expected flow speed (WCSPH's stiffness; both solvers' artificial
     /// viscosity and runaway-speed limit)
     float soundSpeed = 20.0f;
-    float gamma = 7.0f;            ///< Tait exponent
-    float viscosityAlpha = 0.02f;  ///< Monaghan alpha (fluid-fluid)
-    float wallFriction = 0.1f;     ///< alpha_b: no-slip friction, nu_b = alpha_b h c0 / 8
-    /// nu_b in m^2/s when > 0, instead of alpha_b (then independent of the resolution).
+    float gamma = 7.0f;  ///< Tait exponent
+    /// p_b (Pa) added to the equation of state before the clamp at 0: the background pressure
+    /// of a confined flow (Morris et al. 1997). A closed tank around dissolving rock must fill
+    /// the rock's volume as it goes (8 % of the water in the stirred tank); without it the
+    /// expanded water sits at p = 0 and leaves voids on the rock. 0 with a free surface.
+    float backgroundPressure = 0.0f;
+    /// Kinematic viscosity of the water, nu (m^2/s): the laminar term of Monaghan 2005, the same
+    /// at every spacing, so a scene keeps its Reynolds number U L / nu when it is refined.
+    float viscosity = 0.0f;
+    /// Monaghan 1992 artificial viscosity alpha (fluid-fluid, approaching pairs only). It acts
+    /// as nu_art = alpha h c0 / 10, which shrinks with the spacing: keep it to the small amount
+    /// stability needs and give the water its viscosity through `viscosity`.
+    float viscosityAlpha = 0.02f;
+    /// nu_b (m^2/s): no-slip friction against the box walls (Morris et al. 1997). Rock is
+    /// free-slip: its boundary layer is far thinner than a particle at any spacing a terrain
+    /// affords, and a no-slip rock would resolve a numerical layer of thickness ~h whose
+    /// near-wall speed, the one the dissolution sees, falls with the spacing.
     float wallViscosity = 0.0f;
-    float WallViscosity() const {
-        return wallViscosity > 0.0f ? wallViscosity
-                                    : wallFriction * supportRadius * soundSpeed * 0.125f;
-    }
+    float WallViscosity() const { return wallViscosity; }
+    /// The artificial viscosity as a kinematic viscosity (m^2/s), for the time-step limit.
+    float ArtificialViscosity() const { return 0.1f * viscosityAlpha * supportRadius * soundSpeed; }
     Vec3 gravity{0.0f, 0.0f, -9.81f};
     Box domain{};  ///< particles are kept inside (box walls, safety clamp)
     bool periodicX = false, periodicY = false;
@@ -109,8 +124,10 @@ struct SphParams {
 struct StepConstants {
     KernelConstants kernel;
     float rho0, mass, stiffness, gamma, c0, alpha;
-    float wallViscosity;   ///< nu_b (m^2/s) of the no-slip wall friction term
-    float boundaryVolume;  ///< volume of a wall particle, d^3 (walls use the fluid lattice)
+    float backgroundPressure;  ///< p_b (Pa), added before the clamp at 0
+    float viscosity;           ///< nu (m^2/s) of the water's laminar viscosity
+    float wallViscosity;       ///< nu_b (m^2/s) of the no-slip wall friction term
+    float boundaryVolume;      ///< volume of a wall particle, d^3 (walls use the fluid lattice)
     Vec3 gravity;
     Box domain;
     bool periodicX, periodicY;

@@ -52,34 +52,43 @@ STRATA_HD inline void CellRangeAt(int i, int n, const uint32_t* keys, uint32_t s
 }
 
 /// Solid particles: the Akinci et al. 2012 boundary weight Psi_b = rho0 V_b (stored in rhoP.x),
-/// and the Eq. 2 volume-mass ratio phi_s = (V/N) sum_{j in solute} W_sj (1 inside the rock,
-/// about 1/2 on a flat face). Akinci's V_b = 1 / sum_k W_bk is meant for boundaries sampled
-/// only on their surface; strata samples solids through (rock volumes, walls two layers deep,
-/// enough for the support h = 2d), so the sum is taken over the complete lattice, giving
-/// V_b = d_b^3 (lattice sum 0.99997 / d^3 for this kernel). Summing over the truncated lattice
-/// would double the volume of every surface particle and over-count the density of water
-/// next to walls (the hydrostatic validation showed pressure errors above 10 %).
+/// and for rock the colour field of the rock itself, phi_s = (V/N) sum_{j in solute} W_sj (1
+/// inside the rock, about 1/2 on a flat face: Eq. 2's volume-mass ratio) with |grad phi_s|.
+/// Akinci's V_b = 1 / sum_k W_bk is meant for boundaries sampled only on their surface; strata
+/// samples solids through (rock volumes, walls two layers deep, enough for the support h = 2d),
+/// so the sum is taken over the complete lattice, giving V_b = d_b^3 (lattice sum 0.99997 / d^3
+/// for this kernel). Summing over the truncated lattice would double the volume of every
+/// surface particle and over-count the density of water next to walls (the hydrostatic
+/// validation showed pressure errors above 10 %).
+/// Under the `surface` model (`fading`) a rock particle's weight is its undissolved part,
+/// Psi_s = rho0 V_s (1 - xi_s): see DissolveSurfaceAt.
 STRATA_HD inline void SolidVolumeAt(int i, const ParticleView& p, const GridView& g,
-                                    const StepConstants& c, float soluteCellVolume) {
+                                    const StepConstants& c, float soluteCellVolume, bool fading) {
     const Vec4 xi4 = p.pos[i];
     const int kind = KindOf(xi4);
     if (!IsSolid(kind)) return;
     const bool solute = kind == int(ParticleKind::Solute);
-    p.rhoP[i] = {c.rho0 * (solute ? soluteCellVolume : c.boundaryVolume), 0.0f};
+    const float left = fading && solute ? 1.0f - fminf(p.energy[i], 1.0f) : 1.0f;
+    p.rhoP[i] = {c.rho0 * (solute ? soluteCellVolume : c.boundaryVolume) * left, 0.0f};
     if (!solute) return;
     const Vec3 xi = Xyz(xi4);
     float sumSolute = 0.0f;
+    Vec3 grad{0.0f, 0.0f, 0.0f};
     ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
         const Vec4 xj4 = p.pos[j];
         if (KindOf(xj4) != int(ParticleKind::Solute)) return;
-        const float r2 = Norm2(xi - (Xyz(xj4) + shift));
-        if (r2 < c.kernel.h2) sumSolute += CubicW(sqrtf(r2), c.kernel);
+        const Vec3 rij = xi - (Xyz(xj4) + shift);
+        const float r2 = Norm2(rij);
+        if (r2 >= c.kernel.h2) return;
+        const float r = sqrtf(r2);
+        sumSolute += CubicW(r, c.kernel);
+        grad += CubicGradW(rij, r, c.kernel);
     });
-    p.solidFraction[i] = soluteCellVolume * sumSolute;
+    p.solidField[i] = {soluteCellVolume * sumSolute, soluteCellVolume * sqrtf(Norm2(grad))};
 }
 
 /// Fluid density rho_i = sum_j m W_ij + sum_b Psi_b W_ib, Tait pressure
-/// p = B ((rho/rho0)^gamma - 1) clamped at 0 (no tensile pull at the free surface).
+/// p = B ((rho/rho0)^gamma - 1) + p_b clamped at 0 (no tensile pull at the free surface).
 STRATA_HD inline void DensityAt(int i, const ParticleView& p, const GridView& g,
                                 const StepConstants& c) {
     const Vec4 xi4 = p.pos[i];
@@ -100,7 +109,7 @@ STRATA_HD inline void DensityAt(int i, const ParticleView& p, const GridView& g,
     });
     const float rho = c.mass * rhoFluid + rhoSolid;
     const float ratio = rho / c.rho0;
-    float pressure = c.stiffness * (powf(ratio, c.gamma) - 1.0f);
+    float pressure = c.stiffness * (powf(ratio, c.gamma) - 1.0f) + c.backgroundPressure;
     pressure = pressure > 0.0f ? pressure : 0.0f;
     p.rhoP[i] = {rho, pressure / (rho * rho)};
 }
@@ -110,12 +119,18 @@ STRATA_HD inline Vec3 DrivingAcceleration(Vec3 x, Vec3 v, float t, const Driving
     Vec3 a{0.0f, 0.0f, 0.0f};
     if (f.current.enabled && f.current.region.Contains(x)) {
         const CurrentForce& cur = f.current;
-        bool push = true;
-        if (cur.targetSpeed > 0.0f) {
-            const float amag = sqrtf(Norm2(cur.acceleration));
-            push = amag > 0.0f && Dot(v, cur.acceleration) / amag < cur.targetSpeed;
+        Vec3 push = cur.acceleration;
+        if (cur.rotationPeriod > 0.0f) {
+            const float angle = 6.28318530718f * t / cur.rotationPeriod;
+            const float cs = cosf(angle), sn = sinf(angle);
+            push = {cs * push.x - sn * push.y, sn * push.x + cs * push.y, push.z};
         }
-        if (push) a += cur.acceleration;
+        bool on = true;
+        if (cur.targetSpeed > 0.0f) {
+            const float amag = sqrtf(Norm2(push));
+            on = amag > 0.0f && Dot(v, push) / amag < cur.targetSpeed;
+        }
+        if (on) a += push;
     }
     if (f.waves.enabled && f.waves.region.Contains(x)) {
         const float s = sinf(6.28318530718f * t / f.waves.period);
@@ -124,12 +139,15 @@ STRATA_HD inline Vec3 DrivingAcceleration(Vec3 x, Vec3 v, float t, const Driving
     return a;
 }
 
-/// Fluid acceleration: symmetric pressure gradient, Monaghan artificial viscosity, boundary
-/// pressure with mirroring (p_b = p_i, rho_b = rho_i: the term Akinci 2012 Eq. 10 gives, doubled
-/// so that a uniform pressure next to a wall exerts no net force, as it does inside the fluid),
-/// gravity and driving forces. Without `withPressure` (DFSPH, whose solves apply pressure to the
-/// velocities) only the non-pressure terms. Also stores |v|^2 and |a|^2 for the adaptive time
-/// step (non-finite values become +inf so the host sees them).
+/// Fluid acceleration: symmetric pressure gradient; the water's laminar viscosity nu
+/// (Monaghan 2005, a_i += 2 (d + 2) nu sum_j V_j (v_ij . r_ij) / (r^2 + eta^2) gradW_ij, d = 3,
+/// with V_j = 2 m / (rho_i + rho_j)); Monaghan 1992 artificial viscosity on approaching pairs;
+/// boundary pressure with mirroring (p_b = p_i, rho_b = rho_i: the term Akinci 2012 Eq. 10
+/// gives, doubled so that a uniform pressure next to a wall exerts no net force, as it does
+/// inside the fluid); no-slip friction against the box walls only (rock is free-slip, see
+/// SphParams::wallViscosity); gravity and driving forces. Without `withPressure` (DFSPH, whose
+/// solves apply pressure to the velocities) only the non-pressure terms. Also stores |v|^2 and
+/// |a|^2 for the adaptive time step (non-finite values become +inf so the host sees them).
 STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridView& g,
                                      const StepConstants& c, float t, bool withPressure,
                                      Vec2* stats) {
@@ -152,19 +170,24 @@ STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridVie
         const Vec2 rpj = p.rhoP[j];
         if (kj == int(ParticleKind::Fluid)) {
             float coef = withPressure ? c.mass * (rpi.y + rpj.y) : 0.0f;
+            const float rhoSum = rpi.x + rpj.x;
+            // Laminar viscosity (the sign makes it a friction: -coef gradW opposes v_ij).
+            coef -= 10.0f * c.viscosity * (2.0f * c.mass / rhoSum) * vr / (r2 + eta2);
             if (vr < 0.0f) {  // approaching: Monaghan 1992 Pi_ij
-                const float nu = 2.0f * c.alpha * h * c.c0 / (rpi.x + rpj.x);
+                const float nu = 2.0f * c.alpha * h * c.c0 / rhoSum;
                 coef += c.mass * (-nu * vr / (r2 + eta2));
             }
             a += (-coef) * gradW;
         } else {
             const float psi = rpj.x;
             if (withPressure) a += (-psi * 2.0f * rpi.y) * gradW;
-            // Wall friction: Morris et al. 1997 laminar form with the wall viscosity nu_b,
-            // acting on the full relative velocity (the walls are no-slip).
-            const float lap =
-                2.0f * 5.0f * c.wallViscosity * (psi / rpi.x) * Dot(rij, gradW) / (r2 + eta2);
-            a += lap * vij;
+            if (kj == int(ParticleKind::Boundary)) {
+                // Wall friction: the Morris et al. 1997 laminar form, nu_b 2 sum_b V_b v_ib
+                // (r . gradW) / (r^2 + eta^2), on the full relative velocity (no-slip walls).
+                const float lap =
+                    2.0f * c.wallViscosity * (psi / rpi.x) * Dot(rij, gradW) / (r2 + eta2);
+                a += lap * vij;
+            }
         }
     });
     p.acc[i] = MakeVec4(a, 0.0f);
@@ -233,21 +256,24 @@ STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConsta
     DriftAt(i, p, c, dt, clamped);
 }
 
-/// Eq. 3-4: a solute particle's excitation grows at
+/// Marks a rock particle as dissolved: it stops being rock (kind Dissolved, sorted out of the
+/// neighbour grid), so its volume is open space the water flows into from the next step on;
+/// its mass leaves the simulation (no sediment transport, as in the paper). Its position,
+/// layer and dissolvedAt stay in the arrays as the record masks and statistics are made from.
+STRATA_HD inline void Dissolve(int i, const ParticleView& p, float t, int* anyDissolved) {
+    p.pos[i].w = float(int(ParticleKind::Dissolved));
+    p.dissolvedAt[i] = t;
+    *anyDissolved = 1;  // every writer writes the same value
+}
+
+/// `paper` (Eq. 3-4): a solute particle's excitation grows at
 ///   dE/dt = 1/2 phi_s sum_f V_f (v_l + eps)^2 W_poly6(x_s - x_f),
 ///   v_l = max((v_f - v_s) . (x_s - x_f) / |x_s - x_f|, 0)   (unit direction: a velocity),
-/// and the particle leaves the solid once E >= E0. What becomes of it: it stops being rock
-/// (kind Dissolved, sorted out of the neighbour grid), so its volume is open space the water
-/// flows into from the next step on; its mass leaves the simulation (no sediment transport, as
-/// in the paper). Its position, layer and dissolvedAt stay in the arrays as the record masks and
-/// statistics are made from. The solid is static here (v_s = 0, no
-/// rotation term: v_w = w x r enters only with rotating bodies, which this core has none of).
-STRATA_HD inline void DissolveAt(int i, const ParticleView& p, const GridView& g,
-                                 const StepConstants& c, const DissolutionParams& d, float dt,
-                                 float t, int* anyDissolved) {
-    const Vec4 xs4 = p.pos[i];
-    if (KindOf(xs4) != int(ParticleKind::Solute)) return;
-    const Vec3 xs = Xyz(xs4);
+/// and the particle leaves the solid once E >= E0 (v_s = 0: the rock is static).
+STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridView& g,
+                                      const StepConstants& c, const DissolutionParams& d, float dt,
+                                      float t, int* anyDissolved) {
+    const Vec3 xs = Xyz(p.pos[i]);
     float sum = 0.0f;
     ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
         const Vec4 xf4 = p.pos[j];
@@ -261,13 +287,84 @@ STRATA_HD inline void DissolveAt(int i, const ParticleView& p, const GridView& g
         sum += (c.mass / p.rhoP[j].x) * s * s * Poly6W(r2, c.kernel);
     });
     if (sum <= 0.0f) return;
-    const float e = p.energy[i] + dt * 0.5f * p.solidFraction[i] * sum;
+    const float e = p.energy[i] + dt * 0.5f * p.solidField[i].x * sum;
     p.energy[i] = e;
-    if (e >= p.activation[i]) {
-        p.pos[i].w = float(int(ParticleKind::Dissolved));
-        p.dissolvedAt[i] = t + dt;
-        *anyDissolved = 1;  // every writer writes the same value
-    }
+    if (e >= p.activation[i]) Dissolve(i, p, t + dt, anyDissolved);
+}
+
+/// `surface` (DissolutionModel::Surface): the dissolved fraction grows at
+///   dxi/dt = 2 a_s Z exp(-E0 / (1/2 |u_f|^2 + 1/2 eps^2)),
+///   a_s = max(|grad phi_s|, 2 (1 - phi_s) / h) * min(1, 8 c_f / (1 - phi_s)),
+/// with u_f = sum_f V_f W v_f / c_f the filtered water velocity at the particle (the rock is
+/// static; filtering before squaring keeps the particles' zero-mean noise out of e) and
+/// c_f = sum_f V_f W the water's colour field there.
+/// - The area comes from the rock's own colour field phi: by the coarea formula the rock side
+///   of a face holds half the integral of |grad phi| across it, so sum_s V_s 2 |grad phi_s| is
+///   the rock's surface area (a lattice face: 1.02 / 1.00 / 1.00 of it at solute spacing d, d/2,
+///   d/4 with h = 2d). phi is the solid's alone: where the water stands off the rock by a
+///   little more or less (it does, by a few percent of d, as the solute is refined: the rock's
+///   kernel sum meets the water's at another quadrature) the area does not change.
+/// - The floor 2 (1 - phi) / h stands in where rock on opposite sides cancels grad phi (a
+///   grain or a fin one particle thin, which would otherwise never go); on a face it stays
+///   below |grad phi| at every depth.
+/// - The particle's boundary weight fades with it, Psi_s = rho0 V_s (1 - xi): the water moves
+///   into the rock's volume as it dissolves instead of meeting a whole empty cell at once (in
+///   the closed tank that void drew jets of 2-3 m/s in a 0.5 m/s flow at a cell's removal).
+/// - The wetting factor counts only the surface water reaches: water filling an eighth of the
+///   particle's open neighbourhood (c_f >= (1 - phi) / 8) counts it whole, dry rock not at all.
+///   It saturates that early because the water's own lattice fills the kernel unevenly near a
+///   face: computed on a lattice face, saturating at a half (factor 2) loses 3 % of the area at
+///   solute spacing d/2 and 10 % once the water stands off by 0.1 d; at an eighth 1 % and 3 %.
+STRATA_HD inline void DissolveSurfaceAt(int i, const ParticleView& p, const GridView& g,
+                                        const StepConstants& c, const DissolutionParams& d,
+                                        float dt, float t, int* anyDissolved) {
+    const Vec3 xs = Xyz(p.pos[i]);
+    float colour = 0.0f;
+    Vec3 flux{0.0f, 0.0f, 0.0f};
+    ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
+        const Vec4 xf4 = p.pos[j];
+        if (KindOf(xf4) != int(ParticleKind::Fluid)) return;
+        const float r2 = Norm2(xs - (Xyz(xf4) + shift));
+        if (r2 >= c.kernel.h2) return;
+        const float w = (c.mass / p.rhoP[j].x) * CubicW(sqrtf(r2), c.kernel);
+        colour += w;
+        flux += w * Xyz(p.vel[j]);
+    });
+    if (colour <= 0.0f) return;
+    const Vec2 phi = p.solidField[i];
+    const float open = 1.0f - phi.x > 1e-3f ? 1.0f - phi.x : 1e-3f;
+    const float floorArea = 2.0f * open * c.kernel.invH;
+    const float wetting = 8.0f * colour / open < 1.0f ? 8.0f * colour / open : 1.0f;
+    const float area = (phi.y > floorArea ? phi.y : floorArea) * wetting;
+    const Vec3 u = (1.0f / colour) * flux;
+    const float e = 0.5f * (Norm2(u) + d.epsilon * d.epsilon);
+    const float rate = 2.0f * area * d.rate * expf(-p.activation[i] / e);
+    const float xi = p.energy[i] + dt * rate;
+    p.energy[i] = xi;
+    const float cell = d.soluteSpacing * d.soluteSpacing * d.soluteSpacing;
+    p.rhoP[i].x = c.rho0 * cell * (xi < 1.0f ? 1.0f - xi : 0.0f);
+    if (xi >= 1.0f) Dissolve(i, p, t + dt, anyDissolved);
+}
+
+/// The volume of rock a solute particle still holds (m^3): all of it under `paper`, the
+/// undissolved fraction (1 - xi) under `surface`; 0 for everything else.
+STRATA_HD inline double SoluteVolumeAt(int i, const ParticleView& p, const DissolutionParams& d,
+                                       float soluteCellVolume) {
+    if (KindOf(p.pos[i]) != int(ParticleKind::Solute)) return 0.0;
+    if (d.model == DissolutionModel::Paper) return double(soluteCellVolume);
+    const float left = 1.0f - p.energy[i];
+    return double(soluteCellVolume) * double(left > 0.0f ? left : 0.0f);
+}
+
+/// One solute particle's dissolution step under the configured model.
+STRATA_HD inline void DissolveAt(int i, const ParticleView& p, const GridView& g,
+                                 const StepConstants& c, const DissolutionParams& d, float dt,
+                                 float t, int* anyDissolved) {
+    if (KindOf(p.pos[i]) != int(ParticleKind::Solute)) return;
+    if (d.model == DissolutionModel::Paper)
+        DissolvePaperAt(i, p, g, c, d, dt, t, anyDissolved);
+    else
+        DissolveSurfaceAt(i, p, g, c, d, dt, t, anyDissolved);
 }
 
 }  // namespace strata

@@ -1,5 +1,6 @@
 // `strata calibrate`: runs the stirred tank for the given shapes and activation energies, fits
-// the paper's Eq. 7, T = exp(alpha E0) / (theta S), and inverts it for a target time.
+// the paper's Eq. 7, T = exp(alpha E0) / (theta S^beta) (beta fitted when the shapes differ),
+// and inverts it for a target time.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -24,11 +25,12 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
     };
     auto opts = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand(
-        "calibrate", "Fit T = exp(alpha E0) / (theta S) in the stirred tank; E0 for a target time");
-    sub->add_option("--shapes", opts->shapes, "Shapes to run: sphere, cube, spiky, cylinder")
+        "calibrate",
+        "Fit T = exp(alpha E0) / (theta S^beta) in the stirred tank; E0 for a target time");
+    sub->add_option("--shapes", opts->shapes, "Shapes to run: sphere, cube, spiky, cylinder, plate")
         ->delimiter(',')
         ->capture_default_str();
-    sub->add_option("--activation", opts->activations, "Activation energies E0 (m^2/s)")
+    sub->add_option("--activation", opts->activations, "Activation energies E0 (m^2/s^2)")
         ->delimiter(',')
         ->capture_default_str();
     sub->add_option("--resolution", opts->resolution,
@@ -66,7 +68,7 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
         const Backend backend = ResolveBackend(opts->device);
 
         std::cout << "calibrate: stirred tank, L/d = " << opts->resolution << ", device "
-                  << DeviceDescription(backend) << "\n  shape  S(V=1)  E0_m2/s  T_s\n";
+                  << DeviceDescription(backend) << "\n  shape  S(V=1)  E0_m2/s2  T_s\n";
         std::vector<DissolutionSample> samples;
         for (RockShape shape : shapes)
             for (float e0 : opts->activations) {
@@ -92,13 +94,14 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
             WriteCsv(opts->csv, "E0,S,T", rows);
         }
         const DissolutionFit fit = FitDissolutionTime(samples);
-        std::cout << "fit: alpha = " << fit.alpha << " s/m^2, theta = " << fit.theta
+        std::cout << "fit: alpha = " << fit.alpha << " s^2/m^2, beta = " << fit.beta
+                  << (fit.betaFitted ? "" : " (one surface: Eq. 6's)") << ", theta = " << fit.theta
                   << " 1/s, R^2 of log T = " << fit.r2 << " (" << fit.samples << " runs)\n";
         if (opts->targetTime > 0.0) {
             const double e0 = fit.Activation(opts->targetTime, targetSurface);
             const auto [lo, hi] =
                 std::minmax_element(opts->activations.begin(), opts->activations.end());
-            std::cout << "E0 = " << e0 << " m^2/s for T = " << opts->targetTime
+            std::cout << "E0 = " << e0 << " m^2/s^2 for T = " << opts->targetTime
                       << " s at S = " << targetSurface
                       << (e0 < *lo || e0 > *hi ? " (outside the calibrated E0 range)" : "")
                       << std::endl;

@@ -70,10 +70,14 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.sim.erosionDepth; }},
     {"sim.max_speed", "m/s", "Largest expected flow speed: sets the sound speed and time step",
      [](SceneConfig& c) -> ParamRef { return &c.sim.maxSpeed; }},
-    {"sim.viscosity", "-", "Artificial viscosity (Monaghan alpha)",
+    {"sim.viscosity", "m^2/s",
+     "Kinematic viscosity of the water (also the no-slip friction of the box walls; rock is "
+     "free-slip): the same at every spacing, so refining keeps the Reynolds number",
      [](SceneConfig& c) -> ParamRef { return &c.sim.viscosity; }},
-    {"sim.wall_friction", "-", "No-slip friction of water against rock and walls",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.wallFriction; }},
+    {"sim.artificial_viscosity", "-",
+     "Monaghan alpha of the artificial viscosity (acts as alpha h c0 / 10: falls with the "
+     "spacing; only what stability needs)",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.artificialViscosity; }},
     {"sim.cfl", "-",
      "CFL number: wcsph dt <= cfl h / (c0 + vmax), dfsph dt <= cfl spacing / vmax; smaller is "
      "slower and more accurate",
@@ -90,6 +94,13 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.sim.dissolution; }},
     {"sim.epsilon", "m/s", "Thermal term of the excitation (paper's Eq. 3)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.epsilon; }},
+    {"sim.dissolution_model", "-",
+     "surface: faces recede at Z exp(-E0 / e), e = 1/2 u^2 of the water at the rock (converges "
+     "with the spacing); paper: Jiang et al.'s Eq. 2-4 as written (E0 in m^2/s)",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionModel; }},
+    {"sim.dissolution_rate", "m/s",
+     "surface model: Z, the speed a face recedes at under water far more energetic than E0",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionRate; }},
     {"input.band", "-", "Band of the input raster (1-based)",
      [](SceneConfig& c) -> ParamRef { return &c.input.band; }},
     {"input.vertical_min", "m", "Height of value 0 in PNG / integer rasters (min = max = 0: unset)",
@@ -105,8 +116,9 @@ constexpr LayerParam kLayerParams[] = {
      [](LayerSpec& l) -> ParamRef { return &l.name; }},
     {"colour", "-", "Linear RGB in [0, 1] for renders and legends",
      [](LayerSpec& l) -> ParamRef { return &l.colour; }},
-    {"activation_energy", "m^2/s",
-     "Excitation a rock particle must gather before it dissolves (E0): the hardness",
+    {"activation_energy", "m^2/s^2",
+     "Hardness E0: a face recedes at Z exp(-E0 / e), e = 1/2 u^2 the kinetic energy (J/kg) of "
+     "the water at it (model paper: excitation in m^2/s a particle gathers before it goes)",
      [](LayerSpec& l) -> ParamRef { return &l.activationEnergy; }},
     {"erodible", "-", "false for the bedrock, the last layer, which never erodes",
      [](LayerSpec& l) -> ParamRef { return &l.erodible; }},
@@ -421,9 +433,10 @@ std::string FormatParamTable(const SceneConfig& config) {
             Pad("activation_energy", 19) + Pad("erodible", 10) + "top\n";
     for (size_t i = 0; i < config.layers.size(); ++i) {
         const LayerSpec& l = config.layers[i];
+        const char* energyUnit = config.sim.dissolutionModel == "paper" ? " m^2/s" : " m^2/s^2";
         text += "  " + Pad(std::to_string(i), 3) + Pad(l.name, nameWidth + 2) +
                 Pad(FindLayerParam("colour")->Get(l), 20) +
-                Pad(FormatDouble(l.activationEnergy) + " m^2/s", 19) +
+                Pad(FormatDouble(l.activationEnergy) + energyUnit, 19) +
                 Pad(l.erodible ? "true" : "false", 10) + LayerTop(config.layers, i) + "\n";
     }
     if (config.layers.empty()) text += "  (none)\n";

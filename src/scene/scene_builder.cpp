@@ -75,6 +75,12 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
         throw UsageError("sim.cfl", "the CFL number must be in (0, 1]");
     if (!(config.sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
     ParsePressureSolver(config.sim.solver, "sim.solver");
+    ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
+    if (!(config.sim.viscosity >= 0)) throw UsageError("sim.viscosity", "must be >= 0");
+    if (!(config.sim.artificialViscosity >= 0))
+        throw UsageError("sim.artificial_viscosity", "must be >= 0");
+    if (!(config.sim.dissolutionRate > 0))
+        throw UsageError("sim.dissolution_rate", "must be positive");
     const double sizeX = (terrain.width - 1) * terrain.cellSizeX;
     const double sizeY = (terrain.height - 1) * terrain.cellSizeY;
     L.spacing = d;
@@ -232,8 +238,9 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
         }
         SimulationConfig& sc = out->sim;
         sc.sph = MakeSphParams(float(df), float(config.sim.maxSpeed), domain);
-        sc.sph.viscosityAlpha = float(config.sim.viscosity);
-        sc.sph.wallFriction = float(config.sim.wallFriction);
+        sc.sph.viscosity = float(config.sim.viscosity);
+        sc.sph.viscosityAlpha = float(config.sim.artificialViscosity);
+        sc.sph.wallViscosity = float(config.sim.viscosity);
         sc.sph.cflNumber = float(config.sim.cfl);
         sc.sph.dtMax = float(config.sim.dtMax);
         sc.sph.solver = ParsePressureSolver(config.sim.solver, "sim.solver");
@@ -242,6 +249,12 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
         sc.dissolution.enabled = config.sim.dissolution;
         sc.dissolution.soluteSpacing = float(L.spacing);
         sc.dissolution.epsilon = float(config.sim.epsilon);
+        sc.dissolution.model =
+            ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
+        sc.dissolution.rate = float(config.sim.dissolutionRate);
+        // Water at rest under its own weight from the first step (not at rho0 and p = 0, which
+        // free-falls for ~2H/c0 and rings): the lattice's top face is the still surface.
+        CompressToHydrostaticRest(*p, sc.sph, float(L.zLow + fz * df));
         if (config.forces.waveAmplitude > 0) {
             sc.forces.waves.enabled = true;
             sc.forces.waves.region = domain;

@@ -37,19 +37,21 @@ struct ForceSettings {
 };
 
 struct SimSettings {
-    double spacing = 0.3;          ///< fluid particle spacing (m)
-    double soluteSpacing = 0.0;    ///< rock lattice spacing (m); 0 = spacing
-    double duration = 30.0;        ///< simulated seconds
-    double erosionDepth = 1.5;     ///< rock sampled this deep below any reachable surface (m)
-    double maxSpeed = 3.0;         ///< expected largest flow speed (m/s): sets the sound speed
-    double viscosity = 0.02;       ///< Monaghan alpha
-    double wallFriction = 0.1;     ///< no-slip friction against rock and walls
-    double cfl = 0.4;              ///< CFL number of the adaptive time step
-    std::string solver = "wcsph";  ///< pressure solver: wcsph | dfsph
-    double dtMax = 5e-3;           ///< largest time step (s)
-    double frameInterval = 0.0;    ///< s between time-lapse frames (0 = none)
+    double spacing = 0.3;               ///< fluid particle spacing (m)
+    double soluteSpacing = 0.0;         ///< rock lattice spacing (m); 0 = spacing
+    double duration = 30.0;             ///< simulated seconds
+    double erosionDepth = 1.5;          ///< rock sampled this deep below any reachable surface (m)
+    double maxSpeed = 3.0;              ///< expected largest flow speed (m/s): sets the sound speed
+    double viscosity = 0.1;             ///< water's kinematic viscosity nu (m^2/s)
+    double artificialViscosity = 0.01;  ///< Monaghan alpha (stability only)
+    double cfl = 0.4;                   ///< CFL number of the adaptive time step
+    std::string solver = "wcsph";       ///< pressure solver: wcsph | dfsph
+    double dtMax = 5e-3;                ///< largest time step (s)
+    double frameInterval = 0.0;         ///< s between time-lapse frames (0 = none)
     bool dissolution = true;
-    double epsilon = 1e-5;  ///< thermal term of Eq. 3 (m/s)
+    double epsilon = 1e-5;                     ///< thermal term of Eq. 3 (m/s)
+    std::string dissolutionModel = "surface";  ///< surface | paper
+    double dissolutionRate = 0.3;              ///< surface model's Z (m/s)
 };
 
 struct InputSettings {

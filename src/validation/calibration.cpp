@@ -9,50 +9,62 @@
 namespace strata {
 
 double DissolutionFit::Time(double activation, double surface) const {
-    return std::exp(alpha * activation) / (theta * surface);
+    return std::exp(alpha * activation) / (theta * std::pow(surface, beta));
 }
 
 double DissolutionFit::Activation(double time, double surface) const {
-    return std::log(time * theta * surface) / alpha;
+    return std::log(time * theta * std::pow(surface, beta)) / alpha;
 }
 
 DissolutionFit FitDissolutionTime(const std::vector<DissolutionSample>& samples) {
-    std::set<double> energies;
+    std::set<double> energies, surfaces;
     for (const DissolutionSample& s : samples) {
         if (!(s.time > 0.0) || !(s.surface > 0.0))
             throw Error("calibration", "dissolution times and surface areas must be positive");
         energies.insert(s.activation);
+        surfaces.insert(s.surface);
     }
     if (energies.size() < 2)
         throw Error("calibration", "the fit needs at least two different activation energies");
-    // y = log(T S) = alpha E0 + b with b = -log theta: an ordinary straight-line fit.
+    // y = log T = alpha x1 - beta x2 + c with x1 = E0, x2 = log S: ordinary least squares on the
+    // centred data (the 2 x 2 normal equations); with one surface beta stays Eq. 6's 1.
     const double n = double(samples.size());
-    double mx = 0, my = 0, mlogT = 0;
+    double m1 = 0, m2 = 0, my = 0;
     for (const DissolutionSample& s : samples) {
-        mx += s.activation / n;
-        my += std::log(s.time * s.surface) / n;
-        mlogT += std::log(s.time) / n;
+        m1 += s.activation / n;
+        m2 += std::log(s.surface) / n;
+        my += std::log(s.time) / n;
     }
-    double sxx = 0, sxy = 0;
+    double s11 = 0, s12 = 0, s22 = 0, s1y = 0, s2y = 0;
     for (const DissolutionSample& s : samples) {
-        sxx += (s.activation - mx) * (s.activation - mx);
-        sxy += (s.activation - mx) * (std::log(s.time * s.surface) - my);
+        const double d1 = s.activation - m1, d2 = std::log(s.surface) - m2;
+        const double dy = std::log(s.time) - my;
+        s11 += d1 * d1;
+        s12 += d1 * d2;
+        s22 += d2 * d2;
+        s1y += d1 * dy;
+        s2y += d2 * dy;
     }
     DissolutionFit fit;
     fit.samples = int(samples.size());
-    fit.alpha = sxy / sxx;
-    const double b = my - fit.alpha * mx;
-    fit.theta = std::exp(-b);
-    double residual = 0, totalY = 0, totalLogT = 0;
-    for (const DissolutionSample& s : samples) {
-        const double y = std::log(s.time * s.surface);
-        const double r = y - (fit.alpha * s.activation + b);  // = residual of log T
-        residual += r * r;
-        totalY += (y - my) * (y - my);
-        totalLogT += (std::log(s.time) - mlogT) * (std::log(s.time) - mlogT);
+    fit.betaFitted = surfaces.size() >= 2;
+    if (fit.betaFitted) {
+        const double det = s11 * s22 - s12 * s12;
+        fit.alpha = (s22 * s1y - s12 * s2y) / det;
+        fit.beta = -(s11 * s2y - s12 * s1y) / det;
+    } else {
+        fit.alpha = (s1y + s12) / s11;  // y + x2 = alpha x1 + c (beta = 1)
     }
-    fit.r2 = totalLogT > 0 ? 1.0 - residual / totalLogT : 1.0;
-    fit.r2Activation = totalY > 0 ? 1.0 - residual / totalY : 1.0;
+    const double c = my - fit.alpha * m1 + fit.beta * m2;
+    fit.theta = std::exp(-c);
+    double residual = 0, total = 0;
+    for (const DissolutionSample& s : samples) {
+        const double y = std::log(s.time);
+        const double r = y - (fit.alpha * s.activation - fit.beta * std::log(s.surface) + c);
+        residual += r * r;
+        total += (y - my) * (y - my);
+    }
+    fit.r2 = total > 0 ? 1.0 - residual / total : 1.0;
     return fit;
 }
 

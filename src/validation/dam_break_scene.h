@@ -1,5 +1,6 @@
 // The collapsing-column scene shared by `dam-break` and `hard-cfl-edge`: a water column L wide
-// and 2L high at one end of a tank, quasi-2-D (8 spacings thick, periodic in y).
+// and 2L high at one end of a tank, quasi-2-D (8 spacings thick, periodic in y), compressed to
+// its hydrostatic (Tait) density so that it starts at rest.
 #pragma once
 
 #include "cuda/simulation.h"

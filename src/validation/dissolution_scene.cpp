@@ -24,7 +24,19 @@ constexpr float kCurrentPush = 4.0f;       // m/s^2 while below kFlowSpeed
 constexpr float kWaveSpeed = 0.35f;        // m/s, cross-flow amplitude
 constexpr float kWavePeriod = 0.4f;        // s: two passes of the flow past the rock
 constexpr float kExpectedMaxSpeed = 1.0f;  // m/s, flow accelerated around the rock: c0 = 10 m/s
-constexpr float kFillExcess = 0.01f;       // filled 1 % above rest density: ~1 kPa background
+// The tank is closed, and the rock it dissolves (8 % of the water's volume) must be filled by
+// the water expanding: a linear equation of state (gamma = 1, the sound speed c0 at any
+// density) with a background pressure of 0.1 rho0 c0^2 keeps the pressure positive, and the
+// water against the rock, down to 0.9 rho0. (With Tait's gamma = 7 and 1 % overfill, voids
+// opened on the rock once 1 % had dissolved and the wetted area fell to half the sphere's.)
+constexpr float kBackgroundPressureFactor = 0.1f;
+// The water's viscosity: Re = U L / nu = 50 at the current's speed past the rock, at every
+// resolution (the artificial viscosity, alpha h c0 / 10, is off: it would add 25 % of this at
+// L/d = 8 and half that at 16).
+constexpr float kViscosity = 1.0e-3f;  // m^2/s
+// The surface model's rate constant: the sphere's T95 is ~0.5 s (2-3 flows past it) at the
+// reference E0.
+constexpr float kDissolutionRate = 0.15f;  // m/s
 constexpr double kMaxRunTime = 10.0;       // s: a rock still there by then fails its check
 
 // Spiky cube: a core cube of side c with a square spike (side s, length l) on every face,
@@ -36,6 +48,8 @@ double SpikyScale() {
 }
 const double kSphereRadius = std::cbrt(3.0 / (4.0 * kPi));
 const double kCylinderRadius = std::cbrt(1.0 / (2.0 * kPi));  // height = diameter
+// Plate: side a, thickness a / 5, unit volume: a^3 / 5 = 1.
+const double kPlateSide = std::cbrt(5.0);
 
 /// Uniform in [-1, 1) from a seed and an index (splitmix64: the same bits on every platform).
 float SignedHash(uint64_t seed, uint64_t index) {
@@ -63,24 +77,40 @@ int Cells(float lengthL, int resolution, int minimum = 1) {
 }  // namespace
 
 double DissolutionRun::FractionAt(double t) const {
-    if (rockPos.empty()) return 0.0;
-    const auto end = std::upper_bound(sortedTimes.begin(), sortedTimes.end(), t);
-    return double(end - sortedTimes.begin()) / double(RockCount());
+    const auto end = std::upper_bound(seriesTime.begin(), seriesTime.end(), t);
+    if (end == seriesTime.begin()) return 0.0;
+    return seriesFraction[size_t(end - seriesTime.begin()) - 1];
 }
 
 double DissolutionRun::TimeToFraction(double f) const {
-    const size_t k = size_t(std::ceil(f * double(RockCount()) - 1e-9));
-    if (k == 0) return 0.0;
-    if (k > sortedTimes.size()) return std::numeric_limits<double>::quiet_NaN();
-    return sortedTimes[k - 1];
+    if (f <= 0.0) return 0.0;
+    const auto it = std::lower_bound(seriesFraction.begin(), seriesFraction.end(), f - 1e-12);
+    if (it == seriesFraction.end()) return std::numeric_limits<double>::quiet_NaN();
+    const size_t k = size_t(it - seriesFraction.begin());
+    if (k == 0) return seriesTime[0];
+    const double f0 = seriesFraction[k - 1], f1 = seriesFraction[k];
+    const double w = f1 > f0 ? std::clamp((f - f0) / (f1 - f0), 0.0, 1.0) : 1.0;
+    return seriesTime[k - 1] + w * (seriesTime[k] - seriesTime[k - 1]);
 }
 
 double DissolutionRun::MeanTimeOfFirst(double f) const {
-    const size_t k = size_t(std::ceil(f * double(RockCount()) - 1e-9));
-    if (k == 0 || k > sortedTimes.size()) return std::numeric_limits<double>::quiet_NaN();
+    if (!(f > 0.0) || seriesFraction.empty() || seriesFraction.back() < f - 1e-12)
+        return std::numeric_limits<double>::quiet_NaN();
+    // (1/f) * integral of t dF over F in [0, f], each step's volume at its midpoint.
     double sum = 0.0;
-    for (size_t i = 0; i < k; ++i) sum += sortedTimes[i];
-    return sum / double(k);
+    for (size_t k = 1; k < seriesFraction.size(); ++k) {
+        const double f0 = seriesFraction[k - 1], f1 = std::min(seriesFraction[k], f);
+        if (f1 > f0) sum += (f1 - f0) * 0.5 * (seriesTime[k - 1] + seriesTime[k]);
+        if (seriesFraction[k] >= f) break;
+    }
+    return sum / f;
+}
+
+void DissolutionRun::Record(double time, double fraction) {
+    seriesTime.push_back(time);
+    // Rounding of the ordered volume sum must not make the record step back.
+    seriesFraction.push_back(seriesFraction.empty() ? fraction
+                                                    : std::max(fraction, seriesFraction.back()));
 }
 
 std::string DissolutionRun::Describe() const {
@@ -150,7 +180,13 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     config.sph = MakeSphParams(d, kExpectedMaxSpeed, domain);
     config.sph.periodicX = config.sph.periodicY = true;
     config.sph.gravity = {0, 0, 0};
-    config.sph.particleMass *= 1.0f + kFillExcess;
+    config.sph.gamma = 1.0f;
+    config.sph.backgroundPressure = kBackgroundPressureFactor * config.sph.restDensity *
+                                    config.sph.soundSpeed * config.sph.soundSpeed;
+    config.sph.viscosity = kViscosity;
+    config.sph.viscosityAlpha = 0.0f;
+    config.sph.wallViscosity = kViscosity;
+    config.dissolution.rate = kDissolutionRate;
     config.sph.cflNumber *= tank.dtScale;
     config.sph.forceNumber *= tank.dtScale;
     config.sph.dtMax *= tank.dtScale;
@@ -158,6 +194,7 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     const Box everywhere{{domain.lo.x - 1, domain.lo.y - 1, domain.lo.z - 1},
                          {domain.hi.x + 1, domain.hi.y + 1, domain.hi.z + 1}};
     config.forces.current = {true, everywhere, {kCurrentPush, 0, 0}, kFlowSpeed};
+    if (tank.stirring == Stirring::Rotating) config.forces.current.rotationPeriod = kRotationPeriod;
     if (waves) {
         config.forces.waves.enabled = true;
         config.forces.waves.region = everywhere;
@@ -166,11 +203,12 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
         config.forces.waves.period = kWavePeriod;
     }
 
-    // Spin-up over one whole wave period, so the wave's phase runs on when time restarts at 0.
+    // Spin-up over one whole wave period (or turn), so the forcing's phase runs on when time
+    // restarts at 0.
     SimulationConfig still = config;
     still.dissolution.enabled = false;
     Simulation spin(still, p);
-    spin.AdvanceTo(kWavePeriod);
+    spin.AdvanceTo(tank.stirring == Stirring::Rotating ? kRotationPeriod : kWavePeriod);
     scene.spinUpSteps = spin.stats().steps;
     p = spin.Snapshot();
     p.density.clear();
@@ -181,14 +219,15 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
 DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
     Simulation sim(scene.config, scene.particles);
     const size_t rockCount = scene.rockCount;
-    const size_t total = sim.totalCount();
-    const size_t stopCount = size_t(std::ceil(limits.stopFraction * double(rockCount) - 1e-9));
+    DissolutionRun run;
+    const double initial = sim.SoluteVolume();
+    run.Record(0.0, 0.0);
     sim.AdvanceTo(limits.maxTime, [&](const Simulation& s) {
-        return total - size_t(s.ActiveCount()) < stopCount;  // dissolved as of the last sort
+        run.Record(s.time(), 1.0 - s.SoluteVolume() / initial);
+        return run.seriesFraction.back() < limits.stopFraction;
     });
 
     const HostParticles snap = sim.Snapshot();
-    DissolutionRun run;
     run.fluidSpacing = scene.config.sph.spacing;
     run.soluteSpacing = scene.config.dissolution.soluteSpacing;
     run.fluidCount = scene.fluidCount;
@@ -198,9 +237,11 @@ DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
         run.rockPos.push_back(Xyz(scene.particles.pos[i]));
         run.rockLayer.push_back(scene.particles.layer[i]);
         run.dissolvedAt.push_back(snap.dissolvedAt[i]);
-        if (snap.dissolvedAt[i] >= 0.0f) run.sortedTimes.push_back(snap.dissolvedAt[i]);
+        const bool surface = scene.config.dissolution.model == DissolutionModel::Surface;
+        run.goneFraction.push_back(snap.dissolvedAt[i] >= 0.0f ? 1.0f
+                                   : surface                ? std::min(snap.energy[i], 1.0f)
+                                                            : 0.0f);
     }
-    std::sort(run.sortedTimes.begin(), run.sortedTimes.end());
     run.endTime = sim.time();
     run.steps = sim.stats().steps;
     run.dtMin = sim.stats().dtMin;
@@ -219,16 +260,18 @@ const char* RockShapeName(RockShape shape) {
             return "spiky";
         case RockShape::Cylinder:
             return "cylinder";
+        case RockShape::Plate:
+            return "plate";
     }
     return "?";
 }
 
 RockShape ParseRockShape(const std::string& name) {
-    for (RockShape s :
-         {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube, RockShape::Cylinder})
+    for (RockShape s : {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube,
+                        RockShape::Cylinder, RockShape::Plate})
         if (name == RockShapeName(s)) return s;
     throw UsageError("shape",
-                     "unknown shape '" + name + "' (known: sphere, cube, spiky, cylinder)");
+                     "unknown shape '" + name + "' (known: sphere, cube, spiky, cylinder, plate)");
 }
 
 double UnitSurfaceArea(RockShape shape) {
@@ -243,6 +286,8 @@ double UnitSurfaceArea(RockShape shape) {
         }
         case RockShape::Cylinder:
             return 6.0 * kPi * kCylinderRadius * kCylinderRadius;
+        case RockShape::Plate:
+            return 2.0 * kPlateSide * kPlateSide + 4.0 * kPlateSide * kPlateSide / 5.0;
     }
     return 0.0;
 }
@@ -266,6 +311,8 @@ bool InsideRockShape(RockShape shape, Vec3 u) {
         case RockShape::Cylinder:
             return u.x * u.x + u.y * u.y <= kCylinderRadius * kCylinderRadius &&
                    az <= kCylinderRadius;
+        case RockShape::Plate:
+            return std::max(ax, ay) <= 0.5 * kPlateSide && az <= 0.1 * kPlateSide;
     }
     return false;
 }
@@ -295,7 +342,7 @@ const DissolutionRun& SimulateShape(const ShapeCase& c) {
         rock.layerAt = [shape = c.shape](Vec3 u) { return InsideRockShape(shape, u) ? 0 : -1; };
         rock.activation = {0.0f};
         rock.centre = 0.5f * tank.size;
-        rock.radius = 0.8f;  // the spiky cube's tips reach 0.754 L
+        rock.radius = 0.9f;  // the spiky cube's tips reach 0.754 L, the plate's corners 0.855 L
         scene = BuildTank(tank, rock);
         const std::lock_guard<std::mutex> lock(mutex);
         built.emplace(flowCase, scene);
@@ -307,7 +354,7 @@ const DissolutionRun& SimulateShape(const ShapeCase& c) {
 }
 
 const std::vector<float>& SweepActivations() {
-    static const std::vector<float> e0 = {0.5e-4f, 1.0e-4f, 1.5e-4f, 2.0e-4f};
+    static const std::vector<float> e0 = {0.05f, 0.1f, 0.15f, 0.2f};
     return e0;
 }
 

@@ -22,14 +22,20 @@ enum class Stirring {
     CurrentAndWaves,
     /// A governed current along +x only: a river over its bed.
     Current,
+    /// A governed current whose direction turns about +z once per kRotationPeriod: every
+    /// horizontal face meets the flow in turn (the isotropic stirring of a vessel).
+    Rotating,
 };
+
+/// One turn of the Rotating stirring (s): 4 flows past the rock per turn.
+constexpr float kRotationPeriod = 0.8f;
 
 /// The tank: periodic in x and y, floor and lid walls, completely filled with water. No gravity
 /// and no free surface (a fixed rock feels nothing of the hydrostatic pressure, and leaving it
-/// out lets the sound speed follow the flow speed alone); instead the water is filled 1 % above
-/// rest density, a background pressure of about 1 kPa (10 cm of head) that keeps the water
-/// against the rock. At zero pressure the Tait clamp (no tension) would let the lee side and the
-/// hole of every dissolved particle stay empty.
+/// out lets the sound speed follow the flow speed alone); instead a background pressure of
+/// 0.1 rho0 c0^2 (10 kPa) with a linear equation of state keeps the water against the rock while
+/// it expands into the volume the rock leaves. At zero pressure the Tait clamp (no tension)
+/// would let the lee side and the hole of every dissolved particle stay empty.
 struct TankSetup {
     int resolution = 8;        ///< fluid particles across L
     int soluteRefinement = 1;  ///< solute lattice spacing = fluid spacing / this
@@ -74,12 +80,19 @@ struct TankScene {
 /// impact would dissolve the first layer at a rate the stirred water never has again).
 TankScene BuildTank(const TankSetup& tank, const RockSpec& rock);
 
-/// What one run measured: every rock particle's initial position, layer and dissolution time.
+/// What one run measured: every rock particle's initial position, layer and dissolution time,
+/// and the dissolved volume fraction after every step.
 struct DissolutionRun {
     std::vector<Vec3> rockPos;  ///< initial positions (m)
     std::vector<int> rockLayer;
-    std::vector<float> dissolvedAt;   ///< s, -1 for particles still solid at the end
-    std::vector<double> sortedTimes;  ///< dissolution times of the dissolved ones, ascending
+    std::vector<float> dissolvedAt;  ///< s, -1 for particles still solid at the end
+    /// Fraction of each particle's volume gone at the end: 1 once dissolved; under `surface`
+    /// the dissolved fraction xi of the particles still there, under `paper` 0 for them.
+    std::vector<float> goneFraction;
+    /// (time, dissolved volume fraction) from (0, 0) after every step, non-decreasing. Under
+    /// the `surface` model the undissolved fractions of the particles still there count, so the
+    /// record falls continuously; under `paper` it steps by whole particles.
+    std::vector<double> seriesTime, seriesFraction;
     float fluidSpacing = 0, soluteSpacing = 0;
     size_t fluidCount = 0, boundaryCount = 0;
     double endTime = 0;
@@ -87,14 +100,16 @@ struct DissolutionRun {
     float dtMin = 0, dtMax = 0, maxSpeed = 0;
 
     size_t RockCount() const { return rockPos.size(); }
-    /// Dissolved volume fraction at time t (volume = count * soluteSpacing^3, so the fraction
-    /// is the fraction of particles dissolved at or before t).
+    /// Dissolved volume fraction at time t (the record's last point at or before t).
     double FractionAt(double t) const;
-    /// First time the dissolved fraction reaches f; NaN when the run ended before that.
+    /// First time the dissolved fraction reaches f (linear between the record's points); NaN
+    /// when the run ended before that.
     double TimeToFraction(double f) const;
-    /// Mean dissolution time of the first fraction f of the particles to go (NaN when the run
-    /// ended before f): a statistic of many particles, unlike TimeToFraction's single one.
+    /// Mean dissolution time of the first fraction f of the volume to go (NaN when the run
+    /// ended before f): a statistic of the whole curve, unlike TimeToFraction's one point.
     double MeanTimeOfFirst(double f) const;
+    /// Appends one point of the record.
+    void Record(double time, double fraction);
     /// One line: particle counts, spacings, steps and time steps.
     std::string Describe() const;
 };
@@ -102,11 +117,13 @@ struct DissolutionRun {
 /// Runs a built tank with dissolution on (deterministic: same input, same bits).
 DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits);
 
-/// The rocks of the paper's Fig. 4, all of volume L^3, and a cylinder held out of fits.
-enum class RockShape { Sphere, Cube, SpikyCube, Cylinder };
+/// The rocks of the paper's Fig. 4, all of volume L^3, and two held out of fits: a cylinder
+/// (S close to the sweep's) and a thin square plate, side 5x its thickness, lying flat (S 1.3x
+/// the sweep's mean, so a fit where T does not follow S mispredicts it).
+enum class RockShape { Sphere, Cube, SpikyCube, Cylinder, Plate };
 
 const char* RockShapeName(RockShape shape);
-/// "sphere", "cube", "spiky" or "cylinder"; throws strata::UsageError otherwise.
+/// "sphere", "cube", "spiky", "cylinder" or "plate"; throws strata::UsageError otherwise.
 RockShape ParseRockShape(const std::string& name);
 /// Eq. 7's S for the unit-volume shape, S / V^(2/3) (paper: 4.83, 6.0 and 8.20).
 double UnitSurfaceArea(RockShape shape);
@@ -145,7 +162,7 @@ const std::vector<float>& SweepActivations();
 
 /// E0 (m^2/s) of the single-case checks (sampling, resolution, time step): a sweep value, so
 /// their sphere run at the default resolution is the sweep's.
-constexpr float kReferenceActivation = 1.0e-4f;
+constexpr float kReferenceActivation = 0.1f;
 
 /// The scene's resolution: the option when given, else the scene's default from the registry.
 int SceneResolution(const ValidationOptions& options, const std::string& scene);

@@ -86,7 +86,7 @@ std::vector<double> Ensemble::StepTimes() const {
     const double end = EndTime();
     std::vector<double> times;
     for (const DissolutionRun* r : runs_)
-        for (double t : r->sortedTimes)
+        for (double t : r->seriesTime)
             if (t <= end) times.push_back(t);
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());

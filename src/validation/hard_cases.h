@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cuda/simulation.h"
+#include "src/scene/scene_config.h"
 #include "src/strata/strata_model.h"
 #include "src/terrain/heightfield.h"
 #include "src/validation/validation.h"
@@ -29,8 +30,23 @@ struct FluidStats {
     double maxSpeed = 0.0;
     double kinetic = 0.0;    ///< J
     double potential = 0.0;  ///< J, m |g| (z - zRef)
-    double Mechanical() const { return kinetic + potential; }
+    /// J: the Tait equation of state's stored (internal) energy, sum m e(rho) with
+    /// e = int_rho0^rho p / rho'^2 drho' (see TaitElasticEnergy). The pressure force of WCSPH is
+    /// the gradient of this energy, so a compressed start (CompressToHydrostaticRest) holds
+    /// energy that the flow may turn into motion without any being created.
+    double elastic = 0.0;
+    /// Every fluid particle has a density: false in a snapshot taken before the first step,
+    /// whose densities the engine has not computed yet (elastic reads 0 there).
+    bool densityKnown = true;
+    /// Kinetic + potential + elastic: what a closed, viscous flow can only lose.
+    double Total() const { return kinetic + potential + elastic; }
 };
+
+/// Specific elastic energy e(rho) = int_rho0^rho p(rho') / rho'^2 drho' (J/kg) of the Tait
+/// pressure p = max(0, B ((rho/rho0)^gamma - 1) + p_b). With r = rho / rho0 and p_b = 0 it is
+/// (B / rho0) [r^(gamma-1) / (gamma-1) + 1/r - gamma / (gamma-1)] above rho0 and 0 below it
+/// (the clamp leaves no pressure to do work there).
+double TaitElasticEnergy(const SphParams& sph, double rho);
 
 /// Statistics of a snapshot (creation order or not) under `sph`; potential energy above zRef.
 FluidStats MeasureFluid(const HostParticles& snap, const SphParams& sph, float zRef);
@@ -61,15 +77,18 @@ struct RunRecord {
     size_t outside = 0;                 ///< worst snapshot
     long fluidChange = 0;               ///< largest |fluid count - initial| over the snapshots
     long particleChange = 0;            ///< largest |all particles - initial|
-    double energyStart = 0.0, energyEnd = 0.0, energyMax = 0.0;  ///< kinetic + potential (J)
+    /// FluidStats::Total (J): kinetic + potential + elastic. The start is the first snapshot
+    /// with densities (after step 1: the first one's are not computed yet).
+    double energyStart = 0.0, energyEnd = 0.0, energyMax = 0.0;
     double potentialStart = 0.0;
     size_t dissolvedEnd = 0;
     bool threw = false;  ///< the solver stopped with a strata::Error
     std::string error;   ///< its message
     HostParticles last;  ///< the last snapshot (creation order)
 
-    /// Largest growth of kinetic + potential energy over the start, as a fraction of the
-    /// starting potential energy (the energy scale of a fluid at rest above zRef).
+    /// Largest growth of the total (kinetic + potential + elastic) energy over the start, as a
+    /// fraction of the starting potential energy (the energy scale of a fluid at rest above
+    /// zRef).
     double EnergyGrowth() const;
     /// Finished, finite, nothing lost, nothing outside the domain.
     bool Clean() const {
@@ -119,6 +138,21 @@ struct HardCaseReport {
     /// first check's; the target adds how many checks passed. Writes the runs to csvPath.
     ValidationResult ToResult(const ValidationOptions& options) const;
 };
+
+/// The hard cases' water: its kinematic viscosity nu and the box walls' no-slip nu_b (m^2/s),
+/// fixed in physical units so a case means the same at every resolution. 0.02 m^2/s is the
+/// presets' value when the cases were adapted to the laminar viscosity: Re = sqrt(g L) L / nu
+/// = 55 for the 0.5 m dam break, whose wall layer L / sqrt(Re) = 7 cm is about a spacing at
+/// L/d = 6-10. Inviscid water on frictionless walls (nu = nu_b = 0, alpha = 0.02) gains
+/// energy in the core: 11 % of E_pot in hard-cfl-edge at CFL 0.4, 2.9 x in hard-long-run
+/// (measured at CI size).
+constexpr float kHardCaseViscosity = 0.02f;
+
+/// The water and dissolution settings of the hard cases built through BuildScene, set here
+/// rather than taken from SceneConfig's defaults (which follow the presets): nu = nu_b =
+/// kHardCaseViscosity (the scene builder gives the walls the water's viscosity), Monaghan
+/// alpha = 0.01, the `surface` model at Z = 0.1 m/s.
+void SetHardCaseSimSettings(SimSettings& sim);
 
 /// An in-memory heightfield of width x height cells of `cell` metres, z(x, y) in the local
 /// frame (x = col * cell, y = (height - 1 - row) * cell), every cell valid, no georeferencing.

@@ -18,6 +18,19 @@ std::string Num(double v, int digits) {
     return s.str();
 }
 
+double TaitElasticEnergy(const SphParams& sph, double rho) {
+    // p / rho'^2 = (1 / rho0) (B s^(gamma-2) - (B - p_b) s^-2) in s = rho' / rho0 wherever p > 0,
+    // i.e. above rc = (1 - p_b / B)^(1/gamma); its antiderivative is G / rho0 with
+    // G(s) = B s^(gamma-1) / (gamma-1) + (B - p_b) / s, and the clamp makes e flat below rc.
+    const double B = sph.Stiffness(), pb = sph.backgroundPressure, gamma = sph.gamma;
+    const double rc = B > pb ? std::pow(1.0 - pb / B, 1.0 / gamma) : 0.0;
+    auto G = [&](double s) {
+        s = std::max(s, rc);
+        return B * std::pow(s, gamma - 1.0) / (gamma - 1.0) + (B - pb) / s;
+    };
+    return (G(rho / sph.restDensity) - G(1.0)) / sph.restDensity;
+}
+
 FluidStats MeasureFluid(const HostParticles& snap, const SphParams& sph, float zRef) {
     FluidStats s;
     const double rho0 = sph.restDensity, m = sph.particleMass;
@@ -25,6 +38,7 @@ FluidStats MeasureFluid(const HostParticles& snap, const SphParams& sph, float z
     const float slack = 0.5f * sph.spacing;
     const Box& d = sph.domain;
     const bool hasDensity = snap.density.size() == snap.size();
+    s.densityKnown = hasDensity;
     for (size_t i = 0; i < snap.size(); ++i) {
         const Vec4 x = snap.pos[i], v = snap.vel[i];
         const int kind = KindOf(x);
@@ -47,10 +61,12 @@ FluidStats MeasureFluid(const HostParticles& snap, const SphParams& sph, float z
         const bool outZ = x.z < d.lo.z - slack || x.z > d.hi.z + slack;
         s.outside += outX || outY || outZ;
         // rho = 0 is the engine's value before the first density pass: no information.
+        s.densityKnown = s.densityKnown && rho > 0.0f;
         if (rho > 0.0f) {
             s.compression = std::max(s.compression, (rho - rho0) / rho0);
             s.deficit = std::max(s.deficit, (rho0 - rho) / rho0);
             s.meanCompression += std::max(0.0, (rho - rho0) / rho0);
+            s.elastic += m * TaitElasticEnergy(sph, rho);
         }
         const double v2 = double(v.x) * v.x + double(v.y) * v.y + double(v.z) * v.z;
         s.maxSpeed = std::max(s.maxSpeed, std::sqrt(v2));
@@ -115,13 +131,17 @@ RunRecord RunMonitored(const std::string& label, const SimulationConfig& config,
         r.outside = std::max(r.outside, f.outside);
         r.fluidChange = std::max(r.fluidChange, std::labs(long(f.fluid) - fluid0));
         r.particleChange = std::max(r.particleChange, std::labs(long(snap.size()) - all0));
-        if (!haveEnergy) {
-            r.energyStart = r.energyMax = f.Mechanical();
+        // The reference needs the elastic energy, i.e. densities: the start of a run released
+        // from rest moves by O(dt^2) in the one step it waits for them.
+        if (!haveEnergy && f.densityKnown) {
+            r.energyStart = r.energyMax = f.Total();
             r.potentialStart = f.potential;
             haveEnergy = true;
         }
-        r.energyMax = std::max(r.energyMax, f.Mechanical());
-        r.energyEnd = f.Mechanical();
+        if (haveEnergy) {
+            r.energyMax = std::max(r.energyMax, f.Total());
+            r.energyEnd = f.Total();
+        }
         r.dissolvedEnd = f.dissolved;
         if (monitor.onSample) monitor.onSample(s, snap, f);
         r.last = std::move(snap);
@@ -134,9 +154,10 @@ RunRecord RunMonitored(const std::string& label, const SimulationConfig& config,
         long lastSampleStep = 0;
         sim->AdvanceTo(endTime, [&](const Simulation& s) {
             const long steps = s.stats().steps;
-            const bool due = monitor.sampleSteps > 0
-                                 ? steps - lastSampleStep >= monitor.sampleSteps
-                                 : monitor.sampleInterval <= 0.0 || s.time() + 1e-9 >= nextTime;
+            const bool due =
+                !haveEnergy || (monitor.sampleSteps > 0
+                                    ? steps - lastSampleStep >= monitor.sampleSteps
+                                    : monitor.sampleInterval <= 0.0 || s.time() + 1e-9 >= nextTime);
             const bool stop = monitor.maxSteps > 0 && steps >= monitor.maxSteps;
             if (due || stop) {
                 sample(s);
@@ -215,6 +236,13 @@ ValidationResult HardCaseReport::ToResult(const ValidationOptions& options) cons
     return r;
 }
 
+void SetHardCaseSimSettings(SimSettings& sim) {
+    sim.viscosity = kHardCaseViscosity;
+    sim.artificialViscosity = 0.01;
+    sim.dissolutionModel = "surface";
+    sim.dissolutionRate = 0.1;
+}
+
 Heightfield MakeHeightfield(int width, int height, double cell,
                             const std::function<double(double, double)>& z) {
     Heightfield hf;
@@ -244,20 +272,23 @@ std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, dou
 
 std::vector<LayerSpec> CoastalArchLayers(double shaleTop) {
     // presets/coastal-arch.toml: strata layers cannot be read here (the preset parser lives in
-    // src/params), so its values are repeated; the offsets keep its bed thicknesses.
+    // src/params), so its beds are repeated; the offsets keep its bed thicknesses. The
+    // activation energies are the `surface` model's (J/kg = m^2/s^2; a face recedes at
+    // Z exp(-E0 / e), e = 1/2 u^2): surf at u = 1-2 m/s (e = 0.5-2) cuts the shale (E0 = 0.5)
+    // at 0.37-0.78 Z and the hard beds (E0 = 5) at 5e-5 to 0.08 Z.
     LayerSpec cap, shale, limestone, bedrock;
     cap.name = "cap sandstone";
-    cap.activationEnergy = 0.3;
+    cap.activationEnergy = 5.0;
     shale.name = "shale";
-    shale.activationEnergy = 0.013;
+    shale.activationEnergy = 0.5;
     shale.topKind = LayerTopKind::Elevation;
     shale.topElevation = shaleTop;
     limestone.name = "limestone";
-    limestone.activationEnergy = 0.3;
+    limestone.activationEnergy = 5.0;
     limestone.topKind = LayerTopKind::Elevation;
     limestone.topElevation = shaleTop - 2.0;
     bedrock.name = "bedrock";
-    bedrock.activationEnergy = 5.0;
+    bedrock.activationEnergy = 10.0;
     bedrock.erodible = false;
     bedrock.topKind = LayerTopKind::Elevation;
     bedrock.topElevation = shaleTop - 3.4;

@@ -32,7 +32,13 @@ HardCaseReport MeasureHardCflEdge(const ValidationOptions& options) {
     const float L = kColumn, d = L / float(res);
     const DamBreakScene scene = MakeDamBreakScene(L, res, 3.0f * L, options.backend);
     const HostParticles& particles = scene.particles;
-    const SimulationConfig& config = scene.config;
+    SimulationConfig config = scene.config;
+    // Viscous water on no-slip walls, as in `dam-break` but at Re = 55 (kHardCaseViscosity):
+    // dam-break's Re = 3000 (nu = nu_b = 3.7e-4 m^2/s, alpha 0.01) created 11-29 % of E_pot at
+    // L/d = 6, its wall layer being a tenth of a spacing there; nu = nu_b = 0.02 creates none
+    // at any of the CFL numbers.
+    config.sph.viscosity = config.sph.wallViscosity = kHardCaseViscosity;
+    config.sph.viscosityAlpha = 0.01f;
 
     // The front reaches the far wall at t = 0.33 s; by 1 s the run-up has fallen back.
     const double endTime = 1.0;
@@ -53,11 +59,12 @@ HardCaseReport MeasureHardCflEdge(const ValidationOptions& options) {
         rep.runs.push_back(RunMonitored("cfl " + Num(cfl, 2), c, particles, endTime, m));
         const RunRecord& run = rep.runs.back();
         // Stable: finished clean, no energy created (a dam break released from rest only
-        // dissipates; 1 % of E_pot allows for the elastic energy the compressed water hands
-        // back: an unstable step pumps in tens of percent), and the bulk density error of WCSPH
-        // at Mach ~0.1, of order M^2, within 1 %. The single worst particle is reported, not
-        // required: where the surge slams into the wall it is compressed by the water hammer,
-        // of order vmax / c0 (about 10 % here at every CFL number, the reference's included).
+        // dissipates kinetic + potential + elastic energy; 1 % of E_pot allows for round-off
+        // and time-step error: an unstable step pumps in tens of percent), and the bulk density
+        // error of WCSPH at Mach ~0.1, of order M^2, within 1 %. The single worst particle is
+        // reported, not required: where the surge slams into the wall it is compressed by the
+        // water hammer, of order vmax / c0 (5-10 % here at every CFL number, the reference's
+        // included).
         const bool stable =
             run.Clean() && run.EnergyGrowth() <= 0.01 && run.worstMeanCompression <= 0.01;
         const Outcome o = stable                                 ? Outcome::Stable

@@ -11,9 +11,8 @@
 namespace strata {
 
 namespace {
-constexpr float kBlock = 0.5f;   ///< m: side of the block (x and z)
-constexpr float kDrop = 4.0f;    ///< m: the block's bottom above the rock
-constexpr float kRockE0 = 0.3f;  ///< m^2/s: the coastal-arch cap sandstone
+constexpr float kBlock = 0.5f;  ///< m: side of the block (x and z)
+constexpr float kDrop = 4.0f;   ///< m: the block's bottom above the rock
 }  // namespace
 
 HardCaseReport MeasureHardImpact(const ValidationOptions& options) {
@@ -25,9 +24,11 @@ HardCaseReport MeasureHardImpact(const ValidationOptions& options) {
     // The domain's floor is the rock's top (z = 0): three rows of erodible rock over two of
     // bedrock, on the fluid lattice so the water meets it as it meets a wall.
     const Box domain{{0, 0, 0}, {width, thickness, top}};
+    // The rock is the coastal-arch cap sandstone (surface model, m^2/s^2).
+    const float rockE0 = float(CoastalArchLayers().front().activationEnergy);
     HostParticles particles;
     AddLattice(particles, Box{{0, 0, -3 * d}, {width, thickness, 0}}, d, ParticleKind::Solute, 0,
-               kRockE0);
+               rockE0);
     AddLattice(particles, Box{{0, 0, -5 * d}, {width, thickness, -3 * d}}, d,
                ParticleKind::Boundary, 1);
     const size_t rock = particles.Count(ParticleKind::Solute);
@@ -42,6 +43,13 @@ HardCaseReport MeasureHardImpact(const ValidationOptions& options) {
     config.backend = options.backend;
     config.sph = MakeSphParams(d, float(vImpact), domain);  // c0 = 10 v_impact
     config.sph.periodicY = true;
+    // Viscous water, no-slip side walls (the rock is free-slip), and Monaghan's alpha at 0.05:
+    // the impact is the hardest flow of the hard cases. Measured at CI size (L/d = 10), energy
+    // gained and fastest splash: 0.29 of E_pot and 47 m/s with nu = nu_b = 0 and alpha = 0.02;
+    // with nu = nu_b = kHardCaseViscosity, 0.06 and 41 m/s at alpha = 0.01, 0.009 and 36 m/s at
+    // 0.02, none and 21 m/s (2.3 x the impact speed) at 0.05.
+    config.sph.viscosity = config.sph.wallViscosity = kHardCaseViscosity;
+    config.sph.viscosityAlpha = 0.05f;
     if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
     config.dissolution.enabled = true;
     config.dissolution.soluteSpacing = d;
@@ -86,8 +94,8 @@ HardCaseReport MeasureHardImpact(const ValidationOptions& options) {
     std::ostringstream t;
     t << "hard-impact: a " << kBlock << " m block of water (" << run.fluid
       << " fluid particles, spacing " << d << " m, " << res << " across) released " << kDrop
-      << " m above " << rock << " rock particles (E0 = " << kRockE0
-      << " m^2/s), quasi-2-D; c0 = " << sph.soundSpeed << " m/s, " << endTime << " s, device "
+      << " m above " << rock << " rock particles (E0 = " << rockE0
+      << " m^2/s^2), quasi-2-D; c0 = " << sph.soundSpeed << " m/s, " << endTime << " s, device "
       << DeviceDescription(options.backend) << "\n";
     rep.header = t.str();
     rep.Check("finished clean", run.Clean(), "1 (no error, no NaN, nothing lost)", run.Clean());

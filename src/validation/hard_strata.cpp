@@ -1,8 +1,8 @@
 // `hard-strata`: degenerate strata under still water. A bed thinner than the particle spacing
-// (must be reported, not crash), a bed of activation energy 0 (dissolves in the step after any
-// water comes within a support radius: Eq. 3's excitation is positive from the first contact,
-// the thermal term alone makes it so) and one of infinite activation energy (never dissolves,
-// however long the water works on it). Both behaviours are checked particle by particle.
+// (must be reported, not crash), a bed of activation energy 0 (under the `surface` model it
+// recedes at the full rate Z wherever water touches it, still or not: exp(-0 / e) = 1; only
+// wetted particles may go) and one of infinite activation energy (never dissolves, however long
+// the water works on it). Both behaviours are checked particle by particle.
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -87,6 +87,7 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
     c.water.splashHeight = 0.2;
     c.sim.spacing = d;
     c.sim.erosionDepth = 0.3;
+    SetHardCaseSimSettings(c.sim);
     // The instant bed goes in a few steps: the 0.5 m column drops into a void up to 0.2 m deep
     // (2 m/s) and its landing throws jets at about 2.5x that (hard-impact measures the ratio).
     // With max_speed = 2 (the fall alone) the flow reaches Mach 0.3 and 23 % compression.
@@ -143,7 +144,7 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
     const float h = scene.sim.sph.supportRadius;
     std::vector<int> touchedBefore;  // per particle: FluidCells::Touches at the last snapshot
     std::vector<int> kindBefore;
-    long survivedContact = 0, dissolvedUntouched = 0, instantDissolved = 0, borderline = 0;
+    long dissolvedUntouched = 0, instantDissolved = 0, borderline = 0;
     long instantTouchedSteps = 0;
     MonitorOptions m;
     m.sampleSteps = 1;
@@ -164,8 +165,6 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
             instantDissolved += gone;
             if (touchedBefore[i] == -1) {
                 ++borderline;
-            } else if (touchedBefore[i] == 1 && !gone) {
-                ++survivedContact;
             } else if (touchedBefore[i] == 0 && gone) {
                 ++dissolvedUntouched;
             }
@@ -178,16 +177,17 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
     rep.runs.push_back(RunMonitored("still water", scene.sim, scene.particles, duration, m));
     const RunRecord& run = rep.runs.back();
 
-    // The infinitely hard bed: none dissolved, though the water reached it (E_s > 0).
-    size_t adamantDissolved = 0, adamantExcited = 0, adamantErodible = 0, instantLeft = 0;
-    float adamantEnergy = 0.0f;
+    // The infinitely hard bed: none dissolved, though the water reached it.
+    size_t adamantDissolved = 0, adamantWetted = 0, adamantErodible = 0, instantLeft = 0;
+    float adamantProgress = 0.0f;
+    const FluidCells lastCells(run.last, h);
     for (size_t i = 0; i < run.last.size(); ++i) {
         const int layer = run.last.layer[i];
         if (layer == kAdamant && run.last.activation[i] != FLT_MAX) {
             ++adamantErodible;
             adamantDissolved += run.last.dissolvedAt[i] >= 0.0f;
-            adamantExcited += run.last.energy[i] > 0.0f;
-            adamantEnergy = std::max(adamantEnergy, run.last.energy[i]);
+            adamantWetted += lastCells.Touches(Xyz(run.last.pos[i])) == 1;
+            adamantProgress = std::max(adamantProgress, run.last.energy[i]);
         }
         if (layer == kInstant && run.last.activation[i] == 0.0f)
             instantLeft += KindOf(run.last.pos[i]) == int(ParticleKind::Solute);
@@ -198,7 +198,7 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
       << " erodible rock + " << scene.counts.shell << " rock shell + " << scene.counts.boundary
       << " wall particles, spacing " << d << " m, 0.5 m of still water over four beds, " << duration
       << " s, device " << DeviceDescription(options.backend) << "\n";
-    t << "  bed       E0_m2/s   thickness_m      rock_particles\n";
+    t << "  bed       E0_m2/s2  thickness_m      rock_particles\n";
     t << "  instant   0         0.10-0.18        " << perLayer[kInstant] << "\n";
     t << "  thin      0.05      " << thinThickness << " (0.4 d)  " << perLayer[kThin]
       << (thinReported ? "  reported thinner than the spacing" : "  NOT reported") << "\n";
@@ -211,12 +211,12 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
     rep.Check("E0 = 0 in the strata model refused naming the key", named,
               "1 (a clear error, not a silent run)", named);
     rep.Check("finished clean", run.Clean(), "1 (no error, no NaN, nothing lost)", run.Clean());
-    rep.Check("E0 = 0: touched but not dissolved in the next step", double(survivedContact),
-              "0 particles", survivedContact == 0 && instantDissolved > 0);
+    rep.Check("E0 = 0: dissolved in still water", double(instantDissolved), "> 0 particles",
+              instantDissolved > 0);
     rep.Check("E0 = 0: dissolved without contact", double(dissolvedUntouched), "0 particles",
               dissolvedUntouched == 0);
-    rep.Check("E0 = inf: dissolved", double(adamantDissolved), "0, with the bed excited",
-              adamantDissolved == 0 && adamantExcited > 0);
+    rep.Check("E0 = inf: dissolved", double(adamantDissolved), "0, with the bed wetted",
+              adamantDissolved == 0 && adamantWetted > 0);
     rep.Check("mean compression", run.worstMeanCompression, "<= 0.01 (WCSPH, M^2 at c0 = 10 v)",
               run.worstMeanCompression <= 0.01);
     // The column landing on the hard bed is an impact: its worst particle is bounded by the
@@ -229,9 +229,9 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
     n << "  E0 = 0: " << instantDissolved << " of " << perLayer[kInstant] << " dissolved, "
       << instantLeft << " left (never reached), in contact during " << instantTouchedSteps << " of "
       << run.steps << " steps; " << borderline << " contacts within round-off of h not judged\n";
-    n << "  E0 = inf: " << adamantExcited << " of " << adamantErodible
-      << " particles (the shell below excluded) excited (largest E_s = " << adamantEnergy
-      << " m^2/s), none may dissolve\n";
+    n << "  E0 = inf: " << adamantWetted << " of " << adamantErodible
+      << " particles (the shell below excluded) wetted at the end (largest dissolved fraction "
+      << adamantProgress << "), none may dissolve\n";
     rep.notes = n.str();
     return rep;
 }

@@ -39,6 +39,7 @@ SceneConfig Config(int res, float cfl) {
     c.forces.waveDirection = 90.0;
     c.sim.spacing = 1.0 / res;
     c.sim.erosionDepth = 0.4;
+    SetHardCaseSimSettings(c.sim);
     c.sim.maxSpeed = 3.0;  // A T / pi = 1.6 m/s of sloshing plus sqrt(g depth)
     if (cfl > 0.0f) c.sim.cfl = cfl;
     c.layers = CoastalArchLayers(1.0);

@@ -65,6 +65,7 @@ HardCaseReport MeasureHardUtm(const ValidationOptions& options) {
     c.forces.wavePeriod = 3.0;
     c.sim.spacing = c.terrain.neck / res;  // particles across the neck
     c.sim.erosionDepth = 1.2;
+    SetHardCaseSimSettings(c.sim);
     c.sim.maxSpeed = 3.0;
     if (options.cfl > 0.0f) c.sim.cfl = options.cfl;
     // The coastal-arch beds with the shale's top tilted and warped: the layer model is
@@ -74,8 +75,11 @@ HardCaseReport MeasureHardUtm(const ValidationOptions& options) {
     c.layers[1].dipDirectionDegrees = 45.0;
     c.layers[1].noiseAmplitude = 0.2;
     c.layers[1].noiseWavelength = 3.0;
-    // A soft shale (clay-like), so that two seconds of waves dissolve enough to compare.
-    c.layers[1].activationEnergy = 0.002;
+    // A fast rate, so that two seconds of waves dissolve enough to compare: at Z = 0.1 m/s a
+    // face recedes one 0.4 m spacing (CI size) in d / Z = 4 s, and nothing dissolved in the 2 s
+    // even with the shale at E0 = 0.002 m^2/s^2; at Z = 1 m/s the coastal-arch shale (E0 = 0.5)
+    // loses 10 m^3 at CI size and the hard beds (E0 = 5) nothing.
+    c.sim.dissolutionRate = 1.0;
 
     const Heightfield local = GenerateTerrain(c.terrain, c.seed);
     Heightfield utm = local;

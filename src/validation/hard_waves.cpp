@@ -29,6 +29,11 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
     c.forces.waveDirection = 90.0;  // +x: straight at the cliff
     c.sim.spacing = depth / res;
     c.sim.erosionDepth = 1.0;
+    SetHardCaseSimSettings(c.sim);
+    // Monaghan's alpha at 0.05, not 0.01: these waves break against the cliff, and at 0.01 the
+    // breakers threw single particles at 27 m/s (0.3 c0) with 12 % compression (CI size, L/d =
+    // 8); at 0.05 the fastest is 6.5 m/s and the worst compression 3 %.
+    c.sim.artificialViscosity = 0.05;
     // The sound speed follows the fastest flow the scene can have (c0 = 10 max_speed): a parcel
     // falling from the ceiling to the sea bed. The preset's max_speed = 3 m/s is run too (what
     // a user turning only the waves up gets), reported beside it.

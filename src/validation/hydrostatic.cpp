@@ -9,6 +9,10 @@
 
 namespace strata {
 
+namespace {
+constexpr float kWallViscosity = 0.05f;  ///< nu_b (m^2/s) of the tank's walls
+}  // namespace
+
 ValidationResult RunHydrostatic(const ValidationOptions& options) {
     const int res = options.resolution > 0 ? options.resolution : 16;
     const float depth = 1.0f, width = 1.0f;  // a cube of water
@@ -16,6 +20,11 @@ ValidationResult RunHydrostatic(const ValidationOptions& options) {
     StillTankScene scene = MakeStillTankScene(depth, res, options.cfl, options.backend);
     SimulationConfig& config = scene.config;
     config.sph.viscosityAlpha = 0.1f;  // damps the settling oscillation; a static test
+    // No-slip walls, nu_b fixed in m^2/s (Morris 1997): at rest they only damp the residual
+    // sloshing along the walls, which without friction lifts the surface particles that the
+    // free surface (and so every depth) is measured from by 1-2 cm at L/d = 16-20 (pressure
+    // errors 6-9 % at 0.25 m; 3.0 and 3.3 % at L/d = 16 and 20 with this friction).
+    config.sph.wallViscosity = kWallViscosity;
     config.sph.solver = options.solver;
     Simulation sim(config, scene.particles);
 

@@ -15,7 +15,7 @@ namespace {
 constexpr float kSlab = 0.5f;  // slab thickness, units of L: the block is 1 x 1 x 1.5 L
 constexpr int kLayers = 3;
 /// Bottom, middle, top: the middle slab needs half the others' energy (m^2/s).
-constexpr float kLayerActivation[kLayers] = {2.0e-4f, 1.0e-4f, 2.0e-4f};
+constexpr float kLayerActivation[kLayers] = {0.2f, 0.05f, 0.2f};
 constexpr double kStopFraction = 0.15;  // of the whole block: a notch, not a ruin
 }  // namespace
 
@@ -37,10 +37,11 @@ ValidationResult RunLayers(const ValidationOptions& options) {
     };
     const DissolutionRun run = DissolveTank(BuildTank(tank, rock), {kStopFraction, 10.0});
 
-    int total[kLayers] = {}, gone[kLayers] = {};
+    int total[kLayers] = {};
+    double gone[kLayers] = {};  // particles' worth of volume, partly dissolved ones included
     for (size_t i = 0; i < run.RockCount(); ++i) {
         total[run.rockLayer[i]] += 1;
-        gone[run.rockLayer[i]] += run.dissolvedAt[i] >= 0.0f;
+        gone[run.rockLayer[i]] += run.goneFraction[i];
     }
     // Recession: dissolved volume over the slab's upstream face (1 L wide, kSlab high), the
     // depth of the notch were it eaten from the front.
@@ -59,11 +60,11 @@ ValidationResult RunLayers(const ValidationOptions& options) {
       << " m) of three slabs on the floor of a periodic channel, current 0.5 m/s, L/d = " << res
       << ", run until " << 100 * kStopFraction << " % of the block dissolved, device "
       << DeviceDescription(options.backend) << "\n";
-    t << "  layer   E0_m2/s  particles  dissolved_fraction  recession_mm\n";
+    t << "  layer   E0_m2/s2  particles  dissolved_fraction  recession_mm\n";
     const char* names[kLayers] = {"bottom", "middle", "top   "};
     for (int k = 0; k < kLayers; ++k)
         t << "  " << names[k] << "  " << kLayerActivation[k] << "  " << total[k] << "  "
-          << double(gone[k]) / std::max(total[k], 1) << "  " << 1000.0 * recession[k] << "\n";
+          << gone[k] / std::max(total[k], 1) << "  " << 1000.0 * recession[k] << "\n";
     t << "  " << run.Describe() << "\n";
     r.table = t.str();
     r.metric = "weak_to_strong_recession";

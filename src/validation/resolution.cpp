@@ -1,10 +1,10 @@
 // `resolution`: the whole scene 2x coarser, fluid and solute together (a user's preview), in
 // the same stirred tank; the dissolved volume fraction is compared over the whole run. Unlike
-// the solute alone (`sampling`), this changes the kernel support h that Eq. 3 sums over.
-// Measured (CPU): T95 = 0.144 / 0.47 / 1.79 s at L/d = 4 / 8 / 12. The support alone would give
-// x1.5 from 8 to 12; the rest is the resolved flow: the velocity towards a wall vanishes at the
-// wall, so a finer kernel sees slower water. Rescaling Eq. 3 by (h_ref/h)^k with k = 1..3 did
-// not collapse the three (README, Validation), so no such factor is applied.
+// the solute alone (`sampling`), this changes the kernel support h, the flow's resolution and
+// the filter width of the water velocity the dissolution sees.
+// Measured (CPU, one realization each, `surface` model): L/d 16 against 8: 7.0 % (T50 0.223
+// against 0.200 s, T95 0.514 against 0.460 s); the `paper` model gave 61 % for 8 against 4
+// (T95 0.13 against 0.48 s) and did not converge.
 #include <sstream>
 
 #include "src/validation/dissolution_scene.h"

@@ -4,12 +4,9 @@
 // dissolved volume fraction over the realizations is compared over the whole run (paper: at
 // most 3.4 %, one run each).
 //
-// Measured (L/d = 8, CPU, 8 realizations each): solute d against d/2 11.4 % +- 1.4 %, the finer
-// rock slower (T50 0.160 +- 0.002 s against 0.190 +- 0.002 s); d/2 against d/4
-// (`--solute-refinement 2`) 4.6 % +- 1.2 % (T50 0.190 against 0.198 +- 0.004 s). The
-// difference falls 2.5x per halving of the solute spacing and the T50 shift 4x (19 % then
-// 4.7 %): the solute at the fluid spacing is not converged (about 20 % fast at T50); at that
-// rate d/4 against d/8 would reach about 2 % (not run: 245,760 rock particles).
+// Measured (L/d = 8, CPU, 4 realizations each, `surface` model): solute d against d/2 9.4 % +-
+// 0.7 %, the finer rock faster early on (T50 0.194 against 0.162 s; T95 0.452 against 0.428 s).
+// The `paper` model gave 11.4 % +- 1.4 % (8 realizations) with the finer rock slower.
 #include <sstream>
 
 #include "src/validation/dissolution_scene.h"
@@ -33,7 +30,7 @@ ValidationResult RunSampling(const ValidationOptions& options) {
            << " m^2/s in the stirred tank, L/d = " << res << ", solute spacing " << a << " and "
            << b << " (fluid d), " << k << " realizations each";
     return FractionDifferenceVerdict("sampling", header.str(), "solute_" + a, coarse, "solute_" + b,
-                                     fine, 0.02, options);
+                                     fine, 0.034, options);
 }
 
 }  // namespace strata

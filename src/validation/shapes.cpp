@@ -4,19 +4,12 @@
 // water at several activation energies; T(E0, S) against Eq. 7, T = exp(alpha E0) / (theta S),
 // and the ordering T_sphere > T_cube > T_spiky that Eq. 6 (T ~ 1/S) implies.
 //
-// What the model gives here (L/d = 8, see the table; measured, not assumed):
-// - T(E0) is close to linear with an offset, T ~ 1e4 s/(m^2/s) * (E0 - 0.45e-4 m^2/s) above
-//   1e-4, and faster below, where each dissolved particle's hole fills with water that hits its
-//   neighbours: log T against E0 is concave, so the exponential of Eq. 5 fits the factor-4 sweep
-//   with R^2 of about 0.88, not 0.95. A wider sweep fits it worse.
-// - T hardly depends on the shape, and the sphere is the fastest (2-9 %, beyond the standard
-//   errors of about 1 % over 3 realizations; one run alone scatters by ~5 %). Eq. 3 counts water
-//   running *at* a particle (Eq. 4's v_l), so a rock dissolves at the rate the flow delivers
-//   kinetic energy to its upstream and side faces, about its cross-section, not its surface
-//   area: the spiky cube's extra faces lie in the sheltered corners between spikes and core, and
-//   the lattice sphere's stepped surface exposes more particles per area, each to more water,
-//   than the cube's flat faces (its sampled volume is also 6 % below L^3: 480 of 512 cells).
-//   A symmetric diagonal slosh instead of the current gave no consistent order either.
+// What the `surface` model gives here (L/d = 8, one realization, measured): log T is close to
+// linear in E0 (R^2 = 0.988, alpha = 7.2 s^2/m^2), as collision theory's exp(E0 / e) says, but T
+// hardly follows S (beta = -0.12): the sphere is fastest at the highest E0 and the order of
+// Eq. 6 holds at 1 of 4 E0. The rate is exp(-E0 / e) with e the local water energy, and the
+// cube's and spiky cube's extra faces sit in sheltered corners of the flow where e is low,
+// which exp(-E0 / e) shuts off more the harder the rock.
 #include <cmath>
 #include <sstream>
 
@@ -41,7 +34,7 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     ValidationResult r;
     r.name = "shapes";
     r.metric = "r2";
-    r.target = ">=0.95 and T_sphere>T_cube>T_spiky at every E0";
+    r.target = ">=0.95 and T_sphere>T_cube>T_spiky (beyond the standard error) at every E0";
     std::ostringstream t;
     t.precision(4);
     t << "shapes: equal-volume rocks (L = " << kRockLength << " m) in a stirred tank, L/d = " << res
@@ -63,9 +56,14 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     t << "  E0_m2/s  T_sphere  T_cube  T_spiky   Eq.7: T_sphere  T_cube  T_spiky\n";
     int ordered = 0;
     const size_t n = e0.size();
+    // "Beyond the standard error": each step down the order larger than the standard error of
+    // the difference (with one realization there is none to compare with: strict order only).
+    auto below = [](const DissolutionSample& a, const DissolutionSample& b) {
+        const double se = std::hypot(a.timeStandardError, b.timeStandardError);
+        return a.time - b.time > (std::isfinite(se) ? se : 0.0);
+    };
     for (size_t j = 0; j < n; ++j) {
-        const double ts = samples[j].time, tc = samples[n + j].time, tk = samples[2 * n + j].time;
-        ordered += ts > tc && tc > tk;
+        ordered += below(samples[j], samples[n + j]) && below(samples[n + j], samples[2 * n + j]);
         t << "  " << e0[j];
         for (int s = 0; s < 3; ++s) {
             const DissolutionSample& m = samples[s * n + j];
@@ -75,14 +73,16 @@ ValidationResult RunShapes(const ValidationOptions& options) {
         for (int s = 0; s < 3; ++s) t << "  " << fit.Time(e0[j], samples[s * n + j].surface);
         t << "\n";
     }
-    t << "  fit: alpha = " << fit.alpha << " s/m^2, theta = " << fit.theta
-      << " 1/s; R^2 of log T = " << fit.r2 << ", R^2 of log(T S) against E0 = " << fit.r2Activation
-      << "\n";
-    t << "  T_sphere > T_cube > T_spiky at " << ordered << " of " << n << " E0 values\n";
+    t << "  fit of log T = c + alpha E0 - beta log S: alpha = " << fit.alpha
+      << " s^2/m^2, beta = " << fit.beta << " (Eq. 6: 1), theta = " << fit.theta
+      << " 1/s; R^2 of log T = " << fit.r2 << "\n";
+    t << "  T_sphere > T_cube > T_spiky, each step beyond its standard error, at " << ordered
+      << " of " << n << " E0 values\n";
     t << "  sphere at E0 = " << e0[0] << ": "
       << SimulateShape({shapes[0], e0[0], res, 1, 1.0f, options.backend}).Describe() << "\n";
     r.table = t.str();
     r.value = fit.r2;
+    r.figures = {{"beta", fit.beta}, {"ordered", double(ordered)}};
     r.pass = fit.r2 >= 0.95 && ordered == int(n);
     if (!options.csvPath.empty()) {
         std::vector<std::vector<double>> rows;
@@ -101,8 +101,10 @@ ValidationResult RunShapes(const ValidationOptions& options) {
 }
 
 // `calibrate`: Eq. 7 fitted on the sweep's three shapes, then inverted for the E0 that should
-// make a shape not in the fit (a cylinder, height = diameter) dissolve in a target time: the
-// centre of the calibrated range. The cylinder is simulated at that E0 and its time compared.
+// make a shape not in the fit dissolve in a target time: the centre of the calibrated range. The
+// held-out shape is a thin plate (side 5x its thickness, lying flat), S = 8.19: 1.3x the
+// sweep's mean surface, so a fit in which T does not follow S mispredicts it. It is simulated
+// at that E0 and its time compared.
 ValidationResult RunCalibrate(const ValidationOptions& options) {
     const int res = SceneResolution(options, "calibrate");
     const int k = SceneRealizations(options, "calibrate");
@@ -121,11 +123,11 @@ ValidationResult RunCalibrate(const ValidationOptions& options) {
     }
     const DissolutionFit fit = FitDissolutionTime(samples);
     const double target = std::exp(meanLog);
-    const double surface = UnitSurfaceArea(RockShape::Cylinder);
+    const double surface = UnitSurfaceArea(RockShape::Plate);
     const float e0 = float(fit.Activation(target, surface));
-    const Ensemble cylinder =
-        SimulateEnsemble({RockShape::Cylinder, e0, res, 1, 1.0f, options.backend}, k);
-    const Estimate simulated = cylinder.TimeToFraction(kDissolvedFraction);
+    const Ensemble plate =
+        SimulateEnsemble({RockShape::Plate, e0, res, 1, 1.0f, options.backend}, k);
+    const Estimate simulated = plate.TimeToFraction(kDissolvedFraction);
     const double err = std::fabs(simulated.mean - target) / target;
 
     std::ostringstream t;
@@ -133,20 +135,20 @@ ValidationResult RunCalibrate(const ValidationOptions& options) {
     t << "calibrate: Eq. 7 fitted on sphere, cube and spiky cube (" << samples.size() << " cases x "
       << k << " realizations, L/d = " << res << "), device " << DeviceDescription(options.backend)
       << "\n";
-    t << "  fit: alpha = " << fit.alpha << " s/m^2, theta = " << fit.theta
-      << " 1/s, R^2 of log T = " << fit.r2 << "\n";
-    t << "  held-out cylinder: S = " << surface << ", target T = " << target
-      << " s -> E0 = ln(T theta S) / alpha = " << e0 << " m^2/s\n";
+    t << "  fit: alpha = " << fit.alpha << " s^2/m^2, beta = " << fit.beta
+      << ", theta = " << fit.theta << " 1/s, R^2 of log T = " << fit.r2 << "\n";
+    t << "  held-out plate: S = " << surface << ", target T = " << target
+      << " s -> E0 = ln(T theta S^beta) / alpha = " << e0 << " m^2/s^2\n";
     t << "  simulated T = " << simulated.Format() << " s, rel_error = " << err;
     if (std::isfinite(simulated.standardError)) t << " +- " << simulated.standardError / target;
     t << "\n";
-    t << "  cylinder: " << cylinder.run(0).Describe() << "\n";
+    t << "  plate: " << plate.run(0).Describe() << "\n";
     r.table = t.str();
     r.value = std::isfinite(err) ? err : 1.0;
     r.pass = err <= 0.15;
     if (!options.csvPath.empty()) {
         WriteCsv(options.csvPath, "t,mean_dissolved_fraction,standard_error",
-                 cylinder.FractionSeries(101));
+                 plate.FractionSeries(101));
     }
     return r;
 }

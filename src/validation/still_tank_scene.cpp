@@ -11,11 +11,14 @@ StillTankScene MakeStillTankScene(float depth, int res, float cfl, Backend backe
     const Box water{{0, 0, 0}, {depth, depth, depth}};
     const Box domain{{0, 0, 0}, {depth, depth, 2.0f * depth}};
     StillTankScene s;
-    AddLattice(s.particles, water, d, ParticleKind::Fluid);
-    AddBoxWalls(s.particles, domain, d, 2, WallFaces{});
     s.config.backend = backend;
     // c0 = 10 sqrt(2 g H), the presets' rule.
     s.config.sph = MakeSphParams(d, std::sqrt(2.0f * 9.81f * depth), domain);
+    AddLattice(s.particles, water, d, ParticleKind::Fluid);
+    // Released at its hydrostatic (Tait) density: at rest from the first step, where the
+    // rest-density lattice at p = 0 would fall ~2H/c0 and then ring acoustically.
+    CompressToHydrostaticRest(s.particles, s.config.sph, water.hi.z);
+    AddBoxWalls(s.particles, domain, d, 2, WallFaces{});
     if (cfl > 0.0f) s.config.sph.cflNumber = cfl;
     s.config.dissolution.enabled = false;
     return s;

@@ -33,6 +33,9 @@ namespace {
 // realizations and 2.3 % with 4 (the test suite's).
 constexpr int kDissolutionRealizations = 8;
 constexpr int kDissolutionCiRealizations = 4;
+// `resolution` at its default L/d = 16 against 8: one realization of the finer case takes ~4
+// minutes on 2 cores, so two.
+constexpr int kResolutionRealizations = 2;
 // The 12-case sweep of `shapes` and `calibrate`: 3 realizations (about 6 minutes on 2 cores); the
 // test suite runs one, its regression guard.
 constexpr int kSweepRealizations = 3;
@@ -46,12 +49,12 @@ const std::vector<ValidationScene>& ValidationScenes() {
          20, &RunDamBreak, true},
         {"shapes", "sphere, cube and spiky cube of equal volume in stirred water: T(E0) vs Eq. 7",
          8, 8, &RunShapes, false, kSweepRealizations, 1},
-        {"calibrate", "Eq. 7 fitted on the shapes sweep predicts a held-out cylinder's time", 8, 8,
-         &RunCalibrate, false, kSweepRealizations, 1},
+        {"calibrate", "Eq. 7 fitted on the shapes sweep predicts a held-out thin plate's time", 8,
+         8, &RunCalibrate, false, kSweepRealizations, 1},
         {"sampling", "solute sampled 2x finer, fluid unchanged: dissolved fraction difference", 8,
          8, &RunSampling, false, kDissolutionRealizations, kDissolutionCiRealizations},
-        {"resolution", "fluid and solute both 2x coarser: dissolved fraction difference", 8, 8,
-         &RunResolution, false, kDissolutionRealizations, kDissolutionCiRealizations},
+        {"resolution", "fluid and solute both 2x coarser: dissolved fraction difference", 16, 8,
+         &RunResolution, false, kResolutionRealizations, kDissolutionCiRealizations},
         {"timestep", "time step halved: change of the dissolution time", 8, 8, &RunTimestep, false,
          kDissolutionRealizations, kDissolutionCiRealizations},
         {"layers", "three-layer block under a current: the weak middle layer recedes fastest", 8, 6,

@@ -61,7 +61,7 @@ ValidationResult RunHydrostatic(const ValidationOptions& options);
 ValidationResult RunDamBreak(const ValidationOptions& options);
 /// Paper Fig. 4: sphere, cube and spiky cube in stirred water, T(E0, S) against Eq. 7.
 ValidationResult RunShapes(const ValidationOptions& options);
-/// Eq. 7 fitted on the Fig. 4 shapes, inverted for a target time on a held-out cylinder.
+/// Eq. 7 fitted on the Fig. 4 shapes, inverted for a target time on a held-out thin plate.
 ValidationResult RunCalibrate(const ValidationOptions& options);
 /// Sec. 4.2: the solute sampled at two spacings 2x apart, the fluid unchanged.
 ValidationResult RunSampling(const ValidationOptions& options);

@@ -27,6 +27,8 @@ SimulationConfig SmallScene(Backend backend, PressureSolver solver, HostParticle
     c.sph.periodicY = true;
     c.sph.solver = solver;
     c.dissolution.soluteSpacing = d;
+    // Soft rock, fast: faces recede ~1 m/s once wetted, so particles dissolve within the run.
+    c.dissolution.rate = 1.0f;
     return c;
 }
 

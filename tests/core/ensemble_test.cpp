@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 namespace strata {
@@ -11,14 +12,22 @@ namespace {
 
 bool SameBits(const Vec4& a, const Vec4& b) { return std::memcmp(&a, &b, sizeof(Vec4)) == 0; }
 
-/// A run of `count` particles dissolving at the given times (the rest never), ending at `end`.
+/// A run of `count` particles dissolving at the given times (the rest never), ending at `end`,
+/// recorded every kStep as a simulation records every step.
+constexpr double kStep = 1e-3;
 DissolutionRun MadeRun(size_t count, std::vector<double> times, double end) {
     DissolutionRun run;
     run.rockPos.assign(count, Vec3{});
     run.rockLayer.assign(count, 0);
     run.dissolvedAt.assign(count, -1.0f);
     for (size_t i = 0; i < times.size(); ++i) run.dissolvedAt[i] = float(times[i]);
-    run.sortedTimes = times;
+    const long steps = std::lround(end / kStep);
+    for (long k = 0; k <= steps; ++k) {
+        const double t = double(k) * kStep;
+        size_t gone = 0;
+        for (double ti : times) gone += ti <= t + 1e-12;
+        run.Record(t, double(gone) / double(count));
+    }
     run.endTime = end;
     return run;
 }
@@ -38,11 +47,12 @@ TEST(Ensemble, MeanFractionTimesAndSpread) {
     const Ensemble e({&a, &b});
     EXPECT_DOUBLE_EQ(e.EndTime(), 0.8);
     EXPECT_DOUBLE_EQ(e.FractionAt(0.35).mean, (0.75 + 0.25) / 2);
-    EXPECT_DOUBLE_EQ(e.TimeToFraction(0.5).mean, (0.2 + 0.4) / 2);
-    EXPECT_DOUBLE_EQ(e.TimeToFraction(0.5).standardError, 0.1);  // |0.2 - 0.4| / 2
-    EXPECT_DOUBLE_EQ(e.MeanTimeOfFirst(0.5).mean, (0.15 + 0.35) / 2);
+    EXPECT_NEAR(e.TimeToFraction(0.5).mean, (0.2 + 0.4) / 2, 1e-9);
+    EXPECT_NEAR(e.TimeToFraction(0.5).standardError, 0.1, 1e-9);  // |0.2 - 0.4| / 2
+    // Each particle's volume goes within the step that ends at its time: its midpoint counts.
+    EXPECT_NEAR(e.MeanTimeOfFirst(0.5).mean, (0.15 + 0.35) / 2 - 0.5 * kStep, 1e-9);
     EXPECT_DOUBLE_EQ(e.RealizationSpread(), 0.5);  // b trails a by two particles of four
-    EXPECT_EQ(e.StepTimes().size(), 6u);           // 0.1 .. 0.6, shared ones once
+    EXPECT_EQ(e.StepTimes().size(), 801u);         // the record's times up to the end, 0.8
 }
 
 TEST(Ensemble, LargestMeanDifferenceIsFoundAtAStep) {

@@ -94,9 +94,11 @@ TEST(BuiltinPresets, ScenesHaveTheIntendedScale) {
                 softest = std::min(softest, l.activationEnergy);
                 hardest = std::max(hardest, l.activationEnergy);
             }
-        EXPECT_GE(softest, 0.01);
-        EXPECT_LE(hardest, 5.0);
-        EXPECT_GE(hardest / softest, 5.0);  // hard beds stand out
+        // Surface-model hardness (J/kg) against water at e = 1/2 u^2 ~ 0.5-2 at these scales:
+        // soft beds go, hard beds stand out (exp(-E0 / e) orders of magnitude apart).
+        EXPECT_GE(softest, 0.1);
+        EXPECT_LE(hardest, 50.0);
+        EXPECT_GE(hardest / softest, 5.0);
     }
     const SceneConfig river = LoadPreset("river-bed");
     EXPECT_EQ(river.terrain.kind, "river-bed");
