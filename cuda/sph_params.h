@@ -23,9 +23,6 @@ struct CurrentForce {
     Box region{};
     Vec3 acceleration{};       ///< m/s^2
     float targetSpeed = 0.0f;  ///< m/s along acceleration; 0 = no governor
-    /// > 0: the push turns about +z once per rotationPeriod (s), so the flow comes from every
-    /// horizontal direction in turn (a stirred vessel); 0: a fixed direction.
-    float rotationPeriod = 0.0f;
 };
 
 /// Waves as an oscillating horizontal acceleration a(t) = A sin(2 pi t / T) d in a region

@@ -119,12 +119,7 @@ STRATA_HD inline Vec3 DrivingAcceleration(Vec3 x, Vec3 v, float t, const Driving
     Vec3 a{0.0f, 0.0f, 0.0f};
     if (f.current.enabled && f.current.region.Contains(x)) {
         const CurrentForce& cur = f.current;
-        Vec3 push = cur.acceleration;
-        if (cur.rotationPeriod > 0.0f) {
-            const float angle = 6.28318530718f * t / cur.rotationPeriod;
-            const float cs = cosf(angle), sn = sinf(angle);
-            push = {cs * push.x - sn * push.y, sn * push.x + cs * push.y, push.z};
-        }
+        const Vec3 push = cur.acceleration;
         bool on = true;
         if (cur.targetSpeed > 0.0f) {
             const float amag = sqrtf(Norm2(push));

@@ -194,7 +194,6 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     const Box everywhere{{domain.lo.x - 1, domain.lo.y - 1, domain.lo.z - 1},
                          {domain.hi.x + 1, domain.hi.y + 1, domain.hi.z + 1}};
     config.forces.current = {true, everywhere, {kCurrentPush, 0, 0}, kFlowSpeed};
-    if (tank.stirring == Stirring::Rotating) config.forces.current.rotationPeriod = kRotationPeriod;
     if (waves) {
         config.forces.waves.enabled = true;
         config.forces.waves.region = everywhere;
@@ -203,12 +202,11 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
         config.forces.waves.period = kWavePeriod;
     }
 
-    // Spin-up over one whole wave period (or turn), so the forcing's phase runs on when time
-    // restarts at 0.
+    // Spin-up over one whole wave period, so the wave's phase runs on when time restarts at 0.
     SimulationConfig still = config;
     still.dissolution.enabled = false;
     Simulation spin(still, p);
-    spin.AdvanceTo(tank.stirring == Stirring::Rotating ? kRotationPeriod : kWavePeriod);
+    spin.AdvanceTo(kWavePeriod);
     scene.spinUpSteps = spin.stats().steps;
     p = spin.Snapshot();
     p.density.clear();
@@ -239,8 +237,8 @@ DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
         run.dissolvedAt.push_back(snap.dissolvedAt[i]);
         const bool surface = scene.config.dissolution.model == DissolutionModel::Surface;
         run.goneFraction.push_back(snap.dissolvedAt[i] >= 0.0f ? 1.0f
-                                   : surface                ? std::min(snap.energy[i], 1.0f)
-                                                            : 0.0f);
+                                   : surface                   ? std::min(snap.energy[i], 1.0f)
+                                                               : 0.0f);
     }
     run.endTime = sim.time();
     run.steps = sim.stats().steps;

@@ -22,13 +22,7 @@ enum class Stirring {
     CurrentAndWaves,
     /// A governed current along +x only: a river over its bed.
     Current,
-    /// A governed current whose direction turns about +z once per kRotationPeriod: every
-    /// horizontal face meets the flow in turn (the isotropic stirring of a vessel).
-    Rotating,
 };
-
-/// One turn of the Rotating stirring (s): 4 flows past the rock per turn.
-constexpr float kRotationPeriod = 0.8f;
 
 /// The tank: periodic in x and y, floor and lid walls, completely filled with water. No gravity
 /// and no free surface (a fixed rock feels nothing of the hydrostatic pressure, and leaving it
