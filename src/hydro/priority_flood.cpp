@@ -1,11 +1,12 @@
-// Priority-Flood depression filling (Barnes, Lehman & Mulla 2014, Algorithm 2).
+// Priority-Flood depression filling (Barnes, Lehman & Mulla 2014, Algorithm 2) with the slope
+// tracing of Zhou, Sun & Fu (2016), which keeps most cells out of the priority queue.
 #include "src/hydro/priority_flood.h"
 
-#include <queue>
 #include <string>
 
 #include "src/common/error.h"
 #include "src/hydro/d8.h"
+#include "src/hydro/radix_heap.h"
 
 namespace strata::hydro {
 
@@ -13,13 +14,6 @@ namespace {
 
 /// Not yet reached by the flood (a valid cell); replaced by a direction when it is.
 constexpr uint8_t kUnflooded = 254;
-
-struct OpenCell {
-    float z;
-    uint32_t index;
-    // Lowest first; ties by index so that the flood order does not depend on the queue.
-    bool operator>(const OpenCell& o) const { return z > o.z || (z == o.z && index > o.index); }
-};
 
 }  // namespace
 
@@ -37,7 +31,9 @@ FilledSurface FillDepressions(const Heightfield& hf, const std::vector<uint8_t>*
     out.floodDirection.assign(n, kUnflooded);
     std::vector<uint8_t>& flooded = out.floodDirection;
 
-    std::priority_queue<OpenCell, std::vector<OpenCell>, std::greater<OpenCell>> open;
+    // The priority queue, lowest first. Monotone: it only ever receives cells higher than the
+    // level being flooded, so a radix heap serves.
+    RadixHeap open;
     // Outlets start the flood at their own height.
     for (int row = 0; row < hf.height; ++row)
         for (int col = 0; col < hf.width; ++col) {
@@ -61,38 +57,54 @@ FilledSurface FillDepressions(const Heightfield& hf, const std::vector<uint8_t>*
             // A sink inside the sea floods nothing: keep it out of the queue (an 8192^2 sea
             // would otherwise fill the priority queue with every one of its cells).
             if (sink && !nextToLand) continue;
-            open.push({out.z[i], uint32_t(i)});
+            open.Push(OrderedKey(out.z[i]), uint32_t(i));
         }
 
-    // The pit queue: cells flooded at the height of the cell that reached them (depressions
-    // and flats), processed before the priority queue (they are no higher than its top).
-    std::vector<uint32_t> pit;
+    // The pit queue (Barnes): cells flooded at the level of the cell that reached them, i.e.
+    // depressions and flats, first in first out so that flats drain along a breadth-first
+    // front. The slope stack (Zhou et al.): cells higher than the cell that reached them. Such
+    // a cell drains through that lower cell, so its filled height is its own and it can be
+    // processed at once, in any order, instead of waiting in the priority queue; it enters the
+    // priority queue only if it has an unflooded neighbour at most as high as itself, whose
+    // level the flood's order must decide. Both are emptied before the next priority pop.
+    std::vector<uint32_t> pit, slope;
     size_t pitHead = 0;
-    while (pitHead < pit.size() || !open.empty()) {
+    while (true) {
         uint32_t c;
+        bool onSlope = false;
         if (pitHead < pit.size()) {
             c = pit[pitHead++];
             if (pitHead == pit.size()) pit.clear(), pitHead = 0;
+        } else if (!slope.empty()) {
+            c = slope.back();
+            slope.pop_back();
+            onSlope = true;
+        } else if (!open.Empty()) {
+            c = open.Pop().value;
         } else {
-            c = open.top().index;
-            open.pop();
+            break;
         }
         const float zc = out.z[c];
         const int col = int(c % uint32_t(hf.width)), row = int(c / uint32_t(hf.width));
+        bool lowerUnflooded = false;
         for (uint8_t d = 0; d < 8; ++d) {
             const int nc = col + kD8Cols[d], nr = row + kD8Rows[d];
             if (!grid.Inside(nc, nr)) continue;
             const size_t m = hf.Index(nc, nr);
             if (flooded[m] != kUnflooded) continue;  // flooded already, or nodata
-            flooded[m] = OppositeD8(d);              // m drains back to c
-            if (out.z[m] <= zc) {
+            if (out.z[m] > zc) {
+                flooded[m] = OppositeD8(d);  // m drains back to c
+                slope.push_back(uint32_t(m));
+            } else if (onSlope) {
+                lowerUnflooded = true;  // left to the priority queue's order
+            } else {
+                flooded[m] = OppositeD8(d);
                 if (out.z[m] < zc) ++out.raisedCells;
                 out.z[m] = zc;
                 pit.push_back(uint32_t(m));
-            } else {
-                open.push({out.z[m], uint32_t(m)});
             }
         }
+        if (lowerUnflooded) open.Push(OrderedKey(zc), c);
     }
     return out;
 }

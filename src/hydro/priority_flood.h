@@ -2,7 +2,10 @@
 // An optimal depression-filling and watershed-labeling algorithm for digital elevation models",
 // Computers & Geosciences 62:117-127, doi:10.1016/j.cageo.2013.04.024 (Algorithm 2, the
 // "improved" variant whose plain FIFO queue takes the cells of depressions and flats without
-// the priority queue's log N).
+// the priority queue's log N), with the slope tracing of G. Zhou, Z. Sun, S. Fu (2016), "An
+// efficient variant of the Priority-Flood algorithm for filling depressions in raster digital
+// elevation models", Computers & Geosciences 90:87-96, doi:10.1016/j.cageo.2016.02.021: cells
+// above the one that reaches them are processed at once, not through the priority queue.
 #pragma once
 
 #include <cstdint>
@@ -32,9 +35,12 @@ struct FilledSurface {
 /// Fills the depressions of hf. Outlets, where the flood starts and water leaves the raster:
 /// valid cells on the raster's edge, valid cells next to nodata, and valid cells with a
 /// nonzero value in `sinks` (e.g. the sea mask; null = none; else the heightfield's size).
-/// O(N log N) in the worst case, O(N) on the cells of depressions and flats. Memory: the
-/// result (5 bytes per cell) plus the queues (8 bytes per priority-queue entry: the flood's
-/// front, not the raster). Throws strata::Error on a malformed heightfield or sinks size.
+/// O(N): only cells with a lower or equal unflooded neighbour pass through the priority
+/// queue, a radix heap on the heights' 32 bits (radix_heap.h: O(1) push, at most 32 moves per
+/// entry), the others (slopes, depressions, flats) go through plain queues. Memory: the
+/// result (5 bytes per cell) plus the queues (8 bytes per priority-queue entry, 4 per pit or
+/// slope entry: the flood's fronts, not the raster). Throws strata::Error on a malformed
+/// heightfield or sinks size.
 FilledSurface FillDepressions(const Heightfield& hf, const std::vector<uint8_t>* sinks = nullptr);
 
 }  // namespace strata::hydro
