@@ -13,3 +13,14 @@ target_link_libraries(strata_sweep PRIVATE strata_erode strata_validation strata
 target_compile_definitions(strata_sweep PRIVATE
   STRATA_SWEEP_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/sweep_plot.gp")
 set_target_properties(strata_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Hydrology steps (issue 15) on the shared real DEMs (full build) and a synthetic 4096^2 terrain.
+add_executable(strata_hydrology_bench hydrology_bench.cpp)
+target_include_directories(strata_hydrology_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_hydrology_bench PRIVATE strata_hydro CLI11::CLI11)
+if(NOT STRATA_CORE_ONLY)
+  target_link_libraries(strata_hydrology_bench PRIVATE strata_terrain)
+  target_compile_definitions(strata_hydrology_bench PRIVATE STRATA_HYDRO_BENCH_GDAL)
+endif()
+set_target_properties(strata_hydrology_bench PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
