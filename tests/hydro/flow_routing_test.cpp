@@ -119,6 +119,24 @@ TEST(FlowRouting, FlatsDrainTowardsTheirOutlet) {
     EXPECT_EQ(flow.accumulation[hf.Index(7, 10)], 13u * 9u + 1u);
 }
 
+TEST(FlowRouting, DegenerateGrids) {
+    // One row, one column, one cell: every cell is on the edge, an outlet of its own.
+    for (const auto& [w, h] : {std::pair{1, 1}, std::pair{7, 1}, std::pair{1, 5}}) {
+        const Heightfield hf = MakeField(w, h, [](int col, int row) { return float(col + row); });
+        const FlowField flow = RouteFlow(hf);
+        for (size_t i = 0; i < hf.CellCount(); ++i) {
+            EXPECT_TRUE(flow.IsOutlet(i));
+            EXPECT_EQ(flow.accumulation[i], 1u);
+        }
+    }
+    // 3 x 3 with the centre a pit: filled to the lowest rim cell, drains to it.
+    Heightfield pit = MakeField(3, 3, [](int col, int row) { return float(5 + col + 3 * row); });
+    pit.z[pit.Index(1, 1)] = 0.0f;
+    const FlowField flow = RouteFlow(pit);
+    EXPECT_EQ(flow.Receiver(pit.Index(1, 1)), pit.Index(0, 0));
+    EXPECT_EQ(flow.accumulation[pit.Index(0, 0)], 2u);
+}
+
 TEST(FlowRouting, AccumulationRejectsCyclesAndDirectionsOffTheRaster) {
     // Two cells draining into each other.
     std::vector<uint8_t> dir(9, kD8Outlet);
