@@ -23,9 +23,11 @@ Backend ResolveBackend(const std::string& request) {
 
 const char* BackendName(Backend backend) { return backend == Backend::Cuda ? "cuda" : "cpu"; }
 
+int CpuThreadCount() { return omp_get_max_threads(); }
+
 std::string DeviceDescription(Backend backend) {
     if (backend == Backend::Cuda) return cuda_runtime::DeviceName();
-    return "CPU (" + std::to_string(omp_get_max_threads()) + " OpenMP threads)";
+    return "CPU (" + std::to_string(CpuThreadCount()) + " OpenMP threads)";
 }
 
 }  // namespace strata

@@ -25,6 +25,8 @@ bool CudaUsable(std::string* whyNot = nullptr);
 /// Human-readable device name ("CPU: 2 OpenMP threads", "NVIDIA H100 80GB HBM3").
 std::string DeviceDescription(Backend backend);
 const char* BackendName(Backend backend);
+/// OpenMP threads the CPU backend runs on.
+int CpuThreadCount();
 
 /// float3 without the CUDA headers; layout-identical on host and device.
 struct Vec3 {

@@ -7,17 +7,14 @@
 
 #include "src/cli/commands.h"
 #include "src/common/error.h"
+#include "src/erode/erode_plan.h"
 #include "src/params/preset_io.h"
-#include "src/scene/scene_builder.h"
 #include "src/terrain/gdal_heightfield.h"
 #include "src/terrain/heightfield_info.h"
 
 namespace strata::cli {
 
 namespace {
-/// Beyond this many columns `info` skips the estimate: it would sample the whole lattice.
-constexpr uint64_t kMaxEstimatedColumns = 20'000'000;
-
 std::string Number(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%.6g", value);
@@ -31,6 +28,7 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
         int band = 1;
         std::vector<double> verticalRange;
         std::vector<std::string> sets;
+        std::string device = "cpu";
     };
     auto opts = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand(
@@ -50,6 +48,8 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
     sub->add_option("--set", opts->sets,
                     "Override a preset key: KEY=VALUE (repeatable; keys: strata presets --help)")
         ->allow_extra_args(false);  // one KEY=VALUE each: the input may follow
+    sub->add_option("--device", opts->device, "Backend to plan for: auto|cpu|cuda")
+        ->capture_default_str();
     sub->callback([opts, band, range] {
         SceneConfig config = opts->preset.empty() ? SceneConfig{} : LoadPreset(opts->preset);
         for (const std::string& s : opts->sets) ApplyOverride(config, s);
@@ -66,33 +66,23 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
         const Heightfield hf = ReadHeightfield(opts->input, read);
         std::cout << DescribeHeightfield(hf);
 
-        const double spacing = config.sim.spacing;
-        if (!(spacing > 0.0)) throw UsageError("sim.spacing", "must be positive");
         // The simulated area spans the cell centres, as SceneBuilder samples it.
         const double sizeX = (hf.width - 1) * hf.cellSizeX, sizeY = (hf.height - 1) * hf.cellSizeY;
-        const auto columnsX = uint64_t(std::floor(sizeX / spacing));
-        const auto columnsY = uint64_t(std::floor(sizeY / spacing));
-        const uint64_t columns = columnsX * columnsY;
-        std::cout << "extent: " << Number(sizeX) << " x " << Number(sizeY) << " m\n"
-                  << "sim grid at sim.spacing " << Number(spacing) << " m: " << columnsX << " x "
-                  << columnsY << " columns (" << columns << ")\n";
+        std::cout << "extent: " << Number(sizeX) << " x " << Number(sizeY) << " m\n";
         if (config.layers.empty()) {
-            std::cout << "estimate: needs a preset's layers: give --preset\n";
+            std::cout << "plan: needs a preset's layers: give --preset\n";
             return;
         }
-        if (columns > kMaxEstimatedColumns) {
-            std::cout << "estimate: skipped above " << kMaxEstimatedColumns
-                      << " columns: coarsen sim.spacing or crop the input\n";
-            return;
-        }
+        UseAutoSpacingOnInput(config, opts->preset, opts->sets, true);
+        const Backend backend = ResolveBackend(opts->device);
         try {
-            const SceneEstimate e = EstimateScene(config, hf);
-            std::cout << "particles: " << e.fluid << " fluid, " << e.solute << " erodible rock, "
-                      << e.shell << " fixed rock, " << e.boundary << " wall (" << e.Total()
-                      << " in all)\n"
-                      << "memory: " << Number(double(e.bytes) / double(1 << 20)) << " MiB\n";
+            const ErodePlan plan = PlanErode(config, hf, backend);
+            const ScenePlan& p = plan.choice.plan;
+            std::cout << "sim grid at sim.spacing " << Number(p.spacing) << " m: " << p.columnsX
+                      << " x " << p.columnsY << " rock columns, " << p.simLayers << " layers deep\n"
+                      << plan.Text() << "\n";
         } catch (const Error& e) {
-            std::cout << "estimate: not possible: " << e.what() << "\n";
+            std::cout << "plan: refused: " << e.what() << "\n";
         }
     });
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "src/common/error.h"
+#include "src/erode/erode_plan.h"
 #include "src/params/preset_io.h"
 #include "src/scene/scene_builder.h"
 #include "src/scene/terrain_generators.h"
@@ -91,6 +92,25 @@ std::string MaskExtension() {
 #endif
 }
 
+/// Fails in the first second what would fail after the simulation: a missing output folder,
+/// an unknown format or creation option.
+void CheckOutputs(const ErodeOptions& o, const fs::path& outDir, const std::string& heightmap) {
+    if (!o.input.empty() && !outDir.empty() && !fs::is_directory(outDir))
+        throw Error(o.output, "the output folder " + outDir.string() + " does not exist");
+    if (o.input.empty() && fs::exists(outDir) && !fs::is_directory(outDir))
+        throw Error(o.output,
+                    "exists and is not a folder (without an input, OUT is the output "
+                    "folder)");
+#if defined(STRATA_CORE_ONLY)
+    (void)heightmap;
+#else
+    HeightfieldWriteOptions w;
+    w.format = o.format;
+    w.creationOptions = o.creationOptions;
+    CheckHeightfieldOutput(heightmap, w);
+#endif
+}
+
 std::string SafeName(std::string s) {
     for (char& c : s)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
@@ -107,6 +127,7 @@ std::string ErodeSummary::Text() const {
     s << "particles: " << counts.fluid << " fluid, " << counts.solute << " rock (erodible), "
       << counts.shell << " rock shell, " << counts.boundary << " walls; "
       << double(counts.bytes) / (1 << 20) << " MiB\n";
+    s << plan.choice.why << "\n";
     s << "simulated " << steps.time << " s in " << steps.steps << " steps (dt " << steps.dtMin
       << ".." << steps.dtMax << " s), wall " << wallSeconds << " s, solver " << config.sim.solver;
     if (steps.densityIterations > 0)
@@ -155,19 +176,23 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
         throw UsageError("--vdb", "this strata was built without OpenVDB (STRATA_CORE_ONLY)");
 #endif
 
-    const Heightfield terrain = LoadTerrain(o, config);
     const bool generated = o.input.empty();
     // Where things go: a directory for generated terrains, beside OUT for an input file.
     const fs::path outDir = generated ? fs::path(o.output) : fs::path(o.output).parent_path();
-    if (generated) fs::create_directories(outDir);
     const std::string heightmapPath =
         generated ? (outDir / ("heightmap" + MaskExtension())).string() : o.output;
     const std::string masksDir =
         !o.masksDir.empty() ? o.masksDir : (generated ? (outDir / "masks").string() : "");
     const std::string stem = generated ? (outDir / "run").string() : o.output;
+    CheckOutputs(o, outDir, heightmapPath);
 
     const Backend backend = ResolveBackend(o.device);
     summary.device = DeviceDescription(backend);
+    const Heightfield terrain = LoadTerrain(o, config);
+    UseAutoSpacingOnInput(config, o.preset, o.overrides, !generated);
+    summary.plan = PlanErode(config, terrain, backend);
+    say(summary.plan.Text());
+    if (generated) fs::create_directories(outDir);
     if (progress) progress({"sampling", 0.0, 0.0, config.sim.duration, 0});
     RasterTopLoader rasterTops;
 #if !defined(STRATA_CORE_ONLY)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "src/erode/erode_plan.h"
 #include "src/erode/progress.h"
 #include "src/export/eroded_surface.h"
 #include "src/export/solid_topology.h"
@@ -30,6 +31,7 @@ struct ErodeOptions {
 
 struct ErodeSummary {
     SceneConfig config;
+    ErodePlan plan;  ///< the spacing chosen and the estimate made before building
     SceneEstimate counts;
     TimeStepStats steps;
     double wallSeconds = 0.0;

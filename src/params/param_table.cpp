@@ -45,6 +45,10 @@ constexpr SceneParam kSceneParams[] = {
     {"water.splash_height", "m",
      "Rock higher than level + splash_height is never reached by water: not simulated",
      [](SceneConfig& c) -> ParamRef { return &c.water.splashHeight; }},
+    {"water.fill", "-",
+     "Where water fills below the level: sea (connected to the terrain's edge; closed pits stay "
+     "dry) | all (every column below it)",
+     [](SceneConfig& c) -> ParamRef { return &c.water.fill; }},
     {"forces.wave_amplitude", "m/s^2", "Peak oscillating wave acceleration (0 = no waves)",
      [](SceneConfig& c) -> ParamRef { return &c.forces.waveAmplitude; }},
     {"forces.wave_period", "s", "Wave period",
@@ -60,8 +64,14 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.forces.currentDirection; }},
     {"forces.periodic", "-", "Periodic boundaries along the current (a river channel)",
      [](SceneConfig& c) -> ParamRef { return &c.forces.periodic; }},
-    {"sim.spacing", "m", "Fluid particle spacing: the resolution of the simulation",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.spacing; }},
+    {"sim.spacing", "m",
+     "Fluid particle spacing: the resolution of the simulation; \"auto\" = the finest whose "
+     "scene fits sim.max_particles (the default on input heightfields)",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.spacing; }, std::nullopt, false, true},
+    {"sim.max_particles", "-",
+     "Particle budget of sim.spacing = \"auto\" (0 = the backend's default: cpu 400000, "
+     "~0.7 s per step on 2 cores; cuda: the GPU's memory)",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.maxParticles; }},
     {"sim.solute_spacing", "m", "Rock particle lattice spacing (0 = sim.spacing)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.soluteSpacing; }},
     {"sim.duration", "s", "Simulated time",
@@ -276,6 +286,11 @@ ParamType ParamRow<Record>::Type() const {
 
 template <class Record>
 std::string ParamRow<Record>::Get(const Record& record) const {
+    if (acceptsAuto) {
+        const ParamRef ref = field(const_cast<Record&>(record));
+        if (std::holds_alternative<double*>(ref) && *std::get<double*>(ref) == 0.0)
+            return "\"auto\"";
+    }
     // The accessor serves reading and writing; reading leaves the record unchanged.
     return std::visit(Formatter{}, field(const_cast<Record&>(record)));
 }
@@ -285,6 +300,10 @@ void ParamRow<Record>::Set(Record& record, std::string_view text, const std::str
     const ParamRef ref = field(record);
     const ParamType type = ParamType(ref.index());
     bool ok = true;
+    if (acceptsAuto && type == ParamType::Double && StringValue(text) == "auto") {
+        *std::get<double*>(ref) = 0.0;
+        return;
+    }
     switch (type) {
         case ParamType::Double:
             if (const auto v = ParseNumber<double>(text))

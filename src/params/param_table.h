@@ -31,6 +31,8 @@ struct ParamRow {
     std::optional<LayerTopKind> topKind = std::nullopt;
     /// Layer rows: giving the key makes the layer's top `topKind` (top, top_raster).
     bool selectsTopKind = false;
+    /// Double rows: the value may be "auto", stored as 0 (the run chooses it).
+    bool acceptsAuto = false;
 
     /// The value type of the field.
     ParamType Type() const;

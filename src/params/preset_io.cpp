@@ -151,6 +151,10 @@ struct NodeAssigner {
 template <class Record>
 void Assign(const ParamRow<Record>& row, Record& record, const toml::node& node,
             const std::string& key, const std::string& source) {
+    if (row.acceptsAuto && node.as_string() && node.as_string()->get() == "auto") {
+        *std::get<double*>(row.field(record)) = 0.0;
+        return;
+    }
     if (std::visit(NodeAssigner{node}, row.field(record))) return;
     std::string expected = std::string(TypeName(row.Type()));
     if (row.unit != "-") expected += " in " + std::string(row.unit);

@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "src/common/error.h"
+#include "src/scene/height_closure.h"
 #include "src/scene/lattice.h"
+#include "src/scene/still_water_columns.h"
 
 namespace strata {
 
@@ -30,6 +32,12 @@ namespace {
 
 constexpr uint8_t kFar = 255;
 
+std::string FormatMetres(double m) {
+    std::ostringstream s;
+    s << m << " m";
+    return s.str();
+}
+
 /// The lattice, and for every simulated voxel its (26-connected, Chebyshev) distance in voxels:
 /// for rock, to the nearest open voxel; for open voxels, to the nearest rock.
 struct Classified {
@@ -37,33 +45,6 @@ struct Classified {
     std::vector<uint8_t> distance;  ///< nx * ny * simTopK
     int erodeVoxels = 0;            ///< erosion depth in voxels
 };
-
-/// Gives every invalid (NaN) column the mean height of its valid 8-neighbours, growing inwards
-/// one ring per pass until none is left, and marks it closed.
-void CloseInvalidColumns(RockLattice& L) {
-    L.closed.assign(L.surface.size(), 0);
-    for (size_t c = 0; c < L.surface.size(); ++c) L.closed[c] = L.surface[c] != L.surface[c];
-    for (bool open = true; open;) {
-        open = false;
-        std::vector<float> next = L.surface;
-        for (int j = 0; j < L.ny; ++j)
-            for (int i = 0; i < L.nx; ++i) {
-                if (L.surface[L.Column(i, j)] == L.surface[L.Column(i, j)]) continue;
-                double sum = 0.0;
-                int n = 0;
-                for (int b = std::max(j - 1, 0); b <= std::min(j + 1, L.ny - 1); ++b)
-                    for (int a = std::max(i - 1, 0); a <= std::min(i + 1, L.nx - 1); ++a) {
-                        const float s = L.surface[L.Column(a, b)];
-                        if (s == s) sum += s, ++n;
-                    }
-                if (n > 0)
-                    next[L.Column(i, j)] = float(sum / n);
-                else
-                    open = true;
-            }
-        L.surface.swap(next);
-    }
-}
 
 Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     Classified c;
@@ -98,7 +79,8 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
             if (s == s) lo = std::min(lo, s), hi = std::max(hi, s);
         }
     if (lo > hi) throw Error(terrain.sourcePath, "the terrain has no valid heights to sample");
-    CloseInvalidColumns(L);
+    L.closed = CloseInvalidHeights(L.surface, L.nx, L.ny);
+    L.wet = StillWaterColumns(L.surface, L.nx, L.ny, config.water);
     const double ceiling = config.water.level + config.water.splashHeight;
     L.zLow = std::min(lo, config.water.level) - config.sim.erosionDepth - 3 * d;
     L.nz = int(std::ceil((std::max(hi, ceiling) - L.zLow) / d)) + 1;
@@ -139,6 +121,18 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
                 }
     }
     return c;
+}
+
+/// The lowest terrain of the lattice columns within `radius` of (x, y), clamped to the lattice.
+double LowestSurfaceNear(const RockLattice& L, double x, double y, double radius) {
+    const int i0 = std::clamp(int(std::floor((x - radius) / L.spacing)), 0, L.nx - 1);
+    const int i1 = std::clamp(int(std::floor((x + radius) / L.spacing)), 0, L.nx - 1);
+    const int j0 = std::clamp(int(std::floor((y - radius) / L.spacing)), 0, L.ny - 1);
+    const int j1 = std::clamp(int(std::floor((y + radius) / L.spacing)), 0, L.ny - 1);
+    float lowest = FLT_MAX;
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) lowest = std::min(lowest, L.surface[L.Column(i, j)]);
+    return lowest;
 }
 
 /// True when no rock voxel centre lies closer than `clearance` to x.
@@ -212,7 +206,7 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                 const int ci = std::min(int(x.x / L.spacing), L.nx - 1);
                 const int cj = std::min(int(x.y / L.spacing), L.ny - 1);
                 const float s = L.surface[L.Column(ci, cj)];
-                if (x.z < s || !ClearOfRock(L, x, clearance)) continue;
+                if (!L.wet[L.Column(ci, cj)] || x.z < s || !ClearOfRock(L, x, clearance)) continue;
                 e.fluid += 1;
                 if (!p) continue;
                 p->Add(x, ParticleKind::Fluid);
@@ -230,12 +224,19 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     faces.yLo = faces.yHi = !periodicY;
     HostParticles walls;
     AddBoxWalls(walls, domain, float(df), 2, faces);
-    e.boundary = walls.size();
+    // Walls buried deeper under the terrain than water can ever reach (the erodible band, then
+    // a kernel radius and the water's clearance) never meet it: they are left out. Without
+    // this the floor under a whole DEM outnumbered the water 1000 to 1.
+    const double reach = WaterReachBelowSurface(c.erodeVoxels, L.spacing, df);
+    for (size_t w = 0; w < walls.size(); ++w) {
+        const Vec4 x = walls.pos[w];
+        if (x.z < LowestSurfaceNear(L, x.x, x.y, 2.0 * df) - reach) continue;
+        e.boundary += 1;
+        if (!p) continue;
+        p->Add(Xyz(x), ParticleKind::Boundary);
+        voxelOf->push_back(-1);
+    }
     if (p) {
-        for (size_t w = 0; w < walls.size(); ++w) {
-            p->Add(Xyz(walls.pos[w]), ParticleKind::Boundary);
-            voxelOf->push_back(-1);
-        }
         SimulationConfig& sc = out->sim;
         sc.sph = MakeSphParams(float(df), float(config.sim.maxSpeed), domain);
         sc.sph.viscosity = float(config.sim.viscosity);
@@ -278,10 +279,10 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     return e;
 }
 
-/// With no loader, `approximate` stands raster tops in by the layer above's thickness (an
-/// estimate of counts needs no raster).
+}  // namespace
+
 StrataModel MakeStrata(const SceneConfig& config, const RasterTopLoader& rasterTops,
-                       bool approximate = false) {
+                       bool approximate) {
     std::vector<LayerSpec> layers = config.layers;
     if (approximate && !rasterTops)
         for (LayerSpec& l : layers)
@@ -298,8 +299,6 @@ StrataModel MakeStrata(const SceneConfig& config, const RasterTopLoader& rasterT
     return m;
 }
 
-}  // namespace
-
 SceneEstimate EstimateScene(const SceneConfig& config, const Heightfield& terrain) {
     const Classified c = Classify(config, terrain);
     return Sample(config, c, MakeStrata(config, {}, true), nullptr);
@@ -309,7 +308,7 @@ BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Bac
                       size_t memoryLimit, const RasterTopLoader& rasterTops) {
     Classified c = Classify(config, terrain);
     BuiltScene scene;
-    scene.strata = MakeStrata(config, rasterTops);
+    scene.strata = MakeStrata(config, rasterTops, false);
     const RockLattice& L = c.lattice;
     auto surfaceAt = [&](double x, double y) {
         const int i = std::clamp(int(x / L.spacing), 0, L.nx - 1);
@@ -325,9 +324,11 @@ BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Bac
     scene.counts = Sample(config, c, scene.strata, nullptr);
     const size_t have = memoryLimit ? memoryLimit : AvailableMemory(backend);
     if (scene.counts.fluid == 0 && config.sim.dissolution)
-        throw Error("water.level",
-                    "no water below the water level over this terrain: nothing "
-                    "would erode (raise water.level or check input.height_offset)");
+        throw Error("sim.spacing",
+                    "no water particle fits below water.level " + FormatMetres(config.water.level) +
+                        " at sim.spacing " + FormatMetres(config.sim.spacing) +
+                        ": the water there is shallower than a particle. Use a finer "
+                        "sim.spacing or a higher water.level");
     if (have > 0 && scene.counts.bytes + scene.counts.Total() * 64 > have) {
         std::ostringstream m;
         m << "the scene needs " << scene.counts.Total() << " particles ("

@@ -28,6 +28,7 @@ struct RockLattice {
     /// real terrain does not have; nothing there dissolves and the output keeps the nodata.
     std::vector<uint8_t> closed;
     std::vector<int> voxelOfParticle;  ///< per particle id: voxel index, -1 for fluid/walls
+    std::vector<uint8_t> wet;          ///< per column: 1 under still water (water.fill)
 
     size_t Column(int i, int j) const { return size_t(j) * size_t(nx) + size_t(i); }
     size_t Voxel(int i, int j, int k) const { return (size_t(k) * ny + j) * nx + i; }
@@ -60,6 +61,11 @@ struct BuiltScene {
 /// (x, y). Supplied by callers that can read rasters (GDAL lives outside this library).
 using RasterTopLoader = std::function<std::function<double(double, double)>(const LayerSpec&)>;
 
+/// The strata of `config`, raster tops read through `rasterTops`. With `approximate` and no
+/// loader, raster tops stand in as the layer above's thickness (an estimate needs no raster).
+StrataModel MakeStrata(const SceneConfig& config, const RasterTopLoader& rasterTops,
+                       bool approximate);
+
 /// Samples the scene. Throws strata::Error before allocating particles when the scene cannot
 /// fit in `memoryLimit` bytes (0 = the backend's free memory) or exceeds the core's limits.
 BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Backend backend,
@@ -67,6 +73,13 @@ BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Bac
 
 /// Particle counts and memory the scene would need (no particles are made).
 SceneEstimate EstimateScene(const SceneConfig& config, const Heightfield& terrain);
+
+/// How far below the terrain surface water can ever interact with anything: the erodible band
+/// (`erodeVoxels` rock voxels of `soluteSpacing`), the water's clearance and a kernel radius
+/// (2 `spacing`), with half a spacing to spare. Walls deeper than this are never reached.
+inline double WaterReachBelowSurface(int erodeVoxels, double soluteSpacing, double spacing) {
+    return erodeVoxels * soluteSpacing + 2.5 * spacing;
+}
 
 /// Bilinear terrain height at local (x, y); NaN where any corner is invalid or outside.
 double SampleHeight(const Heightfield& hf, double x, double y);

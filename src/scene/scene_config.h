@@ -24,6 +24,9 @@ struct TerrainGenerator {
 struct WaterSettings {
     double level = 4.0;         ///< m, local heights
     double splashHeight = 2.0;  ///< rock above level + splash is never reached: not simulated
+    /// Where the terrain holds water below `level`: "sea" (connected to the terrain's edge, so
+    /// closed pits stay dry) or "all" (every column below the level).
+    std::string fill = "sea";
 };
 
 struct ForceSettings {
@@ -37,7 +40,8 @@ struct ForceSettings {
 };
 
 struct SimSettings {
-    double spacing = 0.3;               ///< fluid particle spacing (m)
+    double spacing = 0.3;               ///< fluid particle spacing (m); 0 = "auto"
+    uint32_t maxParticles = 0;          ///< budget of the auto spacing (0 = backend default)
     double soluteSpacing = 0.0;         ///< rock lattice spacing (m); 0 = spacing
     double duration = 30.0;             ///< simulated seconds
     double erosionDepth = 1.5;          ///< rock sampled this deep below any reachable surface (m)

@@ -432,6 +432,17 @@ HeightfieldWriteReport WriteHeightfield(const Heightfield& hf, const std::string
     return report;
 }
 
+void CheckHeightfieldOutput(const std::string& path, const HeightfieldWriteOptions& options) {
+    const std::string ext = LowerExtension(path);
+    if (options.format.empty() && (ext == "r16" || ext == "r32")) return;
+    RegisterGdal();
+    GDALDriver* driver = ChooseDriver(path, options.format);
+    const CPLStringList list = CreationOptions(driver, options.creationOptions, path);
+    if (!GDALValidateCreationOptions(driver, list.List()))
+        throw Error(path, std::string("creation options not valid for ") +
+                              driver->GetDescription() + ": " + CPLGetLastErrorMsg());
+}
+
 void WriteFloatMask(const Heightfield& like, const std::vector<float>& values,
                     const std::string& path, float nodata) {
     CheckHeightfieldShape(like, path);

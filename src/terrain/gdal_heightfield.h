@@ -59,6 +59,11 @@ struct HeightfieldWriteReport {
 HeightfieldWriteReport WriteHeightfield(const Heightfield& hf, const std::string& path,
                                         const HeightfieldWriteOptions& = {});
 
+/// Throws strata::Error(path) when WriteHeightfield could not write `path` with `options` (no
+/// such format, a format that cannot write rasters, creation options it rejects): checked
+/// before a run, so a run that would fail at the end fails in its first second.
+void CheckHeightfieldOutput(const std::string& path, const HeightfieldWriteOptions& options);
+
 /// A float mask with the heightfield's georeferencing (GeoTIFF, DEFLATE), nodata where !hf.valid.
 void WriteFloatMask(const Heightfield& like, const std::vector<float>& values,
                     const std::string& path, float nodata = -9999.0f);

@@ -79,6 +79,42 @@ TEST(CliErode, NoDissolutionWithGdalOptionsWritesTheRequestedFormat) {
     EXPECT_TRUE(Contains(r.output, "arch:")) << r.output;
 }
 
+TEST(CliErode, ARealDemWithTheDefaultPresetIsRefusedAtOnceSayingWhy) {
+    const fs::path dir = Scratch("default");
+    const RunResult r = RunStrata("erode " + kDem + " " + (dir / "out.tif").string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_TRUE(Contains(r.output, "water.level")) << r.output;
+    EXPECT_TRUE(Contains(r.output, "--set water.level=")) << r.output;
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(CliErode, AMissingOutputFolderFailsBeforeSimulating) {
+    const fs::path dir = Scratch("nofolder");
+    const RunResult r = RunStrata("erode " + kDem + " " + (dir / "no" / "out.tif").string() +
+                                  " --preset river-bed --set water.level=1400");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_TRUE(Contains(r.output, "output folder")) << r.output;
+    EXPECT_FALSE(Contains(r.output, "plan:")) << "it planned before checking: " << r.output;
+}
+
+TEST(CliErode, ABadCreationOptionFailsBeforeSimulating) {
+    const fs::path dir = Scratch("badco");
+    const RunResult r = RunStrata("erode " + kDem + " " + (dir / "out.tif").string() +
+                                  " --preset river-bed --set water.level=1400 -co NO_SUCH=1");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_TRUE(Contains(r.output, "NO_SUCH")) << r.output;
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(CliErode, AnInputHeightfieldGetsTheAutoSpacing) {
+    const fs::path dir = Scratch("auto");
+    const RunResult r = RunStrata("erode " + kDem + " " + (dir / "out.tif").string() +
+                                  " --preset river-bed --no-dissolution --set water.level=1400");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(Contains(r.output, "sim.spacing auto = 10.2 m")) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "out.tif"));
+}
+
 TEST(CliRender, BadSizeIsAUsageError) {
     const RunResult r =
         RunStrata("render " + kDem + " " + Scratch("render").string() + "/x.png --size big");

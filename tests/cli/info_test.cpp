@@ -6,25 +6,36 @@
 namespace strata::test {
 namespace {
 
-TEST(CliInfo, DescribesAGeoTiff) {
+TEST(CliInfo, DescribesAGeoTiffAndRefusesADryPlanWithALevelThatFloodsIt) {
     const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
                                   "/kagwene_cameroon_30m_utm32n.tif' --preset coastal-arch");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("181 x 149"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("sim grid at sim.spacing 0.3 m"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("estimate: skipped"), std::string::npos) << r.output;
+    // coastal-arch's sea at 3.5 m lies 1.2 km below the DEM.
+    EXPECT_NE(r.output.find("plan: refused: water.level"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--set water.level="), std::string::npos) << r.output;
+}
+
+TEST(CliInfo, PlansTheAutoSpacingOfAnInputHeightfield) {
+    const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
+                                  "/kagwene_cameroon_30m_utm32n.tif' --preset coastal-arch "
+                                  "--set water.level=1400");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    // A third of the 30.7 m cell: the plan fits the CPU's default budget at that spacing.
+    EXPECT_NE(r.output.find("sim.spacing auto = 10.2 m"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("expected ~"), std::string::npos) << r.output;
 }
 
 TEST(CliInfo, OverridesChangeTheSimGrid) {
     const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
                                   "/kagwene_cameroon_30m_utm32n.tif' --preset canyon "
-                                  "--set sim.spacing=61");
+                                  "--set sim.spacing=61 --set water.level=1400");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     // 180 x 148 cell spans of 30.70955 m.
     EXPECT_NE(r.output.find("sim grid at sim.spacing 61 m: 90 x 74"), std::string::npos)
         << r.output;
-    EXPECT_NE(r.output.find("particles: "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("memory: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("sim.spacing 61.0 m (set)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("MiB on cpu"), std::string::npos) << r.output;
 }
 
 TEST(CliInfo, MissingFileFailsNamingIt) {

@@ -168,6 +168,19 @@ TEST(EffectiveConfig, NonDefaultValuesRoundTrip) {
     EXPECT_NE(text.find("unused"), std::string::npos);  // layers[1].thickness
 }
 
+TEST(EffectiveConfig, AutoSpacingRoundTripsAsTheWordAuto) {
+    SceneConfig a = LoadPreset("coastal-arch");
+    ApplyOverride(a, "sim.spacing=auto");
+    EXPECT_EQ(a.sim.spacing, 0.0);
+    const std::string text = WriteEffectiveConfig(a);
+    EXPECT_NE(text.find("spacing = \"auto\""), std::string::npos) << text;
+    EXPECT_EQ(ParsePreset(text, "effective.toml").sim.spacing, 0.0);
+    ApplyOverride(a, "sim.spacing=0.25");
+    EXPECT_EQ(a.sim.spacing, 0.25);
+    // Only sim.spacing takes "auto".
+    EXPECT_THROW(ApplyOverride(a, "water.level=auto"), UsageError);
+}
+
 TEST(Override, SetsSceneAndLayerKeys) {
     SceneConfig c = LoadPreset("coastal-arch");
     ApplyOverride(c, "water.level=3.5");
