@@ -9,7 +9,7 @@ set_target_properties(strata_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 add_executable(strata_sweep sweep.cpp)
 target_include_directories(strata_sweep PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_sweep PRIVATE strata_erode strata_validation strata_params
-  strata_scene strata_core CLI11::CLI11)
+  strata_scene strata_core strata_common CLI11::CLI11)
 target_compile_definitions(strata_sweep PRIVATE
   STRATA_SWEEP_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/sweep_plot.gp")
 set_target_properties(strata_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

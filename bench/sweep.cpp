@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "src/common/atomic_file.h"
 #include "src/common/error.h"
 #include "src/erode/erode_run.h"
 #include "src/params/preset_io.h"
 #include "src/scene/terrain_generators.h"
-#include "src/terrain/atomic_file.h"
 #include "src/validation/validation.h"
 
 #if !defined(STRATA_SWEEP_PLOT_SCRIPT)
@@ -111,17 +111,6 @@ std::string CsvText(std::string s) {
     for (char& c : s)
         if (c == ',' || c == '"' || c == '\n') c = c == ',' ? ';' : ' ';
     return "\"" + s + "\"";
-}
-
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-    AtomicOutput out(path);
-    {
-        std::ofstream f(out.TempPath(), std::ios::binary);
-        f << text;
-        f.flush();
-        if (!f) throw Error(path, "cannot write");
-    }
-    out.Commit();
 }
 
 // --- The solver axis ----------------------------------------------------------------------

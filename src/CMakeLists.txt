@@ -1,4 +1,5 @@
 # Host code: terrain, strata, scenes, validations, export and the command line.
+add_subdirectory(common)        # the atomic writer and other dependency-free utilities
 add_subdirectory(export)        # topology always; OpenVDB output only in the full build
 add_subdirectory(scene)
 add_subdirectory(validation)

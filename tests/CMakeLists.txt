@@ -1,5 +1,6 @@
 # Tests mirror the source tree. GPU-only tests skip with a message where no GPU answers.
 include(GoogleTest)
+add_subdirectory(common)
 add_subdirectory(core)
 add_subdirectory(export)
 add_subdirectory(scene)

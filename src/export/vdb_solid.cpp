@@ -5,14 +5,12 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/ParticlesToLevelSet.h>
 #include <openvdb/tools/TopologyToLevelSet.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <filesystem>
 #include <mutex>
 
+#include "src/common/atomic_file.h"
 #include "src/common/error.h"
 
 namespace strata {
@@ -134,19 +132,15 @@ void WriteSolidVdb(const std::string& path, const Points& solidPoints, double sp
         grids.push_back(fluid);
     }
 
-    static std::atomic<unsigned> counter{0};
-    const std::string tmp =
-        path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+    AtomicOutput output(path);
     try {
-        openvdb::io::File file(tmp);
+        openvdb::io::File file(output.TempPath());
         file.write(grids);
         file.close();
-        std::filesystem::rename(tmp, path);
     } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
         throw Error(path, std::string("cannot write OpenVDB file: ") + e.what());
     }
+    output.Commit();
 }
 
 }  // namespace strata

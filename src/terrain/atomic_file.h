@@ -1,40 +1,6 @@
-// Atomic output files: write to a temporary name beside the target, then rename over it.
+// Forwarding header: the atomic writer lives in src/common (every library links it there).
+// Only src/erode/erode_run.cpp still includes this path; delete this file once it includes
+// "src/common/atomic_file.h".
 #pragma once
 
-#include <string>
-
-namespace strata {
-
-/// A temporary path in the target's directory (same extension, so format drivers that look at
-/// it behave) that Commit() renames over the target. Sidecar files written next to the
-/// temporary file and named after it (`tmp.png.aux.xml`, `tmp.wld`, `tmp.hdr`) are renamed
-/// with it. Without Commit(), the destructor removes the temporary file and its sidecars.
-class AtomicOutput {
-  public:
-    /// Picks an unused temporary name; throws strata::Error(target) when the directory is missing.
-    explicit AtomicOutput(std::string target);
-    ~AtomicOutput();
-    AtomicOutput(const AtomicOutput&) = delete;
-    AtomicOutput& operator=(const AtomicOutput&) = delete;
-
-    /// Where the content is to be written.
-    const std::string& TempPath() const { return temp_; }
-    /// Where it ends up after Commit().
-    const std::string& TargetPath() const { return target_; }
-    /// Renames the temporary file (and its sidecars, before it) over the target.
-    void Commit();
-
-  private:
-    std::string target_;
-    std::string dir_;  ///< the target's directory ("." for a bare file name)
-    std::string temp_;
-    std::string tempStem_;    ///< temp file name without its extension
-    std::string targetStem_;  ///< target file name without its extension
-    bool committed_ = false;
-};
-
-/// Throws strata::Error(output) when `output` and `input` name the same file (an empty input,
-/// or an output that does not exist yet, never does).
-void RefuseToOverwriteInput(const std::string& output, const std::string& input);
-
-}  // namespace strata
+#include "src/common/atomic_file.h"

@@ -19,7 +19,7 @@
 #include <tuple>
 
 #include "src/common/error.h"
-#include "src/terrain/atomic_file.h"
+#include "src/common/atomic_file.h"
 #include "src/terrain/raw_heightfield.h"
 
 namespace strata {

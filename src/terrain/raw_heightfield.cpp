@@ -10,8 +10,8 @@
 #include <fstream>
 #include <limits>
 
+#include "src/common/atomic_file.h"
 #include "src/common/error.h"
-#include "src/terrain/atomic_file.h"
 
 namespace strata {
 
@@ -162,14 +162,14 @@ void WriteRawHeightfield(const Heightfield& hf, const std::string& path,
     CheckHeightfieldShape(hf, path);
     RefuseToOverwriteInput(path, hf.sourcePath);
 
-    std::vector<unsigned char> bytes;
+    std::string bytes;  // little-endian samples
     if (r16) {
         const std::vector<uint16_t> values =
             QuantiseHeights(hf, ResolveQuantisationRange(hf, range, kMaxR16, path), kMaxR16);
         bytes.reserve(values.size() * 2);
         for (uint16_t v : values) {
-            bytes.push_back(static_cast<unsigned char>(v & 0xff));
-            bytes.push_back(static_cast<unsigned char>(v >> 8));
+            bytes.push_back(static_cast<char>(v & 0xff));
+            bytes.push_back(static_cast<char>(v >> 8));
         }
     } else {
         bytes.reserve(hf.CellCount() * 4);
@@ -178,19 +178,12 @@ void WriteRawHeightfield(const Heightfield& hf, const std::string& path,
             uint32_t bits;
             std::memcpy(&bits, &value, sizeof bits);
             for (int shift = 0; shift < 32; shift += 8) {
-                bytes.push_back(static_cast<unsigned char>(bits >> shift));
+                bytes.push_back(static_cast<char>(bits >> shift));
             }
         }
     }
 
-    AtomicOutput output(path);
-    {
-        std::ofstream out(output.TempPath(), std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-        out.close();
-        if (!out) throw Error(path, "cannot write " + output.TempPath());
-    }
-    output.Commit();
+    WriteFileAtomically(path, bytes);
 }
 
 HeightRange ValidHeightRange(const Heightfield& hf, const std::string& where) {

@@ -3,11 +3,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "cuda/simulation.h"
+#include "src/common/atomic_file.h"
 #include "src/common/error.h"
 #include "src/validation/hard_cases.h"
 
@@ -123,24 +122,14 @@ std::string SolverIterations(const TimeStepStats& s) {
 
 void WriteCsv(const std::string& path, const std::string& header,
               const std::vector<std::vector<double>>& rows) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp);
-        if (!out) throw Error(path, "cannot write CSV file");
-        out << header << "\n";
-        out.precision(9);
-        for (const auto& row : rows) {
-            for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
-            out << "\n";
-        }
-        if (!out) throw Error(path, "write failed");
+    std::ostringstream out;
+    out << header << "\n";
+    out.precision(9);
+    for (const auto& row : rows) {
+        for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
+        out << "\n";
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp);
-        throw Error(path, "cannot move CSV into place: " + ec.message());
-    }
+    WriteFileAtomically(path, out.str());
 }
 
 }  // namespace strata

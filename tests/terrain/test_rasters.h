@@ -1,4 +1,4 @@
-// Test helpers: a per-test temporary directory and GDAL-made input rasters.
+// Test helpers: GDAL-made input rasters (and the per-test temporary directory they go to).
 #pragma once
 
 #include <gdal.h>
@@ -9,24 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/temp_dir.h"
+
 namespace strata::test {
-
-/// A fresh directory under std::filesystem::temp_directory_path(), removed with its contents.
-class TempDir {
-  public:
-    TempDir();
-    ~TempDir();
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    /// The path of `name` inside the directory.
-    std::string File(const std::string& name) const { return (path_ / name).string(); }
-    /// The names of the files in the directory, sorted.
-    std::vector<std::string> Names() const;
-
-  private:
-    std::filesystem::path path_;
-};
 
 /// What MakeRaster writes: `bands` bands of width x height samples (band b holds values + b).
 struct RasterSpec {

@@ -1,14 +1,17 @@
-// Tests for AtomicOutput (temp + rename, sidecars, cleanup) and RefuseToOverwriteInput.
-#include "src/terrain/atomic_file.h"
+// Tests for AtomicOutput (temp + rename, sidecars, cleanup, writers that do not collide),
+// WriteFileAtomically and RefuseToOverwriteInput.
+#include "src/common/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "src/common/error.h"
-#include "test_rasters.h"
+#include "tests/common/temp_dir.h"
 
 namespace strata {
 namespace {
@@ -82,6 +85,67 @@ TEST(AtomicOutput, MissingDirectoryIsAnErrorNamingTheTarget) {
         EXPECT_EQ(e.where(), target);
         EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
     }
+}
+
+TEST(AtomicOutput, TwoWritersOfOnePathInOneProcessDoNotCollide) {
+    TempDir dir;
+    const std::string target = dir.File("table.csv");
+    AtomicOutput first(target);
+    AtomicOutput second(target);  // before `first` wrote anything
+    ASSERT_NE(first.TempPath(), second.TempPath());
+    WriteText(first.TempPath(), "first");
+    WriteText(second.TempPath(), "second");
+    first.Commit();
+    EXPECT_EQ(ReadText(target), "first");
+    second.Commit();
+    EXPECT_EQ(ReadText(target), "second");
+    EXPECT_EQ(dir.Names(), (Names{"table.csv"}));
+}
+
+/// Two runs writing one path at once (the case of a fixed "path.tmp" name): each process
+/// writes its own temporary file, and the target holds one complete content, never a mix.
+TEST(AtomicOutput, TwoProcessesWritingOnePathDoNotCollide) {
+    TempDir dir;
+    const std::string target = dir.File("table.csv");
+    int parentReady[2], childTemp[2];
+    ASSERT_EQ(pipe(parentReady), 0);
+    ASSERT_EQ(pipe(childTemp), 0);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {  // the child picks its name while the parent's temp file is not there yet
+        char ready;
+        if (read(parentReady[0], &ready, 1) != 1) _exit(2);
+        AtomicOutput out(target);
+        WriteText(out.TempPath(), "child");
+        const std::string temp = out.TempPath() + "\n";
+        if (write(childTemp[1], temp.data(), temp.size()) != ssize_t(temp.size())) _exit(3);
+        out.Commit();
+        _exit(0);
+    }
+    AtomicOutput out(target);
+    ASSERT_EQ(write(parentReady[1], "r", 1), 1);
+    std::string childPath;
+    for (char c; read(childTemp[0], &c, 1) == 1 && c != '\n';) childPath += c;
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+    EXPECT_NE(childPath, out.TempPath());
+    EXPECT_EQ(ReadText(target), "child");
+    WriteText(out.TempPath(), "parent");
+    out.Commit();
+    EXPECT_EQ(ReadText(target), "parent");
+    EXPECT_EQ(dir.Names(), (Names{"table.csv"}));
+    for (int fd : {parentReady[0], parentReady[1], childTemp[0], childTemp[1]}) close(fd);
+}
+
+TEST(WriteFileAtomically, WritesTheBytesAndLeavesNoTempFile) {
+    TempDir dir;
+    const std::string target = dir.File("run.r32");
+    const std::string bytes("a\0b\n", 4);  // binary: the NUL and newline survive
+    WriteFileAtomically(target, bytes);
+    EXPECT_EQ(ReadText(target), bytes);
+    EXPECT_EQ(dir.Names(), (Names{"run.r32"}));
+    EXPECT_THROW(WriteFileAtomically(dir.File("no/such/dir/x"), "x"), Error);
 }
 
 TEST(RefuseToOverwriteInput, SameFileUnderAnyNameIsRefused) {

@@ -1,11 +1,12 @@
 // Atomic output files: temporary name beside the target, rename on commit, cleanup otherwise.
-#include "src/terrain/atomic_file.h"
+#include "src/common/atomic_file.h"
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
-#include <random>
+#include <fstream>
 #include <system_error>
 #include <vector>
 
@@ -39,12 +40,14 @@ AtomicOutput::AtomicOutput(std::string target) : target_(std::move(target)) {
     }
     dir_ = dir.string();
     targetStem_ = path.stem().string();
-    std::random_device random;
+    // pid + counter: unique among the writers alive on this machine. Fixed width, so one
+    // temporary stem is never a prefix of another. The loop only steps over a stale file left by
+    // a killed process whose pid was reused.
+    static std::atomic<unsigned> counter{0};
     do {
-        // Fixed-width token: one temporary stem is never a prefix of another.
         char token[17];
-        std::snprintf(token, sizeof token, "%08x%08x", random(),
-                      random() ^ static_cast<unsigned>(getpid()));
+        std::snprintf(token, sizeof token, "%08x%08x", static_cast<unsigned>(getpid()),
+                      counter.fetch_add(1));
         tempStem_ = targetStem_ + ".tmp-" + token;
         temp_ = (dir / (tempStem_ + path.extension().string())).string();
     } while (!FilesStartingWith(dir, tempStem_).empty());
@@ -70,6 +73,17 @@ void AtomicOutput::Commit() {
     fs::rename(temp, fs::path(target_), ec);
     if (ec) throw Error(target_, "cannot rename " + temp_ + " over it: " + ec.message());
     committed_ = true;
+}
+
+void WriteFileAtomically(const std::string& path, std::string_view bytes) {
+    AtomicOutput out(path);
+    {
+        std::ofstream f(out.TempPath(), std::ios::binary | std::ios::trunc);
+        f.write(bytes.data(), std::streamsize(bytes.size()));
+        f.close();
+        if (!f) throw Error(path, "cannot write " + out.TempPath());
+    }
+    out.Commit();
 }
 
 void RefuseToOverwriteInput(const std::string& output, const std::string& input) {
