@@ -17,4 +17,5 @@ add_library(strata_render STATIC
   views.cpp)
 target_include_directories(strata_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(strata_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
-target_link_libraries(strata_render PUBLIC OpenVDB::openvdb PRIVATE ${OSMESA_LIBRARY} PNG::PNG)
+target_link_libraries(strata_render PUBLIC OpenVDB::openvdb PRIVATE strata_common ${OSMESA_LIBRARY}
+  PNG::PNG)

@@ -1,4 +1,5 @@
 // PNG files: 8-bit RGB/RGBA writing (atomic: temp file + rename) and reading with libpng.
+// (16-bit heightfield PNGs are read through GDAL: src/terrain/gdal_heightfield.h.)
 #pragma once
 
 #include <string>
@@ -16,7 +17,8 @@ enum class PngChannels { kRgb, kRgba };
 void WritePng(const std::string& path, const Image& image,
               PngChannels channels = PngChannels::kRgb);
 
-/// Reads any PNG (gray, palette, RGB, RGBA, 8 or 16 bit) as 8-bit RGBA.
+/// Reads any PNG (gray, palette, RGB, RGBA, 8 or 16 bit) as 8-bit RGBA: 16-bit samples are
+/// rounded to 8 bits, and a file tagged with another gamma (gAMA) is converted to sRGB.
 /// Throws strata::Error (where = path) on failure.
 Image ReadPng(const std::string& path);
 
