@@ -20,6 +20,7 @@
 
 #include "src/common/atomic_file.h"
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/erode/erode_run.h"
 #include "src/params/preset_io.h"
 #include "src/scene/terrain_generators.h"
@@ -92,13 +93,8 @@ struct RunResult {
     double frontVsReference = kNaN;  ///< max |Z - Z_ref| / Z_ref over the series
 };
 
-/// "0.45" for 0.45, "16" for 16: short, locale-independent (no setlocale is called).
-std::string Num(double v, int digits = 4) {
-    if (std::isnan(v)) return "";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
-}
+/// A table or CSV cell: "0.45" for 0.45, "16" for 16, empty for NaN (not measured).
+std::string Num(double v, int digits = 4) { return std::isnan(v) ? "" : FormatNumber(v, digits); }
 
 std::string Join(const std::vector<std::string>& items, const std::string& sep) {
     std::string s;

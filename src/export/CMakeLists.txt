@@ -1,6 +1,7 @@
 # Export: solid topology (always built) and the OpenVDB level-set export (full build only).
 add_library(strata_topology STATIC occupancy_grid.cpp solid_topology.cpp)
 target_include_directories(strata_topology PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_topology PRIVATE strata_common)
 
 if(NOT STRATA_CORE_ONLY)
   add_library(strata_vdb STATIC vdb_solid.cpp)

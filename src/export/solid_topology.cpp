@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 
 namespace strata {
 namespace {
@@ -293,10 +294,7 @@ int TunnelsClosedByFilling(const OccupancyGrid& rock, const std::vector<uint32_t
 }
 
 std::string Range(double a, double b) {
-    std::ostringstream s;
-    s.precision(6);
-    s << '[' << a << ", " << b << ']';
-    return s.str();
+    return "[" + FormatNumber(a, 6) + ", " + FormatNumber(b, 6) + "]";
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -18,8 +17,9 @@
 #include <sstream>
 #include <tuple>
 
-#include "src/common/error.h"
 #include "src/common/atomic_file.h"
+#include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/terrain/raw_heightfield.h"
 
 namespace strata {
@@ -27,6 +27,9 @@ namespace strata {
 namespace fs = std::filesystem;
 
 namespace {
+
+/// Significant digits of the numbers in error messages: enough to tell two nearby values apart.
+constexpr int kMessageDigits = 10;
 
 struct DatasetCloser {
     void operator()(GDALDataset* ds) const { GDALClose(GDALDataset::ToHandle(ds)); }
@@ -65,12 +68,6 @@ class GdalErrorCapture {
     std::string failure_;
 };
 
-std::string FormatNumber(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.10g", value);
-    return text;
-}
-
 std::string LowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     if (!ext.empty()) ext.erase(0, 1);
@@ -98,9 +95,11 @@ Window CheckWindow(double xoff, double yoff, double width, double height, int ra
                    int rasterHeight, const std::string& field, const std::string& path) {
     if (!(xoff >= 0 && yoff >= 0 && width >= 1 && height >= 1 && xoff + width <= rasterWidth &&
           yoff + height <= rasterHeight)) {
-        throw Error(path, field + " gives the pixel window xoff " + FormatNumber(xoff) + " yoff " +
-                              FormatNumber(yoff) + " xsize " + FormatNumber(width) + " ysize " +
-                              FormatNumber(height) + ", which is not inside the " +
+        throw Error(path, field + " gives the pixel window xoff " +
+                              FormatNumber(xoff, kMessageDigits) + " yoff " +
+                              FormatNumber(yoff, kMessageDigits) + " xsize " +
+                              FormatNumber(width, kMessageDigits) + " ysize " +
+                              FormatNumber(height, kMessageDigits) + ", which is not inside the " +
                               std::to_string(rasterWidth) + " x " + std::to_string(rasterHeight) +
                               " raster");
     }
@@ -148,7 +147,8 @@ void SetCellSize(Heightfield& hf, const OGRSpatialReference* srs,
         const double latitude =
             (gt[3] + 0.5 * hf.width * gt[4] + 0.5 * hf.height * gt[5]) * degreesPerUnit;
         if (!(std::abs(latitude) <= 90.0)) {
-            throw Error(path, "geotransform puts the centre latitude at " + FormatNumber(latitude) +
+            throw Error(path, "geotransform puts the centre latitude at " +
+                                  FormatNumber(latitude, kMessageDigits) +
                                   " degrees, outside +-90");
         }
         const double phi = latitude * std::numbers::pi / 180.0;
@@ -156,7 +156,8 @@ void SetCellSize(Heightfield& hf, const OGRSpatialReference* srs,
         if (options.metresPerDegree) {
             perDegreeLat = *options.metresPerDegree;
             if (!(perDegreeLat > 0.0 && std::isfinite(perDegreeLat))) {
-                throw Error(path, "metresPerDegree " + FormatNumber(perDegreeLat) + " must be > 0");
+                throw Error(path, "metresPerDegree " + FormatNumber(perDegreeLat, kMessageDigits) +
+                                      " must be > 0");
             }
             perDegreeLon = perDegreeLat * std::cos(phi);
         } else {

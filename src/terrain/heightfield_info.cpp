@@ -5,18 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
+
+#include "src/common/format_number.h"
 
 namespace strata {
 
 namespace {
-
-std::string Number(double value, int digits = 10) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.*g", digits, value);
-    return text;
-}
 
 /// "WGS 84 / UTM zone 32N (projected)", or what is known when the WKT does not parse.
 std::string CrsName(const GeoReference& geo) {
@@ -36,17 +31,18 @@ std::string DescribeHeightfield(const Heightfield& hf) {
     const auto& gt = hf.geo.geotransform;
     std::string text;
     text += "size: " + std::to_string(hf.width) + " x " + std::to_string(hf.height) + " cells\n";
-    text += "cell size: " + Number(hf.cellSizeX) + " x " + Number(hf.cellSizeY) + " m";
+    text += "cell size: " + FormatNumber(hf.cellSizeX, 10) + " x " +
+            FormatNumber(hf.cellSizeY, 10) + " m";
     if (hf.geo.geographic && hf.geo.hasGeotransform) {
         const double latitude = gt[3] + 0.5 * hf.width * gt[4] + 0.5 * hf.height * gt[5];
-        text += " (from " + Number(std::hypot(gt[1], gt[4])) + " x " +
-                Number(std::hypot(gt[2], gt[5])) + " degrees at the centre latitude " +
-                Number(latitude, 8) + ")";
+        text += " (from " + FormatNumber(std::hypot(gt[1], gt[4]), 10) + " x " +
+                FormatNumber(std::hypot(gt[2], gt[5]), 10) + " degrees at the centre latitude " +
+                FormatNumber(latitude, 8) + ")";
     }
     text += "\nCRS: " + CrsName(hf.geo) + "\n";
     text += "geotransform: ";
     if (hf.geo.hasGeotransform) {
-        for (size_t i = 0; i < gt.size(); ++i) text += (i ? ", " : "") + Number(gt[i], 15);
+        for (size_t i = 0; i < gt.size(); ++i) text += (i ? ", " : "") + FormatNumber(gt[i], 15);
     } else {
         text += "none (local grid)";
     }
@@ -58,9 +54,10 @@ std::string DescribeHeightfield(const Heightfield& hf) {
         hi = validCount ? std::max(hi, hf.z[i]) : hf.z[i];
         ++validCount;
     }
-    text += "\nheight range: " +
-            (validCount ? Number(lo, 8) + " .. " + Number(hi, 8) + " m" : std::string("none"));
-    text += "\nnodata: " + (hf.nodata ? Number(*hf.nodata, 17) : std::string("none"));
+    text +=
+        "\nheight range: " + (validCount ? FormatNumber(lo, 8) + " .. " + FormatNumber(hi, 8) + " m"
+                                         : std::string("none"));
+    text += "\nnodata: " + (hf.nodata ? FormatNumber(*hf.nodata, 17) : std::string("none"));
     text += "\ninvalid cells: " + std::to_string(hf.CellCount() - validCount) + " of " +
             std::to_string(hf.CellCount()) + " (nodata " + std::to_string(hf.masked.nodata) +
             ", NaN/infinite " + std::to_string(hf.masked.notFinite) + ", absurd " +

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 
 #include "src/common/atomic_file.h"
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 
 namespace strata {
 
@@ -19,14 +19,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Significant digits of the numbers in error messages: enough to tell two nearby values apart.
+constexpr int kMessageDigits = 10;
+
 constexpr double kMaxCellSize = 100000.0;  // 100 km
 constexpr unsigned kMaxR16 = 65535;
-
-std::string FormatNumber(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.10g", value);
-    return text;
-}
 
 /// True for a .r16 path, false for .r32; throws for anything else.
 bool IsR16(const std::string& path) {
@@ -43,7 +40,7 @@ bool IsR16(const std::string& path) {
 
 void CheckCellSize(double cellSize, const std::string& field, const std::string& where) {
     if (!(cellSize > 0.0 && cellSize <= kMaxCellSize)) {
-        throw Error(where, field + " " + FormatNumber(cellSize) +
+        throw Error(where, field + " " + FormatNumber(cellSize, kMessageDigits) +
                                " m is not a usable cell size (must be > 0 and <= 100 km)");
     }
 }
@@ -52,8 +49,9 @@ void CheckHeightRange(const HeightRange& range, const std::string& field,
                       const std::string& where) {
     if (!(std::isfinite(range.first) && std::isfinite(range.second) &&
           range.first < range.second)) {
-        throw Error(where, field + " (" + FormatNumber(range.first) + ", " +
-                               FormatNumber(range.second) + ") must be finite with min < max");
+        throw Error(where, field + " (" + FormatNumber(range.first, kMessageDigits) + ", " +
+                               FormatNumber(range.second, kMessageDigits) +
+                               ") must be finite with min < max");
     }
 }
 
@@ -71,7 +69,8 @@ void CheckHeightfieldShape(const Heightfield& hf, const std::string& where) {
 
 void ConvertAndMaskHeights(Heightfield& hf, double scale, double offset, double absurdHeight) {
     if (!(absurdHeight > 0.0)) {
-        throw Error(hf.sourcePath, "absurdHeight " + FormatNumber(absurdHeight) + " must be > 0");
+        throw Error(hf.sourcePath,
+                    "absurdHeight " + FormatNumber(absurdHeight, kMessageDigits) + " must be > 0");
     }
     const bool identity = scale == 1.0 && offset == 0.0;
     for (size_t i = 0; i < hf.z.size(); ++i) {
@@ -91,8 +90,9 @@ void ConvertAndMaskHeights(Heightfield& hf, double scale, double offset, double 
         throw Error(hf.sourcePath, "no valid cells: all " + std::to_string(hf.CellCount()) +
                                        " cells are nodata (" + std::to_string(hf.masked.nodata) +
                                        "), NaN/infinite (" + std::to_string(hf.masked.notFinite) +
-                                       ") or beyond absurdHeight " + FormatNumber(absurdHeight) +
-                                       " m (" + std::to_string(hf.masked.absurd) + ")");
+                                       ") or beyond absurdHeight " +
+                                       FormatNumber(absurdHeight, kMessageDigits) + " m (" +
+                                       std::to_string(hf.masked.absurd) + ")");
     }
 }
 

@@ -8,15 +8,13 @@
 #include <sstream>
 
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 
 namespace strata {
 
 std::string Estimate::Format() const {
-    std::ostringstream s;
-    s.precision(4);
-    s << mean;
-    if (std::isfinite(standardError)) s << " +- " << standardError;
-    return s.str();
+    return FormatNumber(mean, 4) +
+           (std::isfinite(standardError) ? " +- " + FormatNumber(standardError, 4) : "");
 }
 
 Estimate EstimateOf(const std::vector<double>& values) {

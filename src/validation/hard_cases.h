@@ -171,9 +171,6 @@ double WaterHammerCompression(const SphParams& sph, double speed);
 /// Dissolved rock volume per layer (m^3): dissolved particles times the rock voxel volume.
 std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, double voxelVolume);
 
-/// A number with `digits` significant digits, for tables and targets.
-std::string Num(double v, int digits = 3);
-
 /// The hard cases, each measured (tests read the checks) and as a validation scene.
 HardCaseReport MeasureHardWaves(const ValidationOptions& options);
 HardCaseReport MeasureHardImpact(const ValidationOptions& options);

@@ -7,16 +7,10 @@
 #include <sstream>
 
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/validation/hard_cases.h"
 
 namespace strata {
-
-std::string Num(double v, int digits) {
-    std::ostringstream s;
-    s.precision(digits);
-    s << v;
-    return s.str();
-}
 
 double TaitElasticEnergy(const SphParams& sph, double rho) {
     // p / rho'^2 = (1 / rho0) (B s^(gamma-2) - (B - p_b) s^-2) in s = rho' / rho0 wherever p > 0,
@@ -203,8 +197,8 @@ ValidationResult HardCaseReport::ToResult(const ValidationOptions& options) cons
         // Counts print as integers, measurements with 4 significant digits.
         const bool count = c.value == std::floor(c.value) && std::fabs(c.value) < 1e9;
         t << "    " << (c.pass ? "ok   " : "FAIL ") << c.what << " = "
-          << (count ? std::to_string(long(c.value)) : Num(c.value, 4)) << "  (target " << c.target
-          << ")\n";
+          << (count ? std::to_string(long(c.value)) : FormatNumber(c.value, 4)) << "  (target "
+          << c.target << ")\n";
     }
     for (const HardCheck& c : checks)
         if (!c.openProblem.empty())

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/format_number.h"
 #include "src/scene/lattice.h"
 #include "src/validation/dam_break_scene.h"
 #include "src/validation/hard_cases.h"
@@ -56,7 +57,7 @@ HardCaseReport MeasureHardCflEdge(const ValidationOptions& options) {
         c.sph.cflNumber = cfl;
         MonitorOptions m;
         m.sampleInterval = 0.02;
-        rep.runs.push_back(RunMonitored("cfl " + Num(cfl, 2), c, particles, endTime, m));
+        rep.runs.push_back(RunMonitored("cfl " + FormatNumber(cfl, 2), c, particles, endTime, m));
         const RunRecord& run = rep.runs.back();
         // Stable: finished clean, no energy created (a dam break released from rest only
         // dissipates kinetic + potential + elastic energy; 1 % of E_pot allows for round-off
@@ -91,7 +92,7 @@ HardCaseReport MeasureHardCflEdge(const ValidationOptions& options) {
             rep.Check("cfl 0.4 (reference) stable", stable, "1 (the scene itself is sound)",
                       stable);
         } else {
-            rep.Check("cfl " + Num(cfl, 2) + " stable or stopped with a clear error",
+            rep.Check("cfl " + FormatNumber(cfl, 2) + " stable or stopped with a clear error",
                       o != Outcome::SilentFailure, "1 (never a silent wrong result)",
                       o != Outcome::SilentFailure);
         }

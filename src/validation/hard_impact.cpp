@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/format_number.h"
 #include "src/scene/lattice.h"
 #include "src/validation/hard_cases.h"
 
@@ -103,11 +104,12 @@ HardCaseReport MeasureHardImpact(const ValidationOptions& options) {
               contactTime > 0.0 && freeFallError <= 0.01);
     rep.Check("energy above its start", run.EnergyGrowth(), "<= 0.01 of E_pot (none created)",
               run.EnergyGrowth() <= 0.01);
-    rep.Check("worst particle compression", run.worstCompression,
-              "<= water hammer at vmax, (1 + gamma vmax / c0)^(1/gamma) - 1 = " + Num(hammer),
-              run.worstCompression <= hammer);
+    rep.Check(
+        "worst particle compression", run.worstCompression,
+        "<= water hammer at vmax, (1 + gamma vmax / c0)^(1/gamma) - 1 = " + FormatNumber(hammer, 3),
+        run.worstCompression <= hammer);
     rep.Check("max speed", run.maxSpeed,
-              "<= v + sqrt(2 c0 v) = " + Num(jetBound) + " m/s (splash jets)",
+              "<= v + sqrt(2 c0 v) = " + FormatNumber(jetBound, 3) + " m/s (splash jets)",
               run.maxSpeed <= jetBound);
     std::ostringstream n;
     n << "  impact speed at first contact (t = " << contactTime << " s) " << contactSpeed

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/format_number.h"
 #include "src/validation/hard_cases.h"
 #include "src/validation/still_tank_scene.h"
 
@@ -93,7 +94,7 @@ HardCaseReport MeasureHardLongRun(const ValidationOptions& options) {
     rep.Check("steps run", double(run.steps), "= " + std::to_string(kSteps) + ", no error",
               run.steps == kSteps && run.Clean());
     rep.Check("worst compression", run.worstCompression,
-              "<= 2 x hydrostatic floor compression = " + Num(2 * staticCompression),
+              "<= 2 x hydrostatic floor compression = " + FormatNumber(2 * staticCompression, 3),
               run.worstCompression <= 2.0 * staticCompression);
     // A closed viscous tank released from rest cannot gain kinetic + potential + elastic
     // energy; 1e-4 of the potential energy is the float round-off of the positions it is summed

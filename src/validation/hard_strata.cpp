@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/scene/scene_builder.h"
 #include "src/validation/hard_cases.h"
 
@@ -223,7 +224,8 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
     // water hammer of the fastest flow.
     const double hammer = WaterHammerCompression(scene.sim.sph, run.maxSpeed);
     rep.Check("worst particle compression", run.worstCompression,
-              "<= water hammer at vmax = " + Num(hammer), run.worstCompression <= hammer);
+              "<= water hammer at vmax = " + FormatNumber(hammer, 3),
+              run.worstCompression <= hammer);
     std::ostringstream n;
     n << "  strata model on E0 = 0: " << (refusal.empty() ? "accepted" : refusal) << "\n";
     n << "  E0 = 0: " << instantDissolved << " of " << perLayer[kInstant] << " dissolved, "

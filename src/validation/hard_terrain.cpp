@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/export/eroded_surface.h"
 #include "src/scene/scene_builder.h"
 #include "src/validation/hard_cases.h"
@@ -169,12 +170,13 @@ HardCaseReport MeasureHardTerrain(const ValidationOptions& options) {
         rep.Check(k.label + ": finished clean", k.run.Clean(), "1 (no error, no NaN, nothing lost)",
                   k.run.Clean());
         rep.Check(k.label + ": max speed", k.run.maxSpeed,
-                  "<= sqrt(2 g H) + A T / pi = " + Num(k.speedBound) + " m/s",
+                  "<= sqrt(2 g H) + A T / pi = " + FormatNumber(k.speedBound, 3) + " m/s",
                   k.run.maxSpeed <= k.speedBound);
         rep.Check(k.label + ": mean compression", k.run.worstMeanCompression, "<= 0.01",
                   k.run.worstMeanCompression <= 0.01);
         rep.Check(k.label + ": worst particle compression", k.run.worstCompression,
-                  "<= water hammer at vmax = " + Num(k.hammer), k.run.worstCompression <= k.hammer);
+                  "<= water hammer at vmax = " + FormatNumber(k.hammer, 3),
+                  k.run.worstCompression <= k.hammer);
     }
     const TerrainCase& h = cases[0];
     rep.Check("nodata: masked lattice columns", double(h.maskedColumns),

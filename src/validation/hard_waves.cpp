@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/format_number.h"
 #include "src/scene/scene_builder.h"
 #include "src/validation/hard_cases.h"
 
@@ -78,12 +79,13 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
     rep.Check("mean compression", run.worstMeanCompression, "<= 0.01 (WCSPH, M^2 at c0 = 10 v)",
               run.worstMeanCompression <= 0.01);
     rep.Check("finished clean", run.Clean(), "1 (no error, no NaN, nothing lost)", run.Clean());
-    rep.Check("max speed", run.maxSpeed, "<= sqrt(2 g H) + A T / pi = " + Num(bound) + " m/s",
+    rep.Check("max speed", run.maxSpeed,
+              "<= sqrt(2 g H) + A T / pi = " + FormatNumber(bound, 3) + " m/s",
               run.maxSpeed <= bound);
     rep.Check("worst particle compression", run.worstCompression, "<= 0.05",
               run.worstCompression <= 0.05);
     rep.Check("c0 = 30 m/s: finished clean", preset.Clean(), "1", preset.Clean());
-    rep.Check("c0 = 30 m/s: max speed", preset.maxSpeed, "<= " + Num(bound) + " m/s",
+    rep.Check("c0 = 30 m/s: max speed", preset.maxSpeed, "<= " + FormatNumber(bound, 3) + " m/s",
               preset.maxSpeed <= bound);
     std::ostringstream n;
     const double staticAt30 = std::pow(1.0 + 7.0 * g * (kLevel - kSeabed) / 900.0, 1.0 / 7) - 1;
