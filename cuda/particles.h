@@ -24,7 +24,7 @@ STRATA_HD inline bool IsSolid(int kind) { return kind == 1 || kind == 2; }
 struct HostParticles {
     std::vector<Vec4> pos;           ///< x, y, z, kind
     std::vector<Vec4> vel;           ///< vx, vy, vz, unused
-    std::vector<float> activation;   ///< activation energy E0 (m^2/s, see dissolution.h)
+    std::vector<float> activation;   ///< E0 (J/kg = m^2/s^2, cuda/dissolution_params.h)
     std::vector<float> energy;       ///< accumulated excitation E_s
     std::vector<int32_t> layer;      ///< stratum index for solute/boundary, -1 for fluid
     std::vector<float> dissolvedAt;  ///< simulated time of dissolution, -1 while solid

@@ -1,4 +1,4 @@
-// Mesh: bounds, area-weighted vertex normals, signed volume and winding flips.
+// Mesh: bounds, area-weighted vertex normals, signed volume and skirts.
 #include "render/mesh.h"
 
 #include <algorithm>
@@ -122,11 +122,6 @@ void AddSkirt(Mesh& mesh, float baseZ) {
         mesh.normals[first + 2 * k] = n;
         mesh.normals[first + 2 * k + 1] = n;
     }
-}
-
-void FlipWinding(Mesh& mesh) {
-    for (auto& tri : mesh.triangles) std::swap(tri[1], tri[2]);
-    for (auto& n : mesh.normals) n = {-n[0], -n[1], -n[2]};
 }
 
 }  // namespace strata::render

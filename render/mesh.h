@@ -50,7 +50,4 @@ double SignedVolume(const Mesh& mesh);
 /// their indices.
 void AddSkirt(Mesh& mesh, float baseZ);
 
-/// Reverses the winding of every triangle and negates the normals.
-void FlipWinding(Mesh& mesh);
-
 }  // namespace strata::render

@@ -12,7 +12,6 @@ struct GlobalOptions {
 };
 
 void AddValidateCommand(CLI::App& app, GlobalOptions& global);
-void AddBenchCommand(CLI::App& app, GlobalOptions& global);
 void AddErodeCommand(CLI::App& app, GlobalOptions& global);
 void AddPresetsCommand(CLI::App& app, GlobalOptions& global);
 void AddCalibrateCommand(CLI::App& app, GlobalOptions& global);

@@ -112,10 +112,6 @@ struct HardCheck {
     double value = 0.0;
     std::string target;
     bool pass = false;
-    /// A known open problem (the scene FAILs on it): why, and the value the test suite holds
-    /// it to meanwhile, so that it cannot get worse unnoticed.
-    std::string openProblem;
-    double guard = 0.0;
 };
 
 /// A hard case's table, runs and checks; becomes the ValidationResult (all checks must pass).
@@ -127,12 +123,7 @@ struct HardCaseReport {
     std::string notes;  ///< lines after the checks
 
     void Check(const std::string& what, double value, const std::string& target, bool pass) {
-        checks.push_back({what, value, target, pass, "", 0.0});
-    }
-    /// A check that is a known open problem where it fails: `why`, and the test's guard.
-    void CheckOpen(const std::string& what, double value, const std::string& target, bool pass,
-                   const std::string& why, double guard) {
-        checks.push_back({what, value, target, pass, pass ? "" : why, guard});
+        checks.push_back({what, value, target, pass});
     }
     /// Table: header, runs, checks (each marked ok/FAIL), notes. The verdict's metric is the
     /// first check's; the target adds how many checks passed. Writes the runs to csvPath.

@@ -200,9 +200,6 @@ ValidationResult HardCaseReport::ToResult(const ValidationOptions& options) cons
           << (count ? std::to_string(long(c.value)) : FormatNumber(c.value, 4)) << "  (target "
           << c.target << ")\n";
     }
-    for (const HardCheck& c : checks)
-        if (!c.openProblem.empty())
-            t << "  open problem (" << c.what << "): " << c.openProblem << "\n";
     t << notes;
     r.table = t.str();
     r.pass = !checks.empty() && passed == int(checks.size());

@@ -1,6 +1,7 @@
 // Driving forces (current governor, waves, river recycling) and the stability stops.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cuda/simulation.h"
@@ -139,15 +140,31 @@ TEST(Stability, SceneTooLargeForMemoryIsRefused) {
     }
 }
 
-TEST(Stability, AdaptiveTimeStepRespectsCflAndReportsItsRange) {
+/// The first step's adaptive dt of the scene `particles`.
+float FirstStepDt(const SimulationConfig& config, const HostParticles& particles) {
+    Simulation sim(config, particles);
+    sim.Step();
+    return sim.stats().lastDt;
+}
+
+/// The WCSPH step follows the fastest particle, dt = C h / (c0 + vmax): one fluid particle
+/// moving at the speed of sound halves the step the water takes at rest, and a slower one
+/// shortens it less.
+TEST(Stability, AdaptiveTimeStepShrinksWhenAParticleIsFast) {
     HostParticles p;
-    SimulationConfig c = SmallDamBreak(p);
-    Simulation sim(c, p);
-    sim.AdvanceTo(0.2);
-    const TimeStepStats& s = sim.stats();
-    EXPECT_GT(s.dtMin, 0.0f);
-    EXPECT_LE(s.dtMin, s.dtMax);
-    EXPECT_LE(s.dtMax, c.sph.cflNumber * c.sph.supportRadius / c.sph.soundSpeed * 1.0001f);
+    const SimulationConfig c = SmallDamBreak(p);
+    const float atRest = FirstStepDt(c, p);
+    const size_t fluid =
+        size_t(std::find_if(p.pos.begin(), p.pos.end(),
+                            [](const Vec4& x) { return KindOf(x) == int(ParticleKind::Fluid); }) -
+               p.pos.begin());
+    ASSERT_LT(fluid, p.pos.size());
+    p.vel[fluid] = {c.sph.soundSpeed, 0, 0, 0};
+    const float atSoundSpeed = FirstStepDt(c, p);
+    p.vel[fluid] = {0, 0.25f * c.sph.soundSpeed, 0, 0};
+    const float atQuarter = FirstStepDt(c, p);
+    EXPECT_NEAR(atSoundSpeed / atRest, 0.5f, 1e-4f) << atRest << " s at rest";
+    EXPECT_NEAR(atQuarter / atRest, 0.8f, 1e-4f) << atRest << " s at rest";
 }
 
 }  // namespace
