@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "src/cli/commands.h"
+#include "src/cli/option_checks.h"
 #include "src/common/error.h"
 #include "src/validation/calibration.h"
 #include "src/validation/dissolution_scene.h"
@@ -27,11 +28,14 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
     CLI::App* sub = app.add_subcommand(
         "calibrate",
         "Fit T = exp(alpha E0) / (theta S^beta) in the stirred tank; E0 for a target time");
-    sub->add_option("--shapes", opts->shapes, "Shapes to run: sphere, cube, spiky, cylinder, plate")
+    const std::vector<std::string> shapeNames = {"sphere", "cube", "spiky", "cylinder", "plate"};
+    sub->add_option("--shapes", opts->shapes, "Shapes to run (comma-separated)")
         ->delimiter(',')
+        ->check(CLI::IsMember(shapeNames))
         ->capture_default_str();
     sub->add_option("--activation", opts->activations, "Activation energies E0 (m^2/s^2)")
         ->delimiter(',')
+        ->check(kPositive)
         ->capture_default_str();
     sub->add_option("--resolution", opts->resolution,
                     "Fluid particles across the rock's side L = 0.1 m (even; multiples of 8 "
@@ -42,24 +46,23 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
                     "mean (the stirred tank is chaotic: one run's T95 scatters by ~5 %)")
         ->check(CLI::Range(1, 64))
         ->capture_default_str();
-    sub->add_option("--device", opts->device, "auto|cpu|cuda")->capture_default_str();
+    AddDeviceOption(sub, opts->device);
     sub->add_option("--target-time", opts->targetTime,
-                    "Dissolution time T (s, to 95 % dissolved) to find E0 for");
+                    "Dissolution time T (s, to 95 % dissolved) to find E0 for")
+        ->check(kNonNegative);
     auto* shapeOpt = sub->add_option("--target-shape", opts->targetShape,
                                      "Shape whose surface S the target applies to")
+                         ->check(CLI::IsMember(shapeNames))
                          ->capture_default_str();
     sub->add_option("--surface", opts->surface,
                     "S / V^(2/3) of your own rock, instead of --target-shape")
+        ->check(kNonNegative)
         ->excludes(shapeOpt);
     sub->add_option("--csv", opts->csv, "Write E0, S and T of every run to this CSV file");
     sub->callback([opts, &global] {
         if (opts->resolution < 4 || opts->resolution % 2 != 0)
             throw UsageError("--resolution", "must be an even number of at least 4");
         if (opts->shapes.empty()) throw UsageError("--shapes", "give at least one shape");
-        for (float e : opts->activations)
-            if (!(e > 0.0f)) throw UsageError("--activation", "energies must be positive");
-        if (opts->targetTime < 0.0 || opts->surface < 0.0)
-            throw UsageError("--target-time", "times and surfaces must be positive");
         std::vector<RockShape> shapes;
         for (const std::string& name : opts->shapes) shapes.push_back(ParseRockShape(name));
         const double targetSurface = opts->surface > 0.0

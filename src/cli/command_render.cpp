@@ -1,7 +1,6 @@
 // `strata render IN OUT.png`: off-screen PNG renders (orbit, hillshade, depth, before/after).
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -14,6 +13,7 @@
 #include "render/vdb_mesh.h"
 #include "render/views.h"
 #include "src/cli/commands.h"
+#include "src/cli/option_checks.h"
 #include "src/common/error.h"
 #include "src/terrain/gdal_heightfield.h"
 
@@ -63,20 +63,8 @@ Heightfield LoadHeightfield(const std::string& path, const RenderCommandOptions&
     return ReadHeightfield(path, read);
 }
 
-void CheckOptions(const RenderCommandOptions& o) {
-    static const std::vector<std::string> kViews = {"orbit", "hillshade", "depth", "before-after"};
-    if (std::find(kViews.begin(), kViews.end(), o.view) == kViews.end()) {
-        throw UsageError(
-            "--view", "expected orbit, hillshade, depth or before-after, got \"" + o.view + "\"");
-    }
-    if (!(o.fov > 1.0 && o.fov < 170.0)) throw UsageError("--fov", "must be in (1, 170) degrees");
-    if (!(o.distance >= 0.0)) throw UsageError("--distance", "must be >= 0 (0 = fit the view)");
-    if (!(std::fabs(o.elevation) <= 90.0)) throw UsageError("--elevation", "must be in [-90, 90]");
-    if (!(o.sunElevation >= 0.0 && o.sunElevation <= 90.0)) {
-        throw UsageError("--sun-elevation", "must be in [0, 90]");
-    }
-    if (!(o.exaggeration > 0.0)) throw UsageError("--exaggeration", "must be > 0");
-    if (!(o.rawCellSize > 0.0)) throw UsageError("--cell-size", "must be > 0");
+/// What the options' own checks (CLI11 validators) cannot see: combinations of options.
+void CheckOptionCombinations(const RenderCommandOptions& o) {
     if ((o.view == "depth" || o.view == "before-after") && o.after.empty()) {
         throw UsageError("--after", "the " + o.view + " view needs --after FILE");
     }
@@ -150,24 +138,34 @@ void AddRenderCommand(CLI::App& app, GlobalOptions& global) {
     sub->add_option("IN", opts->input, "Heightfield raster (any GDAL format, .r16/.r32) or .vdb")
         ->required();
     sub->add_option("OUT", opts->output, "PNG file to write (atomically)")->required();
-    sub->add_option("--view", opts->view, "orbit|hillshade|depth|before-after")
+    sub->add_option("--view", opts->view, "What to draw")
+        ->check(CLI::IsMember({"orbit", "hillshade", "depth", "before-after"}))
         ->capture_default_str();
     sub->add_option("--size", opts->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     sub->add_option("--azimuth", opts->azimuth,
                     "Camera compass direction from the target, degrees (180 = from the south)")
         ->capture_default_str();
     sub->add_option("--elevation", opts->elevation, "Camera elevation, degrees")
+        ->check(CLI::Range(-90.0, 90.0))
+        ->check(kNotNan)
         ->capture_default_str();
     sub->add_option("--distance", opts->distance, "Camera distance, metres (0 = fit the view)")
+        ->check(kNonNegative)
         ->capture_default_str();
-    sub->add_option("--fov", opts->fov, "Vertical field of view, degrees")->capture_default_str();
+    sub->add_option("--fov", opts->fov, "Vertical field of view, degrees")
+        ->check(CLI::Range(1.0, 170.0))
+        ->check(kNotNan)
+        ->capture_default_str();
     sub->add_option("--sun-azimuth", opts->sunAzimuth, "Compass direction towards the sun")
         ->capture_default_str();
     sub->add_option("--sun-elevation", opts->sunElevation, "Sun elevation, degrees")
+        ->check(CLI::Range(0.0, 90.0))
+        ->check(kNotNan)
         ->capture_default_str();
     CLI::Option* water =
         sub->add_option("--water-level", opts->waterLevel, "Draw a water surface at this z (m)");
     sub->add_option("--exaggeration", opts->exaggeration, "Vertical exaggeration")
+        ->check(kPositive)
         ->capture_default_str();
     sub->add_option("--vdb", opts->vdb, "Also draw the solid of this .vdb (orbit view)");
     sub->add_option("--grid", opts->grid, "Grid name in .vdb files")->capture_default_str();
@@ -175,10 +173,11 @@ void AddRenderCommand(CLI::App& app, GlobalOptions& global) {
                     "Eroded heightfield for --view depth (IN - AFTER) and before-after");
     sub->add_option("--raw-size", opts->rawSize, "WIDTHxHEIGHT of .r16/.r32 raw inputs");
     sub->add_option("--cell-size", opts->rawCellSize, "Metres per cell of raw inputs")
+        ->check(kPositive)
         ->capture_default_str();
     sub->callback([opts, water, &global] {
         opts->hasWater = water->count() > 0;
-        CheckOptions(*opts);
+        CheckOptionCombinations(*opts);
         const render::Image image = Render(*opts);
         render::WritePng(opts->output, image);
         if (!global.quiet) {

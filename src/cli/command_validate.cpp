@@ -3,6 +3,7 @@
 
 #include "cuda/simulation.h"
 #include "src/cli/commands.h"
+#include "src/cli/option_checks.h"
 #include "src/common/error.h"
 #include "src/validation/validation.h"
 
@@ -28,7 +29,7 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
     auto opts = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand("validate", "Run a physics validation scene");
     sub->add_option("name", opts->name, "Validation scene (see --list)");
-    sub->add_option("--device", opts->device, "auto|cpu|cuda")->capture_default_str();
+    AddDeviceOption(sub, opts->device);
     sub->add_option("--csv", opts->csv, "Write the simulated series to this CSV file");
     sub->add_option("--resolution", opts->resolution,
                     "Particles across the scene's reference length (0 = default)");
@@ -41,8 +42,10 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global) {
         ->check(CLI::Range(1, 8))
         ->capture_default_str();
     sub->add_option("--cfl", opts->cfl, "CFL number of the adaptive time step (0 = default)")
-        ->check(CLI::Range(0.0f, 1.0f));
-    sub->add_option("--solver", opts->solver, "Pressure solver: wcsph|dfsph (fluid scenes)")
+        ->check(CLI::Range(0.0f, 1.0f))
+        ->check(kNotNan);
+    sub->add_option("--solver", opts->solver, "Pressure solver (fluid scenes)")
+        ->check(CLI::IsMember({"wcsph", "dfsph"}))
         ->capture_default_str();
     sub->add_flag("--list", opts->list, "List the validation scenes");
     sub->callback([opts, &global] {

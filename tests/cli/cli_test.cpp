@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/cli/run_strata.h"
 
@@ -37,6 +40,21 @@ TEST(Cli, SoluteRefinementBelongsToSamplingOnly) {
     EXPECT_TRUE(Contains(r.output, "sampling")) << r.output;
     const RunResult none = RunStrata("validate sampling --realizations 0 --solute-refinement 9");
     EXPECT_EQ(none.exitCode, 2) << none.output;  // outside 1..8
+}
+
+/// Out-of-range numbers, NaN and unknown choices stop at parsing, with the option named.
+TEST(Cli, BadOptionValuesAreUsageErrorsNamingTheOption) {
+    for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+             {"validate hydrostatic --solver sph", "--solver"},
+             {"validate hydrostatic --device gpu", "--device"},
+             {"validate hydrostatic --cfl nan", "--cfl"},
+             {"calibrate --shapes cube,ball", "--shapes"},
+             {"calibrate --activation 0.1,-2", "--activation"},
+             {"calibrate --target-time nan", "--target-time"}}) {
+        const RunResult r = RunStrata(args);
+        EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.output;
+        EXPECT_TRUE(Contains(r.output, option + ": ")) << args << "\n" << r.output;
+    }
 }
 
 TEST(Cli, PresetsListNamesEveryBuiltin) {

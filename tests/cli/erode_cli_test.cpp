@@ -85,6 +85,18 @@ TEST(CliRender, BadSizeIsAUsageError) {
     EXPECT_EQ(r.exitCode, 2) << r.output;
 }
 
+TEST(CliRender, OutOfRangeViewOptionsAreUsageErrorsNamingTheOption) {
+    const std::string out = Scratch("render_bad").string() + "/x.png";
+    for (const std::string option : {"--fov 170.5", "--elevation -91", "--sun-elevation nan",
+                                     "--exaggeration 0", "--distance -1", "--view side"}) {
+        const RunResult r = RunStrata("render " + kDem + " " + out + " " + option);
+        EXPECT_EQ(r.exitCode, 2) << option << "\n" << r.output;
+        EXPECT_TRUE(Contains(r.output, option.substr(0, option.find(' ')) + ": ")) << option << "\n"
+                                                                                   << r.output;
+        EXPECT_FALSE(fs::exists(out)) << option;
+    }
+}
+
 TEST(CliRender, RendersARealDem) {
     const fs::path out = Scratch("render_ok") / "dem.png";
     const RunResult r = RunStrata("render " + kDem + " " + out.string() + " --size 160x120");
