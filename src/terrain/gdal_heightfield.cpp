@@ -5,6 +5,7 @@
 #include <cpl_error.h>
 #include <cpl_string.h>
 #include <gdal_priv.h>
+#include <gdal_utils.h>
 #include <ogr_spatialref.h>
 
 #include <algorithm>
@@ -86,49 +87,47 @@ bool ListHas(const char* list, const std::string& word) {
     return false;
 }
 
-struct Window {
-    int xoff = 0, yoff = 0, width = 0, height = 0;
-};
-
-/// Checks a pixel window lies inside the raster; `field` names the option it came from.
-Window CheckWindow(double xoff, double yoff, double width, double height, int rasterWidth,
-                   int rasterHeight, const std::string& field, const std::string& path) {
-    if (!(xoff >= 0 && yoff >= 0 && width >= 1 && height >= 1 && xoff + width <= rasterWidth &&
-          yoff + height <= rasterHeight)) {
-        throw Error(path, field + " gives the pixel window xoff " +
-                              FormatNumber(xoff, kMessageDigits) + " yoff " +
-                              FormatNumber(yoff, kMessageDigits) + " xsize " +
-                              FormatNumber(width, kMessageDigits) + " ysize " +
-                              FormatNumber(height, kMessageDigits) + ", which is not inside the " +
-                              std::to_string(rasterWidth) + " x " + std::to_string(rasterHeight) +
-                              " raster");
-    }
-    return {int(xoff), int(yoff), int(width), int(height)};
-}
-
-/// The pixel window of the read: the whole raster, srcWin, or projWin rounded like
-/// gdal_translate rounds it for nearest-neighbour sampling.
-Window ReadWindow(const HeightfieldReadOptions& options, const GeoReference& geo, int rasterWidth,
-                  int rasterHeight, const std::string& path) {
+/// The GDALTranslate arguments of the read's window, "-srcwin ..." or "-projwin ...", or none
+/// for the whole raster; throws where the window cannot apply to `ds`.
+std::vector<std::string> WindowArguments(const HeightfieldReadOptions& options, GDALDataset& ds,
+                                         const std::string& path) {
     if (options.srcWin && options.projWin) throw Error(path, "give srcWin or projWin, not both");
+    std::vector<std::string> args;
     if (options.srcWin) {
-        const auto [xoff, yoff, width, height] = *options.srcWin;
-        return CheckWindow(xoff, yoff, width, height, rasterWidth, rasterHeight, "srcWin", path);
-    }
-    if (options.projWin) {
-        const auto& gt = geo.geotransform;
-        if (!geo.hasGeotransform)
+        args.push_back("-srcwin");
+        for (int v : *options.srcWin) args.push_back(std::to_string(v));
+    } else if (options.projWin) {
+        std::array<double, 6> gt{};
+        if (ds.GetGeoTransform(gt.data()) != CE_None)
             throw Error(path, "projWin needs a geotransform; this raster has none");
         if (gt[2] != 0.0 || gt[4] != 0.0) {
             throw Error(path, "projWin needs a north-up geotransform (no rotation); use srcWin");
         }
-        const auto [ulx, uly, lrx, lry] = *options.projWin;
-        return CheckWindow(
-            std::floor((ulx - gt[0]) / gt[1] + 0.001), std::floor((uly - gt[3]) / gt[5] + 0.001),
-            std::floor((lrx - ulx) / gt[1] + 0.5), std::floor((lry - uly) / gt[5] + 0.5),
-            rasterWidth, rasterHeight, "projWin", path);
+        args.push_back("-projwin");
+        for (double v : *options.projWin) args.push_back(FormatNumber(v, 17));
     }
-    return {0, 0, rasterWidth, rasterHeight};
+    return args;
+}
+
+/// Band `band` of `src` inside the window `windowArgs` (see WindowArguments) as a one-band MEM
+/// dataset, cut by GDALTranslate exactly as gdal_translate cuts it (projWin rounded to whole
+/// pixels, the geotransform shifted). A window not wholly inside the raster is an error
+/// (-epo, -eco); `field` ("srcWin" or "projWin") prefixes GDAL's message.
+DatasetPtr TranslateWindow(GDALDataset& src, int band, std::vector<std::string> windowArgs,
+                           const std::string& field, const std::string& path) {
+    std::vector<std::string> args = {"-of", "MEM", "-b", std::to_string(band), "-epo"};
+    args.insert(args.end(), windowArgs.begin(), windowArgs.end());
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    GdalErrorCapture errors;
+    std::unique_ptr<GDALTranslateOptions, void (*)(GDALTranslateOptions*)> options(
+        GDALTranslateOptionsNew(argv.data(), nullptr), GDALTranslateOptionsFree);
+    if (!options) throw Error(path, field + ": " + errors.Message());
+    DatasetPtr window(GDALDataset::FromHandle(
+        GDALTranslate("", GDALDataset::ToHandle(&src), options.get(), nullptr)));
+    if (!window) throw Error(path, field + ": " + errors.Message());
+    return window;
 }
 
 /// Sets hf.cellSizeX/Y in metres from the geotransform (converting degrees at the centre
@@ -328,6 +327,14 @@ Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOption
                     "units");
     }
 
+    // A window is cut out by GDALTranslate as a one-band MEM dataset, which is then read whole.
+    const std::vector<std::string> windowArgs = WindowArguments(options, *ds, path);
+    if (!windowArgs.empty()) {
+        ds = TranslateWindow(*ds, options.band, windowArgs, options.srcWin ? "srcWin" : "projWin",
+                             path);
+        band = ds->GetRasterBand(1);
+    }
+
     Heightfield hf;
     hf.sourcePath = path;
     hf.sourceDataType = typeName;
@@ -342,26 +349,20 @@ Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOption
         hf.geo.geographic = srs->IsGeographic();
     }
 
-    const Window win = ReadWindow(options, hf.geo, rasterWidth, rasterHeight, path);
-    hf.width = win.width;
-    hf.height = win.height;
-    if (hf.geo.hasGeotransform) {
-        auto& gt = hf.geo.geotransform;
-        gt[0] += win.xoff * gt[1] + win.yoff * gt[2];
-        gt[3] += win.xoff * gt[4] + win.yoff * gt[5];
-    }
+    hf.width = ds->GetRasterXSize();
+    hf.height = ds->GetRasterYSize();
     SetCellSize(hf, srs, options, path);
 
     hf.z.resize(hf.CellCount());
-    if (band->RasterIO(GF_Read, win.xoff, win.yoff, win.width, win.height, hf.z.data(), win.width,
-                       win.height, GDT_Float32, 0, 0, nullptr) != CE_None) {
+    if (band->RasterIO(GF_Read, 0, 0, hf.width, hf.height, hf.z.data(), hf.width, hf.height,
+                       GDT_Float32, 0, 0, nullptr) != CE_None) {
         throw Error(path,
                     "cannot read band " + std::to_string(options.band) + ": " + errors.Message());
     }
     hf.valid.assign(hf.CellCount(), 1);
     if (!(band->GetMaskFlags() & GMF_ALL_VALID)) {
-        if (band->GetMaskBand()->RasterIO(GF_Read, win.xoff, win.yoff, win.width, win.height,
-                                          hf.valid.data(), win.width, win.height, GDT_Byte, 0, 0,
+        if (band->GetMaskBand()->RasterIO(GF_Read, 0, 0, hf.width, hf.height, hf.valid.data(),
+                                          hf.width, hf.height, GDT_Byte, 0, 0,
                                           nullptr) != CE_None) {
             throw Error(path, "cannot read the nodata mask of band " +
                                   std::to_string(options.band) + ": " + errors.Message());
