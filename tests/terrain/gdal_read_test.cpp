@@ -12,6 +12,7 @@
 #include "src/terrain/gdal_heightfield.h"
 #include "src/terrain/heightfield_info.h"
 #include "test_rasters.h"
+#include "tests/common/expect_error.h"
 
 namespace strata {
 namespace {
@@ -27,13 +28,7 @@ const std::string kJacksboro = TerrainPath("jacksboro_fault_tn_srtm3.tif");
 /// Runs ReadHeightfield, expecting a strata::Error at `path` whose message contains `field`.
 void ExpectReadError(const std::string& path, const HeightfieldReadOptions& options,
                      const std::string& field) {
-    try {
-        ReadHeightfield(path, options);
-        ADD_FAILURE() << "no error for " << path << " (" << field << ")";
-    } catch (const Error& e) {
-        EXPECT_EQ(e.where(), path);
-        EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
+    test::ExpectError([&] { ReadHeightfield(path, options); }, path, field);
 }
 
 std::vector<double> Iota(int n, double start = 100.0, double step = 1.5) {

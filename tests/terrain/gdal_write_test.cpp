@@ -10,6 +10,7 @@
 #include "src/common/error.h"
 #include "src/terrain/gdal_heightfield.h"
 #include "test_rasters.h"
+#include "tests/common/expect_error.h"
 
 namespace strata {
 namespace {
@@ -21,17 +22,7 @@ using Names = std::vector<std::string>;
 
 const std::string kKagwene = TerrainPath("kagwene_cameroon_30m_utm32n.tif");
 
-/// Runs `call`, expecting a strata::Error at `where` whose message contains `field`.
-template <class Call>
-void ExpectError(Call call, const std::string& where, const std::string& field) {
-    try {
-        call();
-        ADD_FAILURE() << "no error for " << where << " (" << field << ")";
-    } catch (const Error& e) {
-        EXPECT_EQ(e.where(), where);
-        EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
-}
+using test::ExpectError;
 
 std::string FileBytes(const std::string& path) {
     std::ostringstream bytes;

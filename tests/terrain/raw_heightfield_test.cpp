@@ -10,6 +10,7 @@
 
 #include "src/common/error.h"
 #include "test_rasters.h"
+#include "tests/common/expect_error.h"
 
 namespace strata {
 namespace {
@@ -26,17 +27,7 @@ Heightfield Ramp(int width, int height) {
     return hf;
 }
 
-/// Runs `call`, expecting a strata::Error at `where` whose message contains `field`.
-template <class Call>
-void ExpectError(Call call, const std::string& where, const std::string& field) {
-    try {
-        call();
-        ADD_FAILURE() << "no error for " << where << " (" << field << ")";
-    } catch (const Error& e) {
-        EXPECT_EQ(e.where(), where);
-        EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
-}
+using test::ExpectError;
 
 TEST(RawHeightfield, R32RoundTripIsBitExactAndInvalidCellsComeBackInvalid) {
     TempDir dir;
