@@ -294,7 +294,13 @@ int TunnelsClosedByFilling(const OccupancyGrid& rock, const std::vector<uint32_t
 }
 
 std::string Range(double a, double b) {
-    return "[" + FormatNumber(a, 6) + ", " + FormatNumber(b, 6) + "]";
+    // Appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on const char* + string&&.
+    std::string s = "[";
+    s += FormatNumber(a, 6);
+    s += ", ";
+    s += FormatNumber(b, 6);
+    s += "]";
+    return s;
 }
 
 }  // namespace
