@@ -18,11 +18,12 @@
 #include <string>
 #include <vector>
 
+#include "src/common/atomic_file.h"
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/erode/erode_run.h"
 #include "src/params/preset_io.h"
 #include "src/scene/terrain_generators.h"
-#include "src/terrain/atomic_file.h"
 #include "src/validation/validation.h"
 
 #if !defined(STRATA_SWEEP_PLOT_SCRIPT)
@@ -92,13 +93,8 @@ struct RunResult {
     double frontVsReference = kNaN;  ///< max |Z - Z_ref| / Z_ref over the series
 };
 
-/// "0.45" for 0.45, "16" for 16: short, locale-independent (no setlocale is called).
-std::string Num(double v, int digits = 4) {
-    if (std::isnan(v)) return "";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
-}
+/// A table or CSV cell: "0.45" for 0.45, "16" for 16, empty for NaN (not measured).
+std::string Num(double v, int digits = 4) { return std::isnan(v) ? "" : FormatNumber(v, digits); }
 
 std::string Join(const std::vector<std::string>& items, const std::string& sep) {
     std::string s;
@@ -111,17 +107,6 @@ std::string CsvText(std::string s) {
     for (char& c : s)
         if (c == ',' || c == '"' || c == '\n') c = c == ',' ? ';' : ' ';
     return "\"" + s + "\"";
-}
-
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-    AtomicOutput out(path);
-    {
-        std::ofstream f(out.TempPath(), std::ios::binary);
-        f << text;
-        f.flush();
-        if (!f) throw Error(path, "cannot write");
-    }
-    out.Commit();
 }
 
 // --- The solver axis ----------------------------------------------------------------------

@@ -4,14 +4,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 
+#include "src/common/atomic_file.h"
 #include "src/common/error.h"
-#include "src/terrain/atomic_file.h"
+#include "src/common/format_number.h"
 
 namespace strata {
 
@@ -19,14 +19,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Significant digits of the numbers in error messages: enough to tell two nearby values apart.
+constexpr int kMessageDigits = 10;
+
 constexpr double kMaxCellSize = 100000.0;  // 100 km
 constexpr unsigned kMaxR16 = 65535;
-
-std::string FormatNumber(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.10g", value);
-    return text;
-}
 
 /// True for a .r16 path, false for .r32; throws for anything else.
 bool IsR16(const std::string& path) {
@@ -43,7 +40,7 @@ bool IsR16(const std::string& path) {
 
 void CheckCellSize(double cellSize, const std::string& field, const std::string& where) {
     if (!(cellSize > 0.0 && cellSize <= kMaxCellSize)) {
-        throw Error(where, field + " " + FormatNumber(cellSize) +
+        throw Error(where, field + " " + FormatNumber(cellSize, kMessageDigits) +
                                " m is not a usable cell size (must be > 0 and <= 100 km)");
     }
 }
@@ -52,8 +49,9 @@ void CheckHeightRange(const HeightRange& range, const std::string& field,
                       const std::string& where) {
     if (!(std::isfinite(range.first) && std::isfinite(range.second) &&
           range.first < range.second)) {
-        throw Error(where, field + " (" + FormatNumber(range.first) + ", " +
-                               FormatNumber(range.second) + ") must be finite with min < max");
+        throw Error(where, field + " (" + FormatNumber(range.first, kMessageDigits) + ", " +
+                               FormatNumber(range.second, kMessageDigits) +
+                               ") must be finite with min < max");
     }
 }
 
@@ -71,7 +69,8 @@ void CheckHeightfieldShape(const Heightfield& hf, const std::string& where) {
 
 void ConvertAndMaskHeights(Heightfield& hf, double scale, double offset, double absurdHeight) {
     if (!(absurdHeight > 0.0)) {
-        throw Error(hf.sourcePath, "absurdHeight " + FormatNumber(absurdHeight) + " must be > 0");
+        throw Error(hf.sourcePath,
+                    "absurdHeight " + FormatNumber(absurdHeight, kMessageDigits) + " must be > 0");
     }
     const bool identity = scale == 1.0 && offset == 0.0;
     for (size_t i = 0; i < hf.z.size(); ++i) {
@@ -91,8 +90,9 @@ void ConvertAndMaskHeights(Heightfield& hf, double scale, double offset, double 
         throw Error(hf.sourcePath, "no valid cells: all " + std::to_string(hf.CellCount()) +
                                        " cells are nodata (" + std::to_string(hf.masked.nodata) +
                                        "), NaN/infinite (" + std::to_string(hf.masked.notFinite) +
-                                       ") or beyond absurdHeight " + FormatNumber(absurdHeight) +
-                                       " m (" + std::to_string(hf.masked.absurd) + ")");
+                                       ") or beyond absurdHeight " +
+                                       FormatNumber(absurdHeight, kMessageDigits) + " m (" +
+                                       std::to_string(hf.masked.absurd) + ")");
     }
 }
 
@@ -162,14 +162,14 @@ void WriteRawHeightfield(const Heightfield& hf, const std::string& path,
     CheckHeightfieldShape(hf, path);
     RefuseToOverwriteInput(path, hf.sourcePath);
 
-    std::vector<unsigned char> bytes;
+    std::string bytes;  // little-endian samples
     if (r16) {
         const std::vector<uint16_t> values =
             QuantiseHeights(hf, ResolveQuantisationRange(hf, range, kMaxR16, path), kMaxR16);
         bytes.reserve(values.size() * 2);
         for (uint16_t v : values) {
-            bytes.push_back(static_cast<unsigned char>(v & 0xff));
-            bytes.push_back(static_cast<unsigned char>(v >> 8));
+            bytes.push_back(static_cast<char>(v & 0xff));
+            bytes.push_back(static_cast<char>(v >> 8));
         }
     } else {
         bytes.reserve(hf.CellCount() * 4);
@@ -178,19 +178,12 @@ void WriteRawHeightfield(const Heightfield& hf, const std::string& path,
             uint32_t bits;
             std::memcpy(&bits, &value, sizeof bits);
             for (int shift = 0; shift < 32; shift += 8) {
-                bytes.push_back(static_cast<unsigned char>(bits >> shift));
+                bytes.push_back(static_cast<char>(bits >> shift));
             }
         }
     }
 
-    AtomicOutput output(path);
-    {
-        std::ofstream out(output.TempPath(), std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-        out.close();
-        if (!out) throw Error(path, "cannot write " + output.TempPath());
-    }
-    output.Commit();
+    WriteFileAtomically(path, bytes);
 }
 
 HeightRange ValidHeightRange(const Heightfield& hf, const std::string& where) {
