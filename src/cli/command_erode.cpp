@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "src/cli/commands.h"
+#include "src/cli/option_checks.h"
 #include "src/cli/progress_bar.h"
 #include "src/common/error.h"
 #include "src/erode/erode_run.h"
@@ -29,7 +30,7 @@ void AddErodeCommand(CLI::App& app, GlobalOptions& global) {
     sub->add_option("--masks", o->masksDir, "Write masks (erosion depth, exposed layer, ...) here");
     sub->add_option("--vdb", o->vdbPath, "Write the eroded solid as an OpenVDB level set");
     sub->add_option("--render", o->renderDir, "Write PNG renders here");
-    sub->add_option("--device", o->device, "auto|cpu|cuda")->capture_default_str();
+    AddDeviceOption(sub, o->device);
     sub->add_option("--seed", *seed, "Random seed (strata noise)");
     sub->add_option("--srcwin", *srcwin, "Pixel window: xoff yoff xsize ysize")->expected(4);
     sub->add_option("--projwin", *projwin, "Georeferenced window: ulx uly lrx lry")->expected(4);

@@ -6,21 +6,15 @@
 #include <iostream>
 
 #include "src/cli/commands.h"
+#include "src/cli/option_checks.h"
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/erode/erode_plan.h"
 #include "src/params/preset_io.h"
 #include "src/terrain/gdal_heightfield.h"
 #include "src/terrain/heightfield_info.h"
 
 namespace strata::cli {
-
-namespace {
-std::string Number(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", value);
-    return text;
-}
-}  // namespace
 
 void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
     struct Options {
@@ -48,8 +42,7 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
     sub->add_option("--set", opts->sets,
                     "Override a preset key: KEY=VALUE (repeatable; keys: strata presets --help)")
         ->allow_extra_args(false);  // one KEY=VALUE each: the input may follow
-    sub->add_option("--device", opts->device, "Backend to plan for: auto|cpu|cuda")
-        ->capture_default_str();
+    AddDeviceOption(sub, opts->device);
     sub->callback([opts, band, range] {
         SceneConfig config = opts->preset.empty() ? SceneConfig{} : LoadPreset(opts->preset);
         for (const std::string& s : opts->sets) ApplyOverride(config, s);
@@ -68,7 +61,8 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
 
         // The simulated area spans the cell centres, as SceneBuilder samples it.
         const double sizeX = (hf.width - 1) * hf.cellSizeX, sizeY = (hf.height - 1) * hf.cellSizeY;
-        std::cout << "extent: " << Number(sizeX) << " x " << Number(sizeY) << " m\n";
+        std::cout << "extent: " << FormatNumber(sizeX, 6) << " x " << FormatNumber(sizeY, 6)
+                  << " m\n";
         if (config.layers.empty()) {
             std::cout << "plan: needs a preset's layers: give --preset\n";
             return;
@@ -78,8 +72,9 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
         try {
             const ErodePlan plan = PlanErode(config, hf, backend);
             const ScenePlan& p = plan.choice.plan;
-            std::cout << "sim grid at sim.spacing " << Number(p.spacing) << " m: " << p.columnsX
-                      << " x " << p.columnsY << " rock columns, " << p.simLayers << " layers deep\n"
+            std::cout << "sim grid at sim.spacing " << FormatNumber(p.spacing, 6)
+                      << " m: " << p.columnsX << " x " << p.columnsY << " rock columns, "
+                      << p.simLayers << " layers deep\n"
                       << plan.Text() << "\n";
         } catch (const Error& e) {
             std::cout << "plan: refused: " << e.what() << "\n";

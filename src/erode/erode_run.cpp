@@ -5,17 +5,16 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
 
+#include "src/common/atomic_file.h"
 #include "src/common/error.h"
 #include "src/erode/erode_plan.h"
 #include "src/params/preset_io.h"
 #include "src/scene/scene_builder.h"
 #include "src/scene/terrain_generators.h"
-#include "src/terrain/atomic_file.h"
 #include "src/terrain/raw_heightfield.h"
 #if !defined(STRATA_CORE_ONLY)
 #include "render/frame_writer.h"
@@ -29,16 +28,6 @@ namespace strata {
 namespace fs = std::filesystem;
 
 namespace {
-
-void WriteText(const std::string& path, const std::string& text) {
-    AtomicOutput out(path);
-    {
-        std::ofstream f(out.TempPath());
-        f << text;
-        if (!f) throw Error(path, "cannot write");
-    }
-    out.Commit();
-}
 
 Heightfield LoadTerrain(const ErodeOptions& o, const SceneConfig& config) {
     if (o.input.empty()) {
@@ -353,11 +342,11 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     }
 #endif
 
-    WriteText(stem + ".config.toml", WriteEffectiveConfig(config));
+    WriteFileAtomically(stem + ".config.toml", WriteEffectiveConfig(config));
     summary.written.push_back(stem + ".config.toml");
     summary.wallSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    WriteText(stem + ".summary.txt", summary.Text());
+    WriteFileAtomically(stem + ".summary.txt", summary.Text());
     summary.written.push_back(stem + ".summary.txt");
     return summary;
 }
