@@ -1,104 +1,27 @@
-// The erode job: preset -> terrain -> particles -> simulation -> eroded heightmap, masks, solid.
+// The erode job as named stages: configure, locate outputs, load, plan, build, simulate,
+// reconstruct, export. Each is a function of its inputs; what the build can read and write
+// comes from ThisBuildsIo() (no #if here).
 #include "src/erode/erode_run.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <memory>
-#include <optional>
 #include <sstream>
 
 #include "src/common/atomic_file.h"
 #include "src/common/error.h"
+#include "src/erode/erode_io.h"
 #include "src/erode/erode_plan.h"
 #include "src/params/preset_io.h"
 #include "src/scene/scene_builder.h"
 #include "src/scene/terrain_generators.h"
-#include "src/terrain/raw_heightfield.h"
-#if !defined(STRATA_CORE_ONLY)
-#include "render/frame_writer.h"
-#include "src/erode/erode_renders.h"
-#include "src/export/vdb_solid.h"
-#include "src/terrain/gdal_heightfield.h"
-#endif
 
 namespace strata {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-Heightfield LoadTerrain(const ErodeOptions& o, const SceneConfig& config) {
-    if (o.input.empty()) {
-        if (config.terrain.kind.empty())
-            throw UsageError("terrain.generator",
-                             "preset '" + config.name +
-                                 "' has no built-in terrain: give an "
-                                 "input heightfield (strata erode IN OUT --preset " +
-                                 config.name + ")");
-        return GenerateTerrain(config.terrain, config.seed);
-    }
-#if defined(STRATA_CORE_ONLY)
-    throw UsageError(o.input,
-                     "this strata was built without GDAL (STRATA_CORE_ONLY): only the "
-                     "built-in terrains of the presets can be read");
-#else
-    HeightfieldReadOptions r;
-    r.band = config.input.band;
-    r.srcWin = o.srcWin;
-    r.projWin = o.projWin;
-    if (config.input.verticalMax > config.input.verticalMin)
-        r.verticalRange = std::make_pair(config.input.verticalMin, config.input.verticalMax);
-    return ReadHeightfield(o.input, r);
-#endif
-}
-
-#if defined(STRATA_CORE_ONLY)
-/// A heightfield holding one mask on the input's grid, for writers that take heightfields.
-Heightfield MaskField(const Heightfield& like, std::vector<float> values) {
-    Heightfield m = like;
-    m.z = std::move(values);
-    return m;
-}
-#endif
-
-void WriteMask(const Heightfield& like, const std::vector<float>& values, const std::string& path,
-               std::vector<std::string>& written) {
-#if defined(STRATA_CORE_ONLY)
-    WriteRawHeightfield(MaskField(like, values), path);
-#else
-    WriteFloatMask(like, values, path);
-#endif
-    written.push_back(path);
-}
-
-std::string MaskExtension() {
-#if defined(STRATA_CORE_ONLY)
-    return ".r32";
-#else
-    return ".tif";
-#endif
-}
-
-/// Fails in the first second what would fail after the simulation: a missing output folder,
-/// an unknown format or creation option.
-void CheckOutputs(const ErodeOptions& o, const fs::path& outDir, const std::string& heightmap) {
-    if (!o.input.empty() && !outDir.empty() && !fs::is_directory(outDir))
-        throw Error(o.output, "the output folder " + outDir.string() + " does not exist");
-    if (o.input.empty() && fs::exists(outDir) && !fs::is_directory(outDir))
-        throw Error(o.output,
-                    "exists and is not a folder (without an input, OUT is the output "
-                    "folder)");
-#if defined(STRATA_CORE_ONLY)
-    (void)heightmap;
-#else
-    HeightfieldWriteOptions w;
-    w.format = o.format;
-    w.creationOptions = o.creationOptions;
-    CheckHeightfieldOutput(heightmap, w);
-#endif
-}
 
 std::string SafeName(std::string s) {
     for (char& c : s)
@@ -107,6 +30,111 @@ std::string SafeName(std::string s) {
 }
 
 }  // namespace
+
+SceneConfig ConfigureErode(const ErodeOptions& o) {
+    SceneConfig config = LoadPreset(o.preset);
+    for (const std::string& kv : o.overrides) ApplyOverride(config, kv);
+    if (o.seed) config.seed = *o.seed;
+    if (o.noDissolution) config.sim.dissolution = false;
+    return config;
+}
+
+ErodePaths LocateOutputs(const ErodeOptions& o, const ErodeIo& io) {
+    if (o.output.empty()) throw UsageError("OUT", "no output given");
+    if (!o.input.empty()) RefuseToOverwriteInput(o.output, o.input);
+    if (!o.renderDir.empty() && !io.WritesRenders())
+        throw UsageError("--render", "this strata was built without OSMesa (STRATA_CORE_ONLY)");
+    if (!o.vdbPath.empty() && !io.WritesSolids())
+        throw UsageError("--vdb", "this strata was built without OpenVDB (STRATA_CORE_ONLY)");
+    ErodePaths p;
+    p.generated = o.input.empty();
+    // A directory for generated terrains, beside OUT for an input file.
+    p.outDir = p.generated ? fs::path(o.output) : fs::path(o.output).parent_path();
+    p.heightmap = p.generated ? (p.outDir / ("heightmap" + io.MaskExtension())).string() : o.output;
+    p.masksDir = !o.masksDir.empty() ? o.masksDir
+                 : p.generated       ? (p.outDir / "masks").string()
+                                     : "";
+    p.stem = p.generated ? (p.outDir / "run").string() : o.output;
+    p.renderDir = !o.renderDir.empty()                ? o.renderDir
+                  : p.generated && io.WritesRenders() ? (p.outDir / "render").string()
+                                                      : "";
+    p.vdbPath = !o.vdbPath.empty()                 ? o.vdbPath
+                : p.generated && io.WritesSolids() ? (p.outDir / "solid.vdb").string()
+                                                   : "";
+    // Fail in the first second what would fail after the simulation.
+    if (!p.generated && !p.outDir.empty() && !fs::is_directory(p.outDir))
+        throw Error(o.output, "the output folder " + p.outDir.string() + " does not exist");
+    if (p.generated && fs::exists(p.outDir) && !fs::is_directory(p.outDir))
+        throw Error(o.output,
+                    "exists and is not a folder (without an input, OUT is the output folder)");
+    io.CheckHeightmapOutput(o, p.heightmap);
+    return p;
+}
+
+Heightfield LoadErodeTerrain(const ErodeOptions& o, const SceneConfig& config, const ErodeIo& io) {
+    if (!o.input.empty()) return io.ReadTerrain(o, config);
+    if (config.terrain.kind.empty())
+        throw UsageError("terrain.generator", "preset '" + config.name +
+                                                  "' has no built-in terrain: give an input "
+                                                  "heightfield (strata erode IN OUT --preset " +
+                                                  config.name + ")");
+    return GenerateTerrain(config.terrain, config.seed);
+}
+
+SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& config,
+                                const std::function<void(const Simulation&)>& observe,
+                                const ProgressFn& progress) {
+    Simulation sim(scene.sim, scene.particles);
+    const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
+    sim.AdvanceTo(duration, [&](const Simulation& s) {
+        if (observe) observe(s);
+        if (!progress) return true;
+        return progress({"simulating", duration > 0 ? s.time() / duration : 1.0, s.time(), duration,
+                         s.stats().steps});
+    });
+    return {sim.stats(), sim.Snapshot()};
+}
+
+void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene, const HostParticles& final) {
+    summary.eroded = ComputeErodedSurface(scene, final);
+    summary.arch = FindArch(summary.eroded.solid);
+    summary.detached = FindDetachedRock(summary.eroded.solid);
+}
+
+void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& p,
+                 const ErodeScene& s, const ErodeIo& io, const MessageFn& say) {
+    const Heightfield& terrain = s.terrain;
+    const ErodedSurface& e = summary.eroded;
+    // Heightmap at the input's own resolution and georeferencing.
+    const Heightfield eroded = ErodedHeightfield(terrain, e);
+    io.WriteHeightmap(eroded, p.heightmap, o, say);
+    summary.written.push_back(p.heightmap);
+    if (p.generated) {
+        const std::string before = (p.outDir / ("terrain_before" + io.MaskExtension())).string();
+        io.WriteTerrain(terrain, before);
+        summary.written.push_back(before);
+    }
+    if (!p.masksDir.empty()) {
+        fs::create_directories(p.masksDir);
+        auto mask = [&](const std::vector<float>& perColumn, float outside,
+                        const std::string& name) {
+            const std::string path = (fs::path(p.masksDir) / (name + io.MaskExtension())).string();
+            io.WriteMask(terrain, ToInputGrid(terrain, e, perColumn, outside), path);
+            summary.written.push_back(path);
+        };
+        mask(e.surfaceLowering, 0.0f, "erosion_depth");
+        mask(e.dissolvedThickness, 0.0f, "dissolved_thickness");
+        mask(e.exposedLayer, -1.0f, "exposed_layer");
+        for (size_t l = 0; l + 1 < e.dissolvedPerLayer.size(); ++l)
+            mask(e.dissolvedPerLayer[l], 0.0f, "dissolved_" + SafeName(e.layers[l].name));
+    }
+    if (!p.vdbPath.empty()) {
+        io.WriteSolid(p.vdbPath, s, e);
+        summary.written.push_back(p.vdbPath);
+    }
+    if (!p.renderDir.empty())
+        io.WriteRenders(p.renderDir, p.vdbPath, s, e, eroded, summary.written);
+}
 
 std::string ErodeSummary::Text() const {
     std::ostringstream s;
@@ -151,204 +179,57 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     auto say = [&](const std::string& m) {
         if (message) message(m);
     };
+    const ErodeIo& io = ThisBuildsIo();
     ErodeSummary summary;
-    SceneConfig config = LoadPreset(o.preset);
-    for (const std::string& kv : o.overrides) ApplyOverride(config, kv);
-    if (o.seed) config.seed = *o.seed;
-    if (o.noDissolution) config.sim.dissolution = false;
-    if (o.output.empty()) throw UsageError("OUT", "no output given");
-    if (!o.input.empty()) RefuseToOverwriteInput(o.output, o.input);
-#if defined(STRATA_CORE_ONLY)
-    if (!o.renderDir.empty())
-        throw UsageError("--render", "this strata was built without OSMesa (STRATA_CORE_ONLY)");
-    if (!o.vdbPath.empty())
-        throw UsageError("--vdb", "this strata was built without OpenVDB (STRATA_CORE_ONLY)");
-#endif
-
-    const bool generated = o.input.empty();
-    // Where things go: a directory for generated terrains, beside OUT for an input file.
-    const fs::path outDir = generated ? fs::path(o.output) : fs::path(o.output).parent_path();
-    const std::string heightmapPath =
-        generated ? (outDir / ("heightmap" + MaskExtension())).string() : o.output;
-    const std::string masksDir =
-        !o.masksDir.empty() ? o.masksDir : (generated ? (outDir / "masks").string() : "");
-    const std::string stem = generated ? (outDir / "run").string() : o.output;
-    CheckOutputs(o, outDir, heightmapPath);
-
+    SceneConfig config = ConfigureErode(o);
+    const ErodePaths paths = LocateOutputs(o, io);
     const Backend backend = ResolveBackend(o.device);
     summary.device = DeviceDescription(backend);
-    const Heightfield terrain = LoadTerrain(o, config);
-    UseAutoSpacingOnInput(config, o.preset, o.overrides, !generated);
+
+    const Heightfield terrain = LoadErodeTerrain(o, config, io);
+    UseAutoSpacingOnInput(config, o.preset, o.overrides, !paths.generated);
     summary.plan = PlanErode(config, terrain, backend);
     say(summary.plan.Text());
-    if (generated) fs::create_directories(outDir);
+    if (paths.generated) fs::create_directories(paths.outDir);
+
     if (progress) progress({"sampling", 0.0, 0.0, config.sim.duration, 0});
-    RasterTopLoader rasterTops;
-#if !defined(STRATA_CORE_ONLY)
-    // A raster layer top is read like the terrain and must cover the same grid.
-    rasterTops = [&](const LayerSpec& l) -> std::function<double(double, double)> {
-        auto top = std::make_shared<Heightfield>(ReadHeightfield(l.rasterPath));
-        if (top->width != terrain.width || top->height != terrain.height)
-            throw Error(l.presetKey + ".top_raster",
-                        l.rasterPath + " is " + std::to_string(top->width) + " x " +
-                            std::to_string(top->height) + " but the terrain is " +
-                            std::to_string(terrain.width) + " x " + std::to_string(terrain.height));
-        top->cellSizeX = terrain.cellSizeX;
-        top->cellSizeY = terrain.cellSizeY;
-        const double offset = config.input.heightOffset;
-        return [top, offset](double x, double y) { return SampleHeight(*top, x, y) + offset; };
-    };
-#endif
-    BuiltScene scene = BuildScene(config, terrain, backend, 0, rasterTops);
+    const BuiltScene scene =
+        BuildScene(config, terrain, backend, 0, io.RasterTops(config, terrain));
     summary.counts = scene.counts;
-    {
-        std::ostringstream m;
-        m << "scene " << config.name << ": " << scene.counts.fluid << " fluid + "
-          << scene.counts.solute << " erodible rock + " << scene.counts.shell << " rock shell + "
-          << scene.counts.boundary << " wall particles, " << scene.counts.bytes / (1 << 20)
-          << " MiB on " << summary.device;
-        say(m.str());
-        for (const std::string& thin : scene.thinLayers)
-            say("warning: layer '" + thin + "' is thinner than the rock spacing " +
-                std::to_string(scene.lattice.spacing) + " m somewhere: it is sampled coarsely");
-    }
+    say(DescribeBuiltScene(scene, config, summary.device));
+    for (const std::string& thin : scene.thinLayers)
+        say("warning: layer '" + thin + "' is thinner than the rock spacing " +
+            std::to_string(scene.lattice.spacing) + " m somewhere: it is sampled coarsely");
 
-    const std::string renderDir =
-        !o.renderDir.empty() ? o.renderDir : (generated ? (outDir / "render").string() : "");
-#if !defined(STRATA_CORE_ONLY)
-    // Strata colour of a point in the terrain's local frame (render z = raw terrain height).
-    const double offset = config.input.heightOffset;
-    const render::ColorFn strataColour = [&](double x, double y, double z) {
-        const double s = SampleHeight(terrain, x, y);
-        const int layer = scene.strata.LayerAt(x, y, z + offset, s == s ? s + offset : z + offset);
-        return scene.strata.layers()[size_t(layer)].colour;
-    };
-    std::optional<render::TimeLapseWriter> frames;
-    if (!renderDir.empty() && config.sim.frameInterval > 0) {
-        render::RenderOptions view;
-        view.width = 640;
-        view.height = 480;
-        view.camera.azimuthDeg = 210.0;
-        view.camera.elevationDeg = 30.0;
-        view.water = render::Water{config.water.level - offset};
-        frames.emplace((fs::path(renderDir) / "frames").string(), view, config.sim.frameInterval);
-    }
-    double nextFrame = 0.0;
-#endif
+    const ErodeScene s{config, scene, terrain};
+    const bool frames = !paths.renderDir.empty() && config.sim.frameInterval > 0;
+    const SimulationOutcome run = SimulateErode(
+        scene, config, frames ? io.FrameWriter(paths.renderDir, s, summary.written) : nullptr,
+        progress);
+    summary.steps = run.stats;
 
-    Simulation sim(scene.sim, scene.particles);
     const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
-    sim.AdvanceTo(duration, [&](const Simulation& s) {
-#if !defined(STRATA_CORE_ONLY)
-        if (frames && s.time() >= nextFrame) {
-            nextFrame += config.sim.frameInterval;
-            const ErodedSurface now = ComputeErodedSurface(scene, s.Snapshot());
-            if (auto path = frames->Update(s.time(), ErodedHeightfield(terrain, now), strataColour))
-                summary.written.push_back(*path);
-        }
-#endif
-        if (!progress) return true;
-        return progress({"simulating", duration > 0 ? s.time() / duration : 1.0, s.time(), duration,
-                         s.stats().steps});
-    });
-    summary.steps = sim.stats();
-    const HostParticles final = sim.Snapshot();
-
     if (progress) progress({"exporting", 0.0, summary.steps.time, duration, summary.steps.steps});
-    summary.eroded = ComputeErodedSurface(scene, final);
-    summary.arch = FindArch(summary.eroded.solid);
-    summary.detached = FindDetachedRock(summary.eroded.solid);
+    ReconstructErode(summary, scene, run.final);
     summary.config = config;
+    ExportErode(summary, o, paths, s, io, say);
 
-    // Heightmap at the input's own resolution and georeferencing.
-    const Heightfield eroded = ErodedHeightfield(terrain, summary.eroded);
-#if defined(STRATA_CORE_ONLY)
-    WriteRawHeightfield(eroded, heightmapPath);
-#else
-    HeightfieldWriteOptions w;
-    w.format = o.format;
-    w.creationOptions = o.creationOptions;
-    const HeightfieldWriteReport report = WriteHeightfield(eroded, heightmapPath, w);
-    if (report.quantised) {
-        std::ostringstream m;
-        m << "heightmap quantised to " << report.format << ": height = " << report.rangeMin
-          << " + v / 65535 * " << (report.rangeMax - report.rangeMin) << " m";
-        say(m.str());
-    }
-#endif
-    summary.written.push_back(heightmapPath);
-    if (generated) {
-        const std::string before = (outDir / ("terrain_before" + MaskExtension())).string();
-#if defined(STRATA_CORE_ONLY)
-        WriteRawHeightfield(terrain, before);
-#else
-        WriteHeightfield(terrain, before, {});
-#endif
-        summary.written.push_back(before);
-    }
-
-    if (!masksDir.empty()) {
-        fs::create_directories(masksDir);
-        const ErodedSurface& e = summary.eroded;
-        const std::string ext = MaskExtension();
-        WriteMask(terrain, ToInputGrid(terrain, e, e.surfaceLowering, 0.0f),
-                  (fs::path(masksDir) / ("erosion_depth" + ext)).string(), summary.written);
-        WriteMask(terrain, ToInputGrid(terrain, e, e.dissolvedThickness, 0.0f),
-                  (fs::path(masksDir) / ("dissolved_thickness" + ext)).string(), summary.written);
-        WriteMask(terrain, ToInputGrid(terrain, e, e.exposedLayer, -1.0f),
-                  (fs::path(masksDir) / ("exposed_layer" + ext)).string(), summary.written);
-        for (size_t l = 0; l + 1 < e.dissolvedPerLayer.size(); ++l)
-            WriteMask(
-                terrain, ToInputGrid(terrain, e, e.dissolvedPerLayer[l], 0.0f),
-                (fs::path(masksDir) / ("dissolved_" + SafeName(e.layers[l].name) + ext)).string(),
-                summary.written);
-    }
-
-#if !defined(STRATA_CORE_ONLY)
-    const std::string vdbPath =
-        !o.vdbPath.empty() ? o.vdbPath : (generated ? (outDir / "solid.vdb").string() : "");
-    if (!vdbPath.empty()) {
-        const OccupancyGrid& g = summary.eroded.solid;
-        std::vector<std::array<float, 3>> points;
-        for (int k = 0; k < g.nz; ++k)
-            for (int j = 0; j < g.ny; ++j)
-                for (int i = 0; i < g.nx; ++i)
-                    if (g.At(i, j, k))
-                        points.push_back({float(g.originX + (i + 0.5) * g.voxel),
-                                          float(g.originY + (j + 0.5) * g.voxel),
-                                          float(g.originZ + (k + 0.5) * g.voxel)});
-        VdbExportOptions v;
-        v.metadata["strata_preset"] = config.name;
-        v.metadata["crs_wkt"] = terrain.geo.crsWkt;
-        std::ostringstream gt;
-        gt.precision(17);
-        for (double c : terrain.geo.geotransform) gt << c << " ";
-        v.metadata["geotransform"] = gt.str();
-        v.metadata["local_origin"] =
-            "x = geotransform origin (first column), y = last row; z = height (m)";
-        WriteSolidVdb(vdbPath, points, g.voxel, nullptr, v);
-        summary.written.push_back(vdbPath);
-    }
-    if (!renderDir.empty()) {
-        ErodeRenderInputs r;
-        r.before = &terrain;
-        r.after = &eroded;
-        r.dissolvedThickness =
-            ToInputGrid(terrain, summary.eroded, summary.eroded.dissolvedThickness, 0.0f);
-        r.strataColour = strataColour;
-        r.vdbPath = vdbPath;
-        r.waterLevel = config.water.level - offset;
-        WriteErodeRenders(renderDir, r, summary.written);
-    }
-#endif
-
-    WriteFileAtomically(stem + ".config.toml", WriteEffectiveConfig(config));
-    summary.written.push_back(stem + ".config.toml");
+    WriteFileAtomically(paths.stem + ".config.toml", WriteEffectiveConfig(config));
+    summary.written.push_back(paths.stem + ".config.toml");
     summary.wallSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    WriteFileAtomically(stem + ".summary.txt", summary.Text());
-    summary.written.push_back(stem + ".summary.txt");
+    WriteFileAtomically(paths.stem + ".summary.txt", summary.Text());
+    summary.written.push_back(paths.stem + ".summary.txt");
     return summary;
+}
+
+std::string DescribeBuiltScene(const BuiltScene& scene, const SceneConfig& config,
+                               const std::string& device) {
+    std::ostringstream m;
+    m << "scene " << config.name << ": " << scene.counts.fluid << " fluid + " << scene.counts.solute
+      << " erodible rock + " << scene.counts.shell << " rock shell + " << scene.counts.boundary
+      << " wall particles, " << scene.counts.bytes / (1 << 20) << " MiB on " << device;
+    return m.str();
 }
 
 }  // namespace strata

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 #include "src/erode/progress.h"
 #include "src/export/eroded_surface.h"
 #include "src/export/solid_topology.h"
+#include "src/scene/scene_builder.h"
 #include "src/scene/scene_config.h"
 
 namespace strata {
@@ -42,6 +45,43 @@ struct ErodeSummary {
     std::vector<std::string> written;  ///< every file written
     std::string Text() const;          ///< the run summary (also written beside the outputs)
 };
+
+class ErodeIo;
+struct ErodeScene;
+
+/// Where a run's outputs go (checked before anything runs).
+struct ErodePaths {
+    bool generated = false;  ///< no input: OUT is a folder for the generated terrain's run
+    std::filesystem::path outDir;
+    std::string heightmap, masksDir, stem, renderDir, vdbPath;
+};
+
+/// The final state of a simulation.
+struct SimulationOutcome {
+    TimeStepStats stats;
+    HostParticles final;
+};
+
+// The job's stages, in order (RunErode calls them; tests may call any).
+/// The preset with --set overrides, --seed and --no-dissolution applied.
+SceneConfig ConfigureErode(const ErodeOptions& o);
+/// The output paths; throws for outputs that could not be written (missing folder, unknown
+/// format or creation option, a writer this build lacks) before anything runs.
+ErodePaths LocateOutputs(const ErodeOptions& o, const ErodeIo& io);
+/// The input heightfield, or the preset's built-in terrain.
+Heightfield LoadErodeTerrain(const ErodeOptions& o, const SceneConfig& config, const ErodeIo& io);
+/// Runs the core for sim.duration (0 without dissolution); `observe` sees every step.
+SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& config,
+                                const std::function<void(const Simulation&)>& observe,
+                                const ProgressFn& progress);
+/// The eroded solid, its arch and detached pieces, into `summary`.
+void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene, const HostParticles& final);
+/// Heightmap, terrain before (generated), masks, solid and renders, each added to `written`.
+void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& paths,
+                 const ErodeScene& s, const ErodeIo& io, const MessageFn& say);
+/// "scene NAME: N fluid + ... wall particles, M MiB on DEVICE".
+std::string DescribeBuiltScene(const BuiltScene& scene, const SceneConfig& config,
+                               const std::string& device);
 
 /// Runs the whole job. Throws strata::Error / UsageError (nothing is written on error before
 /// the simulation finishes; outputs are written atomically).

@@ -1,0 +1,58 @@
+// What this build can read and write for the erode job, behind one interface: the full build
+// (GDAL, OpenVDB, OSMesa: erode_io_full.cpp) or the core-only build (raw .r16/.r32 only:
+// erode_io_core.cpp). CMake compiles exactly one of them, so no stage of the job needs #if.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cuda/simulation.h"
+#include "src/erode/erode_run.h"
+#include "src/scene/scene_builder.h"
+
+namespace strata {
+
+/// Everything a writer may need about a finished (or running) scene.
+struct ErodeScene {
+    const SceneConfig& config;
+    const BuiltScene& scene;
+    const Heightfield& terrain;  ///< the input (or generated) terrain
+};
+
+class ErodeIo {
+  public:
+    virtual ~ErodeIo() = default;
+
+    virtual bool WritesSolids() const = 0;   ///< --vdb
+    virtual bool WritesRenders() const = 0;  ///< --render, time-lapse frames
+    virtual std::string MaskExtension() const = 0;
+
+    /// The input heightfield (a window of it with -srcwin / -projwin).
+    virtual Heightfield ReadTerrain(const ErodeOptions& o, const SceneConfig& config) const = 0;
+    /// Loads `top_raster` layer tops on the terrain's grid ({} where the build reads none).
+    virtual RasterTopLoader RasterTops(const SceneConfig& config,
+                                       const Heightfield& terrain) const = 0;
+    /// Throws when the heightmap could not be written (format, creation options).
+    virtual void CheckHeightmapOutput(const ErodeOptions& o, const std::string& path) const = 0;
+
+    virtual void WriteHeightmap(const Heightfield& h, const std::string& path,
+                                const ErodeOptions& o, const MessageFn& say) const = 0;
+    virtual void WriteTerrain(const Heightfield& h, const std::string& path) const = 0;
+    virtual void WriteMask(const Heightfield& like, const std::vector<float>& values,
+                           const std::string& path) const = 0;
+    virtual void WriteSolid(const std::string& path, const ErodeScene& s,
+                            const ErodedSurface& eroded) const = 0;
+    virtual void WriteRenders(const std::string& dir, const std::string& vdbPath,
+                              const ErodeScene& s, const ErodedSurface& eroded,
+                              const Heightfield& after,
+                              std::vector<std::string>& written) const = 0;
+    /// A per-step observer writing time-lapse frames into `dir` every sim.frame_interval.
+    virtual std::function<void(const Simulation&)> FrameWriter(
+        const std::string& dir, const ErodeScene& s, std::vector<std::string>& written) const = 0;
+};
+
+/// The reader and writers of this build.
+const ErodeIo& ThisBuildsIo();
+
+}  // namespace strata

@@ -1,0 +1,59 @@
+// The core-only build's erode IO: built-in terrains, raw .r16/.r32 heightmaps and masks.
+#include "src/common/error.h"
+#include "src/erode/erode_io.h"
+#include "src/terrain/raw_heightfield.h"
+
+namespace strata {
+
+namespace {
+
+class CoreOnlyIo final : public ErodeIo {
+  public:
+    bool WritesSolids() const override { return false; }
+    bool WritesRenders() const override { return false; }
+    std::string MaskExtension() const override { return ".r32"; }
+
+    Heightfield ReadTerrain(const ErodeOptions& o, const SceneConfig&) const override {
+        throw UsageError(o.input,
+                         "this strata was built without GDAL (STRATA_CORE_ONLY): only the "
+                         "built-in terrains of the presets can be read");
+    }
+    RasterTopLoader RasterTops(const SceneConfig&, const Heightfield&) const override { return {}; }
+    void CheckHeightmapOutput(const ErodeOptions&, const std::string&) const override {}
+
+    void WriteHeightmap(const Heightfield& h, const std::string& path, const ErodeOptions&,
+                        const MessageFn&) const override {
+        WriteRawHeightfield(h, path);
+    }
+    void WriteTerrain(const Heightfield& h, const std::string& path) const override {
+        WriteRawHeightfield(h, path);
+    }
+    void WriteMask(const Heightfield& like, const std::vector<float>& values,
+                   const std::string& path) const override {
+        Heightfield m = like;
+        m.z = values;
+        WriteRawHeightfield(m, path);
+    }
+    void WriteSolid(const std::string& path, const ErodeScene&,
+                    const ErodedSurface&) const override {
+        throw UsageError(path, "this strata was built without OpenVDB (STRATA_CORE_ONLY)");
+    }
+    void WriteRenders(const std::string& dir, const std::string&, const ErodeScene&,
+                      const ErodedSurface&, const Heightfield&,
+                      std::vector<std::string>&) const override {
+        throw UsageError(dir, "this strata was built without OSMesa (STRATA_CORE_ONLY)");
+    }
+    std::function<void(const Simulation&)> FrameWriter(const std::string&, const ErodeScene&,
+                                                       std::vector<std::string>&) const override {
+        return {};
+    }
+};
+
+}  // namespace
+
+const ErodeIo& ThisBuildsIo() {
+    static const CoreOnlyIo io;
+    return io;
+}
+
+}  // namespace strata

@@ -1,0 +1,163 @@
+// The full build's erode IO: GDAL rasters in and out, the solid as OpenVDB, OSMesa renders.
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "render/frame_writer.h"
+#include "src/common/error.h"
+#include "src/erode/erode_io.h"
+#include "src/erode/erode_renders.h"
+#include "src/export/vdb_solid.h"
+#include "src/terrain/gdal_heightfield.h"
+
+namespace strata {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+HeightfieldWriteOptions WriteOptionsOf(const ErodeOptions& o) {
+    HeightfieldWriteOptions w;
+    w.format = o.format;
+    w.creationOptions = o.creationOptions;
+    return w;
+}
+
+/// The strata colour of a point in the terrain's local frame (render z = raw terrain height).
+render::ColorFn StrataColour(const ErodeScene& s) {
+    const double offset = s.config.input.heightOffset;
+    return [&s, offset](double x, double y, double z) {
+        const double h = SampleHeight(s.terrain, x, y);
+        const int layer =
+            s.scene.strata.LayerAt(x, y, z + offset, h == h ? h + offset : z + offset);
+        return s.scene.strata.layers()[size_t(layer)].colour;
+    };
+}
+
+class FullIo final : public ErodeIo {
+  public:
+    bool WritesSolids() const override { return true; }
+    bool WritesRenders() const override { return true; }
+    std::string MaskExtension() const override { return ".tif"; }
+
+    Heightfield ReadTerrain(const ErodeOptions& o, const SceneConfig& config) const override {
+        HeightfieldReadOptions r;
+        r.band = config.input.band;
+        r.srcWin = o.srcWin;
+        r.projWin = o.projWin;
+        if (config.input.verticalMax > config.input.verticalMin)
+            r.verticalRange = std::make_pair(config.input.verticalMin, config.input.verticalMax);
+        return ReadHeightfield(o.input, r);
+    }
+
+    RasterTopLoader RasterTops(const SceneConfig& config,
+                               const Heightfield& terrain) const override {
+        // A raster layer top is read like the terrain and must cover the same grid.
+        const double offset = config.input.heightOffset;
+        return [&terrain, offset](const LayerSpec& l) -> std::function<double(double, double)> {
+            auto top = std::make_shared<Heightfield>(ReadHeightfield(l.rasterPath));
+            if (top->width != terrain.width || top->height != terrain.height)
+                throw Error(l.presetKey + ".top_raster",
+                            l.rasterPath + " is " + std::to_string(top->width) + " x " +
+                                std::to_string(top->height) + " but the terrain is " +
+                                std::to_string(terrain.width) + " x " +
+                                std::to_string(terrain.height));
+            top->cellSizeX = terrain.cellSizeX;
+            top->cellSizeY = terrain.cellSizeY;
+            return [top, offset](double x, double y) { return SampleHeight(*top, x, y) + offset; };
+        };
+    }
+
+    void CheckHeightmapOutput(const ErodeOptions& o, const std::string& path) const override {
+        CheckHeightfieldOutput(path, WriteOptionsOf(o));
+    }
+
+    void WriteHeightmap(const Heightfield& h, const std::string& path, const ErodeOptions& o,
+                        const MessageFn& say) const override {
+        const HeightfieldWriteReport report = WriteHeightfield(h, path, WriteOptionsOf(o));
+        if (report.quantised && say) {
+            std::ostringstream m;
+            m << "heightmap quantised to " << report.format << ": height = " << report.rangeMin
+              << " + v / 65535 * " << (report.rangeMax - report.rangeMin) << " m";
+            say(m.str());
+        }
+    }
+
+    void WriteTerrain(const Heightfield& h, const std::string& path) const override {
+        WriteHeightfield(h, path, {});
+    }
+
+    void WriteMask(const Heightfield& like, const std::vector<float>& values,
+                   const std::string& path) const override {
+        WriteFloatMask(like, values, path);
+    }
+
+    void WriteSolid(const std::string& path, const ErodeScene& s,
+                    const ErodedSurface& eroded) const override {
+        const OccupancyGrid& g = eroded.solid;
+        std::vector<std::array<float, 3>> points;
+        for (int k = 0; k < g.nz; ++k)
+            for (int j = 0; j < g.ny; ++j)
+                for (int i = 0; i < g.nx; ++i)
+                    if (g.At(i, j, k))
+                        points.push_back({float(g.originX + (i + 0.5) * g.voxel),
+                                          float(g.originY + (j + 0.5) * g.voxel),
+                                          float(g.originZ + (k + 0.5) * g.voxel)});
+        VdbExportOptions v;
+        v.metadata["strata_preset"] = s.config.name;
+        v.metadata["crs_wkt"] = s.terrain.geo.crsWkt;
+        std::ostringstream gt;
+        gt.precision(17);
+        for (double c : s.terrain.geo.geotransform) gt << c << " ";
+        v.metadata["geotransform"] = gt.str();
+        v.metadata["local_origin"] =
+            "x = geotransform origin (first column), y = last row; z = height (m)";
+        WriteSolidVdb(path, points, g.voxel, nullptr, v);
+    }
+
+    void WriteRenders(const std::string& dir, const std::string& vdbPath, const ErodeScene& s,
+                      const ErodedSurface& eroded, const Heightfield& after,
+                      std::vector<std::string>& written) const override {
+        ErodeRenderInputs r;
+        r.before = &s.terrain;
+        r.after = &after;
+        r.dissolvedThickness = ToInputGrid(s.terrain, eroded, eroded.dissolvedThickness, 0.0f);
+        r.strataColour = StrataColour(s);
+        r.vdbPath = vdbPath;
+        r.waterLevel = s.config.water.level - s.config.input.heightOffset;
+        WriteErodeRenders(dir, r, written);
+    }
+
+    std::function<void(const Simulation&)> FrameWriter(
+        const std::string& dir, const ErodeScene& s,
+        std::vector<std::string>& written) const override {
+        render::RenderOptions view;
+        view.width = 640;
+        view.height = 480;
+        view.camera.azimuthDeg = 210.0;
+        view.camera.elevationDeg = 30.0;
+        view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
+        const double interval = s.config.sim.frameInterval;
+        auto frames = std::make_shared<render::TimeLapseWriter>((fs::path(dir) / "frames").string(),
+                                                                view, interval);
+        auto next = std::make_shared<double>(0.0);
+        const render::ColorFn colour = StrataColour(s);
+        return [frames, next, interval, colour, &s, &written](const Simulation& sim) {
+            if (sim.time() < *next) return;
+            *next += interval;
+            const ErodedSurface now = ComputeErodedSurface(s.scene, sim.Snapshot());
+            if (auto path = frames->Update(sim.time(), ErodedHeightfield(s.terrain, now), colour))
+                written.push_back(*path);
+        };
+    }
+};
+
+}  // namespace
+
+const ErodeIo& ThisBuildsIo() {
+    static const FullIo io;
+    return io;
+}
+
+}  // namespace strata
