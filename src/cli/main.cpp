@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     strata::cli::GlobalOptions global;
     app.add_flag("-q,--quiet", global.quiet, "No progress output");
+    app.fallthrough();  // -q also after the subcommand (strata erode -q ...), as GDAL's tools
     strata::cli::AddValidateCommand(app, global);
     strata::cli::AddCalibrateCommand(app, global);
     strata::cli::AddErodeCommand(app, global);

@@ -44,6 +44,13 @@ TEST(CliErode, UnknownPresetKeyNamesTheNearestValidOne) {
     EXPECT_TRUE(Contains(r.output, "water.level")) << r.output;
 }
 
+TEST(CliErode, QuietIsAcceptedAfterTheSubcommand) {
+    const RunResult r = RunStrata("erode -q --preset coastal-arch --set water.levle=3 " +
+                                  Scratch("quiet").string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_TRUE(Contains(r.output, "water.levle")) << "-q was not taken: " << r.output;
+}
+
 TEST(CliErode, UnreadableInputFailsNamingTheFile) {
     const fs::path dir = Scratch("unreadable");
     const fs::path bad = dir / "garbage.tif";
