@@ -94,13 +94,25 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     // never exceeds the Euclidean distance, so at least erosion_depth of rock is sampled.
     const int nz = L.simTopK;
     c.distance.assign(size_t(voxels), kFar);
+    // Only open voxels next to rock start a path into it, so only they are queued (the wetted
+    // surface, not the whole water and air volume at 8 bytes a voxel): (i, j, k) touches rock
+    // when the voxel below it lies under the highest surface of its 3 x 3 columns.
+    std::vector<float> highestNear(L.surface.size());
+    for (int j = 0; j < L.ny; ++j)
+        for (int i = 0; i < L.nx; ++i) {
+            float h = -FLT_MAX;
+            for (int b = std::max(j - 1, 0); b <= std::min(j + 1, L.ny - 1); ++b)
+                for (int a = std::max(i - 1, 0); a <= std::min(i + 1, L.nx - 1); ++a)
+                    h = std::max(h, L.surface[L.Column(a, b)]);
+            highestNear[L.Column(i, j)] = h;
+        }
     std::deque<size_t> queue;
     for (int k = 0; k < nz; ++k)
         for (int j = 0; j < L.ny; ++j)
             for (int i = 0; i < L.nx; ++i) {
                 if (L.Rock(i, j, k)) continue;
                 c.distance[L.Voxel(i, j, k)] = 0;
-                queue.push_back(L.Voxel(i, j, k));
+                if (L.Z(k - 1) < highestNear[L.Column(i, j)]) queue.push_back(L.Voxel(i, j, k));
             }
     const int maxLevel = c.erodeVoxels + 2;
     while (!queue.empty()) {

@@ -255,9 +255,11 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
         std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) * std::ceil((slabTop - zLow) / h + 2);
     const PressureSolver solver = ParsePressureSolver(c.sim.solver, "sim.solver");
     p.counts.bytes = EngineBytes(p.counts.Total(), size_t(cells), solver);
-    // Classify: heights and closure per column, one distance byte per simulated voxel.
+    // Classify: heights, closure, still water and the highest neighbour per column (4 + 1 + 1
+    // + 4 B), a distance byte per simulated voxel, and its queue: the open voxels touching
+    // rock (~2 per column) and the kept rock (8 B each).
     const double columns = double(p.columnsX) * double(p.columnsY);
-    p.latticeBytes = size_t(columns * 5.0 + columns * p.simLayers);
+    p.latticeBytes = size_t(columns * 10.0 + columns * p.simLayers + 8.0 * (2.0 * columns + kept));
     p.hostBytes = p.counts.Total() * kHostBytesPerParticle + p.latticeBytes;
     // Time steps at the expected speed (Simulation::NextTimeStep's rules, c0 = 10 max_speed).
     const double vmax = std::max(c.sim.maxSpeed, 1e-3);
