@@ -96,11 +96,13 @@ void ConvertAndMaskHeights(Heightfield& hf, double scale, double offset, double 
     }
 }
 
-Heightfield ReadRawHeightfield(const std::string& path, int width, int height, double cellSize,
-                               std::optional<HeightRange> verticalRange, double absurdHeight) {
+namespace {
+
+/// The size in bytes of a width x height raw file at `path` (.r16 or .r32) after checking the
+/// settings it is read with; throws strata::Error(path) naming the first bad one.
+size_t RawByteCount(const std::string& path, int width, int height, double cellSize,
+                    const std::optional<HeightRange>& verticalRange) {
     const bool r16 = IsR16(path);
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw Error(path, "file not found");
     if (width <= 0 || height <= 0) {
         throw Error(path, "rawWidth x rawHeight (" + std::to_string(width) + " x " +
                               std::to_string(height) +
@@ -114,27 +116,46 @@ Heightfield ReadRawHeightfield(const std::string& path, int width, int height, d
         throw Error(path, "verticalRange applies to .r16 files; a .r32 file holds metres");
     }
     if (verticalRange) CheckHeightRange(*verticalRange, "verticalRange", path);
+    return size_t(width) * size_t(height) * (r16 ? 2 : 4);
+}
 
+Error WrongSize(const std::string& path, int width, int height, uintmax_t actual, size_t expected) {
+    return Error(path, "file has " + std::to_string(actual) + " bytes, but rawWidth x rawHeight " +
+                           std::to_string(width) + " x " + std::to_string(height) + " needs " +
+                           std::to_string(expected));
+}
+
+}  // namespace
+
+Heightfield ReadRawHeightfield(const std::string& path, int width, int height, double cellSize,
+                               std::optional<HeightRange> verticalRange, double absurdHeight) {
+    IsR16(path);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw Error(path, "file not found");
+    const size_t expected = RawByteCount(path, width, height, cellSize, verticalRange);
+    const uintmax_t actual = fs::file_size(path, ec);
+    if (ec || actual != expected) throw WrongSize(path, width, height, actual, expected);
+    std::string bytes(expected, '\0');
+    std::ifstream in(path, std::ios::binary);
+    if (!in.read(bytes.data(), std::streamsize(expected))) {
+        throw Error(path, "cannot read the file");
+    }
+    return DecodeRawHeightfield(bytes, path, width, height, cellSize, verticalRange, absurdHeight);
+}
+
+Heightfield DecodeRawHeightfield(std::string_view bytes, const std::string& path, int width,
+                                 int height, double cellSize,
+                                 std::optional<HeightRange> verticalRange, double absurdHeight) {
+    const bool r16 = IsR16(path);
+    const size_t expected = RawByteCount(path, width, height, cellSize, verticalRange);
+    if (bytes.size() != expected) throw WrongSize(path, width, height, bytes.size(), expected);
     Heightfield hf;
     hf.width = width;
     hf.height = height;
     const size_t bytesPerCell = r16 ? 2 : 4;
-    const size_t expected = hf.CellCount() * bytesPerCell;
-    const uintmax_t actual = fs::file_size(path, ec);
-    if (ec || actual != expected) {
-        throw Error(path, "file has " + std::to_string(actual) +
-                              " bytes, but rawWidth x rawHeight " + std::to_string(width) + " x " +
-                              std::to_string(height) + " needs " + std::to_string(expected));
-    }
-    std::vector<unsigned char> bytes(expected);
-    std::ifstream in(path, std::ios::binary);
-    if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(expected))) {
-        throw Error(path, "cannot read the file");
-    }
-
     hf.z.resize(hf.CellCount());
     for (size_t i = 0; i < hf.z.size(); ++i) {
-        const unsigned char* b = &bytes[i * bytesPerCell];
+        const auto* b = reinterpret_cast<const unsigned char*>(&bytes[i * bytesPerCell]);
         if (r16) {
             hf.z[i] = float(unsigned(b[0]) | unsigned(b[1]) << 8);
         } else {

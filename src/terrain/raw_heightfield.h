@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -21,6 +22,13 @@ using HeightRange = std::pair<double, double>;
 Heightfield ReadRawHeightfield(const std::string& path, int width, int height, double cellSize,
                                std::optional<HeightRange> verticalRange = {},
                                double absurdHeight = 20000.0);
+
+/// ReadRawHeightfield on the file's bytes, already in memory: `path` names the format (.r16 or
+/// .r32) and the file in errors; a size other than width x height samples is an error.
+Heightfield DecodeRawHeightfield(std::string_view bytes, const std::string& path, int width,
+                                 int height, double cellSize,
+                                 std::optional<HeightRange> verticalRange = {},
+                                 double absurdHeight = 20000.0);
 
 /// Writes a .r16 (quantised over `range`, else over the data range as ResolveQuantisationRange
 /// gives it; invalid cells are 0) or .r32 (invalid cells NaN) file atomically. Refuses to

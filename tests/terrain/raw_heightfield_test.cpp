@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "src/common/error.h"
@@ -88,6 +89,24 @@ TEST(RawHeightfield, R16WithHolesKeepsZeroForThemAndMapsTheMinimumToOne) {
     size_t clamped = 99;
     QuantiseHeights(hf, {hf.z[2], hf.z[12]}, 65535, &clamped);
     EXPECT_EQ(clamped, 3u + 3u);  // 0, 1 below; 2 at 0, kept for the hole; 13, 14, 15 above
+}
+
+TEST(RawHeightfield, DecodingBytesInMemoryReadsWhatTheFileReads) {
+    TempDir dir;
+    const std::string r32 = dir.File("t.r32");
+    Heightfield hf = Ramp(3, 2);
+    hf.valid[4] = 0;
+    WriteRawHeightfield(hf, r32);
+    std::ifstream in(r32, std::ios::binary);
+    const std::string bytes(std::istreambuf_iterator<char>(in), {});
+    const Heightfield fromFile = ReadRawHeightfield(r32, 3, 2, 2.5);
+    const Heightfield fromMemory = DecodeRawHeightfield(bytes, r32, 3, 2, 2.5);
+    EXPECT_EQ(std::memcmp(fromMemory.z.data(), fromFile.z.data(), 4 * 4), 0);  // NaN at 4
+    EXPECT_EQ(fromMemory.valid, fromFile.valid);
+    EXPECT_EQ(fromMemory.masked.notFinite, 1u);
+    EXPECT_EQ(fromMemory.sourcePath, r32);
+    ExpectError([&] { DecodeRawHeightfield(bytes.substr(1), r32, 3, 2, 2.5); }, r32, "23 bytes");
+    ExpectError([&] { DecodeRawHeightfield(bytes, "t.raw", 3, 2, 2.5); }, "t.raw", ".r16 or .r32");
 }
 
 TEST(RawHeightfield, BadRawInputsAreErrorsNamingTheFileAndField) {
