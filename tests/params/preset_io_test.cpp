@@ -273,6 +273,23 @@ TEST(PresetFile, SyntaxErrorNamesFileAndLine) {
     }
 }
 
+// toml++ 3.3.0 reached __builtin_unreachable() on these (found by fuzz_preset; CMakeLists.txt
+// builds with the fixed header). Without a sanitizer the old code happened to work, so the
+// sanitizer build (scripts/sanitize.sh) is what fails on a regression; these check the results.
+TEST(PresetFile, NonAsciiCharactersToml330MishandledParseOrFailCleanly) {
+    EXPECT_EQ(ParsePreset("name = \"\"\"\\\n\xc2\xa7 \xd2\x8c\"\"\"\n", "u.toml").name,
+              "\xc2\xa7 \xd2\x8c");
+    for (const char* text : {"\xcc\xaa", "name = 1\xe3\x80\x81\n", "\xef\xb9\x90 = 2"}) {
+        try {
+            ParsePreset(text, "u.toml");
+            ADD_FAILURE() << "no error for " << text;
+        } catch (const Error& e) {
+            EXPECT_EQ(e.where(), "u.toml:1") << e.what();
+            EXPECT_NE(std::string(e.what()).find("TOML syntax error"), std::string::npos);
+        }
+    }
+}
+
 TEST(PresetFile, LayerGeometryRules) {
     const std::string twoTops =
         "[[layers]]\nthickness = 1\n[[layers]]\ntop = 1\ntop_raster = \"x.tif\"\n";
