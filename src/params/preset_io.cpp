@@ -338,10 +338,14 @@ void ApplyOverride(SceneConfig& config, const std::string& keyEqualsValue) {
     const std::string layerRef = key.substr(0, dot), layerKey = key.substr(dot + 1);
     size_t index = 0;
     if (key[6] == '[') {
+        // "layers[" alone (from "layers[.KEY") would give from_chars a range that ends before
+        // it begins: the digits lie between "layers[" and a closing ']'.
+        if (layerRef.size() < 9 || layerRef.back() != ']')
+            throw UsageError("--set", "bad layer index in '" + key + "'");
         const char* first = layerRef.data() + 7;
         const char* last = layerRef.data() + layerRef.size() - 1;
         const auto [end, ec] = std::from_chars(first, last, index);
-        if (ec != std::errc() || end != last || layerRef.back() != ']')
+        if (ec != std::errc() || end != last)
             throw UsageError("--set", "bad layer index in '" + key + "'");
         if (index >= config.layers.size())
             throw UsageError("--set", "no " + layerRef + ": the preset has " +

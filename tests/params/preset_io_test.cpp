@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -232,6 +233,19 @@ TEST(Override, BadValuesNameTheKeyAndType) {
               std::string::npos);
     // A rejected override leaves the configuration as it was.
     EXPECT_EQ(WriteEffectiveConfig(c), WriteEffectiveConfig(LoadPreset("coastal-arch")));
+}
+
+TEST(Override, MalformedLayerIndexIsAUsageError) {
+    SceneConfig c = LoadPreset("coastal-arch");
+    for (const char* bad : {"layers[.top=1", "layers[].top=1", "layers[1.top=1", "layers[x].top=1",
+                            "layers[-1].top=1", "layers[ 1].top=1"}) {
+        EXPECT_EQ(
+            UsageMessage([&] { ApplyOverride(c, bad); }),
+            "--set: bad layer index in '" + std::string(bad).substr(0, std::strlen(bad) - 2) + "'")
+            << bad;
+    }
+    ApplyOverride(c, "layers[1].thickness=2.5");
+    EXPECT_EQ(c.layers[1].thickness, 2.5);
 }
 
 TEST(PresetFile, UnknownKeyNamesFileLineAndNearestKey) {
