@@ -21,13 +21,15 @@ option(STRATA_FUZZ "Build the libFuzzer targets (clang) with ASan + UBSan" OFF)
 set(STRATA_CUDA "AUTO" CACHE STRING "Build the CUDA backend: AUTO (when nvcc is found), ON, OFF")
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
-if(STRATA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-# The fuzz build is CPU only (nvcc takes no -fsanitize).
-if(STRATA_FUZZ)
+# The sanitizer builds are CPU only (nvcc takes no -fsanitize). UBSan stops at its first finding
+# so that a test with undefined behaviour fails instead of printing and passing.
+if(STRATA_SANITIZE OR STRATA_FUZZ)
   set(STRATA_CUDA OFF)
+endif()
+if(STRATA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(STRATA_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config git
   libeigen3-dev libcli11-dev libgtest-dev libtomlplusplus-dev
   libgdal-dev gdal-bin libopenvdb-dev libopenvdb-tools libtbb-dev libboost-iostreams-dev
-  libosmesa6-dev libpng-dev)
+  libosmesa6-dev libpng-dev
+  clang libclang-rt-14-dev llvm-14)  # fuzzing: clang, the libFuzzer runtime, llvm-symbolizer
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
