@@ -42,6 +42,7 @@ void SetUpGdal() {
         CPLSetConfigOption("GDAL_PAM_ENABLED", "NO");
         CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR");
         CPLSetConfigOption("CPL_DEBUG", "OFF");
+        CPLSetConfigOption("GDAL_CACHEMAX", "16");  // MB: the block cache would hold rss high
         GDALAllRegister();
         const std::set<std::string> keep = {"GTiff", "AAIGrid", "PNG", "MEM"};
         std::string skip;
