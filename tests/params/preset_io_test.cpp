@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -234,6 +235,19 @@ TEST(Override, BadValuesNameTheKeyAndType) {
     EXPECT_EQ(WriteEffectiveConfig(c), WriteEffectiveConfig(LoadPreset("coastal-arch")));
 }
 
+TEST(Override, MalformedLayerIndexIsAUsageError) {
+    SceneConfig c = LoadPreset("coastal-arch");
+    for (const char* bad : {"layers[.top=1", "layers[].top=1", "layers[1.top=1", "layers[x].top=1",
+                            "layers[-1].top=1", "layers[ 1].top=1"}) {
+        EXPECT_EQ(
+            UsageMessage([&] { ApplyOverride(c, bad); }),
+            "--set: bad layer index in '" + std::string(bad).substr(0, std::strlen(bad) - 2) + "'")
+            << bad;
+    }
+    ApplyOverride(c, "layers[1].thickness=2.5");
+    EXPECT_EQ(c.layers[1].thickness, 2.5);
+}
+
 TEST(PresetFile, UnknownKeyNamesFileLineAndNearestKey) {
     EXPECT_EQ(UsageMessage([] { ParsePreset("name = \"x\"\n[water]\nlevle = 3\n", "my.toml"); }),
               "my.toml:3: unknown preset key 'water.levle' (did you mean 'water.level'?)");
@@ -270,6 +284,23 @@ TEST(PresetFile, SyntaxErrorNamesFileAndLine) {
     } catch (const Error& e) {
         EXPECT_EQ(e.where(), "broken.toml:3");
         EXPECT_NE(std::string(e.what()).find("TOML syntax error"), std::string::npos);
+    }
+}
+
+// toml++ 3.3.0 reached __builtin_unreachable() on these (found by fuzz_preset; CMakeLists.txt
+// builds with the fixed header). Without a sanitizer the old code happened to work, so the
+// sanitizer build (scripts/sanitize.sh) is what fails on a regression; these check the results.
+TEST(PresetFile, NonAsciiCharactersToml330MishandledParseOrFailCleanly) {
+    EXPECT_EQ(ParsePreset("name = \"\"\"\\\n\xc2\xa7 \xd2\x8c\"\"\"\n", "u.toml").name,
+              "\xc2\xa7 \xd2\x8c");
+    for (const char* text : {"\xcc\xaa", "name = 1\xe3\x80\x81\n", "\xef\xb9\x90 = 2"}) {
+        try {
+            ParsePreset(text, "u.toml");
+            ADD_FAILURE() << "no error for " << text;
+        } catch (const Error& e) {
+            EXPECT_EQ(e.where(), "u.toml:1") << e.what();
+            EXPECT_NE(std::string(e.what()).find("TOML syntax error"), std::string::npos);
+        }
     }
 }
 
