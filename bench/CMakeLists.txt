@@ -18,6 +18,8 @@ set_target_properties(strata_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 add_executable(strata_hydrology_bench hydrology_bench.cpp)
 target_include_directories(strata_hydrology_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_hydrology_bench PRIVATE strata_hydro CLI11::CLI11)
+target_compile_definitions(strata_hydrology_bench PRIVATE
+  STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains")
 if(NOT STRATA_CORE_ONLY)
   target_link_libraries(strata_hydrology_bench PRIVATE strata_terrain)
   target_compile_definitions(strata_hydrology_bench PRIVATE STRATA_HYDRO_BENCH_GDAL)

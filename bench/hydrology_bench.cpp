@@ -116,8 +116,9 @@ void Run(const std::string& name, const Heightfield& hf, double seaLevel, double
 int main(int argc, char** argv) {
     CLI::App app{"strata hydrology benchmark (single-threaded host code)"};
     int size = 4096;
-    std::vector<std::string> dems = {"/work/shared/data/dems/jacksboro_fault_tn_srtm3.tif",
-                                     "/work/shared/data/dems/kagwene_cameroon_30m_utm32n.tif"};
+    const std::string terrains = STRATA_TERRAINS_DIR;
+    std::vector<std::string> dems = {terrains + "/jacksboro_fault_tn_srtm3.tif",
+                                     terrains + "/kagwene_cameroon_30m_utm32n.tif"};
     app.add_option("--size", size, "Synthetic terrain size (cells a side, 0 = none)")
         ->capture_default_str();
     app.add_option("--dem", dems, "Real DEMs (full build only)")->capture_default_str();

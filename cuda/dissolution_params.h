@@ -23,7 +23,7 @@ enum class DissolutionModel {
     Paper,
 };
 
-/// Normalisation choices of the `paper` model (see ../shared paper NOTES):
+/// Normalisation choices of the `paper` model (Jiang, Southern & Zhang's Eq. 2-4 as written):
 /// - Eq. 2 volume mass is used as the dimensionless ratio m_vs / (rho_s V/N): 1 inside the
 ///   solid, about 1/2 on a flat face, so the excitation is an energy per unit solute volume and
 ///   a particle's share does not depend on how finely the solute is sampled.

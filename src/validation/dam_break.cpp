@@ -14,8 +14,7 @@ namespace strata {
 
 namespace {
 /// Martin & Moyce (1952) Fig. 3, n^2 = 2, the a = 2.25 in column (PySPH's db_exp_data.py,
-/// mm_data_2; ../shared/data/validation/dam_break_front.csv holds the same points and two more
-/// past T = 3, where this run stops).
+/// mm_data_2; the published table has two more points past T = 3, where this run stops).
 constexpr double kExperimentT[] = {0.832, 1.219, 1.997, 2.547};
 constexpr double kExperimentZ[] = {1.217, 1.474, 2.292, 2.995};
 /// The experiment's release delay t0 (T units): the simulation is compared as Z_sim(T - t0).

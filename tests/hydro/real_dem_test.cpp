@@ -1,5 +1,6 @@
-// The hydrology on the shared real DEMs, read through GDAL: structural facts only (every valid
-// cell drains to an outlet, flow is conserved, rivers end at outlets). Skipped without the data.
+// The hydrology on the sample real DEMs (terrains/), read through GDAL: structural facts only
+// (every valid cell drains to an outlet, flow is conserved, rivers end at outlets). Skipped without
+// the data.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,7 +13,7 @@
 namespace strata::hydro {
 namespace {
 
-const char* kDemDir = "/work/shared/data/dems/";
+const std::string kDemDir = std::string(STRATA_TERRAINS_DIR) + "/";
 
 Heightfield ReadOrSkip(const std::string& name, bool& skip) {
     const std::string path = kDemDir + name;
