@@ -46,6 +46,53 @@ struct Classified {
     int erodeVoxels = 0;            ///< erosion depth in voxels
 };
 
+/// Multi-source BFS from the open (non-rock) simulated voxels into the rock, `maxLevel` deep:
+/// a rock voxel's distance is its 26-connected (Chebyshev) step count to the nearest open voxel,
+/// which never exceeds the Euclidean distance, so at least erosion_depth of rock is sampled.
+/// Open voxels get 0, rock beyond maxLevel kFar.
+std::vector<uint8_t> DistanceIntoRock(const RockLattice& L, int maxLevel) {
+    const int nz = L.simTopK;
+    std::vector<uint8_t> distance(size_t(L.nx) * L.ny * nz, kFar);
+    // Only open voxels next to rock start a path into it, so only they are queued (the wetted
+    // surface, not the whole water and air volume at 8 bytes a voxel): (i, j, k) touches rock
+    // when the voxel below it lies under the highest surface of its 3 x 3 columns.
+    std::vector<float> highestNear(L.surface.size());
+    for (int j = 0; j < L.ny; ++j)
+        for (int i = 0; i < L.nx; ++i) {
+            float h = -FLT_MAX;
+            for (int b = std::max(j - 1, 0); b <= std::min(j + 1, L.ny - 1); ++b)
+                for (int a = std::max(i - 1, 0); a <= std::min(i + 1, L.nx - 1); ++a)
+                    h = std::max(h, L.surface[L.Column(a, b)]);
+            highestNear[L.Column(i, j)] = h;
+        }
+    std::deque<size_t> queue;
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < L.ny; ++j)
+            for (int i = 0; i < L.nx; ++i) {
+                if (L.Rock(i, j, k)) continue;
+                distance[L.Voxel(i, j, k)] = 0;
+                if (L.Z(k - 1) < highestNear[L.Column(i, j)]) queue.push_back(L.Voxel(i, j, k));
+            }
+    while (!queue.empty()) {
+        const size_t v = queue.front();
+        queue.pop_front();
+        const int dv = distance[v];
+        if (dv >= maxLevel) continue;
+        const int i = int(v % L.nx), j = int((v / L.nx) % L.ny), k = int(v / (size_t(L.nx) * L.ny));
+        for (int dk = -1; dk <= 1; ++dk)
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di) {
+                    const int a = i + di, b = j + dj, e = k + dk;
+                    if (a < 0 || b < 0 || e < 0 || a >= L.nx || b >= L.ny || e >= nz) continue;
+                    const size_t w = L.Voxel(a, b, e);
+                    if (distance[w] != kFar || !L.Rock(a, b, e)) continue;
+                    distance[w] = uint8_t(dv + 1);
+                    queue.push_back(w);
+                }
+    }
+    return distance;
+}
+
 Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     Classified c;
     RockLattice& L = c.lattice;
@@ -89,49 +136,7 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     const double voxels = double(L.nx) * L.ny * L.simTopK;
     if (voxels > 2e9) throw Error("sim.spacing", "the rock lattice is too large: coarsen spacing");
 
-    // Multi-source BFS from every open (non-rock) simulated voxel into the rock: a rock voxel's
-    // distance is its 26-connected (Chebyshev) step count to the nearest open voxel, which
-    // never exceeds the Euclidean distance, so at least erosion_depth of rock is sampled.
-    const int nz = L.simTopK;
-    c.distance.assign(size_t(voxels), kFar);
-    // Only open voxels next to rock start a path into it, so only they are queued (the wetted
-    // surface, not the whole water and air volume at 8 bytes a voxel): (i, j, k) touches rock
-    // when the voxel below it lies under the highest surface of its 3 x 3 columns.
-    std::vector<float> highestNear(L.surface.size());
-    for (int j = 0; j < L.ny; ++j)
-        for (int i = 0; i < L.nx; ++i) {
-            float h = -FLT_MAX;
-            for (int b = std::max(j - 1, 0); b <= std::min(j + 1, L.ny - 1); ++b)
-                for (int a = std::max(i - 1, 0); a <= std::min(i + 1, L.nx - 1); ++a)
-                    h = std::max(h, L.surface[L.Column(a, b)]);
-            highestNear[L.Column(i, j)] = h;
-        }
-    std::deque<size_t> queue;
-    for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < L.ny; ++j)
-            for (int i = 0; i < L.nx; ++i) {
-                if (L.Rock(i, j, k)) continue;
-                c.distance[L.Voxel(i, j, k)] = 0;
-                if (L.Z(k - 1) < highestNear[L.Column(i, j)]) queue.push_back(L.Voxel(i, j, k));
-            }
-    const int maxLevel = c.erodeVoxels + 2;
-    while (!queue.empty()) {
-        const size_t v = queue.front();
-        queue.pop_front();
-        const int dv = c.distance[v];
-        if (dv >= maxLevel) continue;
-        const int i = int(v % L.nx), j = int((v / L.nx) % L.ny), k = int(v / (size_t(L.nx) * L.ny));
-        for (int dk = -1; dk <= 1; ++dk)
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di) {
-                    const int a = i + di, b = j + dj, e = k + dk;
-                    if (a < 0 || b < 0 || e < 0 || a >= L.nx || b >= L.ny || e >= nz) continue;
-                    const size_t w = L.Voxel(a, b, e);
-                    if (c.distance[w] != kFar || !L.Rock(a, b, e)) continue;
-                    c.distance[w] = uint8_t(dv + 1);
-                    queue.push_back(w);
-                }
-    }
+    c.distance = DistanceIntoRock(L, c.erodeVoxels + 2);
     return c;
 }
 

@@ -185,6 +185,31 @@ ScenePlanner::ScenePlanner(const SceneConfig& config, const TerrainProfile& prof
     meanWaterDepth_ = wetArea_ > 0 ? volume / wetArea_ : 0.0;
 }
 
+double ScenePlanner::WallCount(double reach, double zLow, double slabTop, double d) const {
+    const TerrainProfile& t = profile_;
+    // Box walls about the fluid lattice's extent (open along a periodic current), two layers
+    // thick, less those buried deeper than water can reach (as Sample leaves them out).
+    const double a = config_.forces.currentDirection * M_PI / 180.0;
+    const bool wallsX = !(config_.forces.periodic && std::fabs(std::sin(a)) > 0.5);
+    const bool wallsY = !(config_.forces.periodic && std::fabs(std::cos(a)) > 0.5);
+    double walls = 0;
+    const LowestNear nearWall(t, 2.0 * d);
+    auto wallLayers = [&](double lowest, double below, double above) {
+        return std::max(0.0, above - std::max(below, lowest - reach)) / d;
+    };
+    for (int j = 0; j < t.ny; ++j)
+        for (int i = 0; i < t.nx; ++i) {
+            const size_t e = t.Index(i, j);
+            const double lowest = nearWall.At(t, e);
+            walls += t.area[e] / (d * d) * wallLayers(lowest, zLow - 2 * d, zLow);  // the floor
+            const int edgesX = wallsX * ((i == 0) + (i == t.nx - 1));
+            const int edgesY = wallsY * ((j == 0) + (j == t.ny - 1));
+            const double side = wallLayers(lowest, zLow - 2 * d, slabTop) * 2.0 / d;  // 2 layers
+            walls += (edgesX * t.stepY + edgesY * t.stepX) * side;
+        }
+    return walls;
+}
+
 ScenePlan ScenePlanner::Plan(double spacing) const {
     const SceneConfig& c = config_;
     const TerrainProfile& t = profile_;
@@ -226,29 +251,9 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     p.counts.solute = size_t(solute);
     p.counts.shell = size_t(std::max(0.0, kept - solute));
     p.counts.fluid = size_t(fluid);
-    // Box walls about the fluid lattice's extent (open along a periodic current), two layers
-    // thick, less those buried deeper than water can reach (as Sample leaves them out).
     const double sizeX = double(p.columnsX) * ds, sizeY = double(p.columnsY) * ds;
-    const double a = c.forces.currentDirection * M_PI / 180.0;
-    const bool wallsX = !(c.forces.periodic && std::fabs(std::sin(a)) > 0.5);
-    const bool wallsY = !(c.forces.periodic && std::fabs(std::cos(a)) > 0.5);
-    const double reach = WaterReachBelowSurface(erodeVoxels, ds, d);
-    double walls = 0;
-    const LowestNear nearWall(t, 2.0 * d);
-    auto wallLayers = [&](double lowest, double below, double above) {
-        return std::max(0.0, above - std::max(below, lowest - reach)) / d;
-    };
-    for (int j = 0; j < t.ny; ++j)
-        for (int i = 0; i < t.nx; ++i) {
-            const size_t e = t.Index(i, j);
-            const double lowest = nearWall.At(t, e);
-            walls += t.area[e] / (d * d) * wallLayers(lowest, zLow - 2 * d, zLow);  // the floor
-            const int edgesX = wallsX * ((i == 0) + (i == t.nx - 1));
-            const int edgesY = wallsY * ((j == 0) + (j == t.ny - 1));
-            const double side = wallLayers(lowest, zLow - 2 * d, slabTop) * 2.0 / d;  // 2 layers
-            walls += (edgesX * t.stepY + edgesY * t.stepX) * side;
-        }
-    p.counts.boundary = size_t(walls);
+    p.counts.boundary =
+        size_t(WallCount(WaterReachBelowSurface(erodeVoxels, ds, d), zLow, slabTop, d));
     // The core's dense cell grid, as Sample sizes it.
     const double h = 2.0 * d;
     const double cells =
@@ -285,88 +290,103 @@ std::optional<double> ScenePlanner::FinestFitting(const PlanLimits& limits, doub
     return coarse;
 }
 
-SpacingChoice ChooseSpacing(const SceneConfig& config, const TerrainProfile& profile,
-                            const PlanLimits& limits) {
-    const ScenePlanner planner(config, profile);
+namespace {
+
+/// Throws, saying what would flood it, when no still water lies on the terrain.
+void RefuseDryTerrain(const SceneConfig& config, const TerrainProfile& profile,
+                      const ScenePlanner& planner) {
+    if (planner.WetArea() > 0.0) return;
     const double level = config.water.level;
-    if (planner.WetArea() <= 0.0 && profile.WetArea(level) > 0.0) {
-        std::ostringstream m;
+    std::ostringstream m;
+    if (profile.WetArea(level) > 0.0) {
         m << "no terrain below the water level " << Metres(level)
           << " is connected to the terrain's edge (water.fill = \"sea\"): "
           << profile.WetArea(level) / 1e6 << " km^2 lie below it in closed basins. Fill "
           << "them with --set water.fill=all, or raise water.level";
-        throw UsageError("water.level", m.str());
-    }
-    if (planner.WetArea() <= 0.0) {
-        std::ostringstream m;
+    } else {
         m << "no terrain lies below the water level " << Metres(level) << ": heights are "
           << Metres(profile.lo) << " .. " << Metres(profile.hi) << " (input.height_offset "
           << Metres(config.input.heightOffset) << "). Set water.level within them (--set "
           << "water.level=" << Plain(profile.HeightQuantile(0.1))
-          << " floods 10 % of the area) or shift "
-          << "the terrain to the preset's heights (--set input.height_offset="
-          << Plain(level - profile.HeightQuantile(0.1)) << " puts 10 % of it below "
-          << Metres(level) << ")";
-        throw UsageError("water.level", m.str());
+          << " floods 10 % of the area) or shift the terrain to the preset's heights (--set "
+          << "input.height_offset=" << Plain(level - profile.HeightQuantile(0.1))
+          << " puts 10 % of it below " << Metres(level) << ")";
     }
-    SpacingChoice choice;
-    const double depth = planner.MeanWaterDepth();
-    // A spacing the user gives is held to the memory (and to sim.max_particles only when set):
-    // the backend's default budget is what "auto" aims at, not a cap on deliberate runs.
+    throw UsageError("water.level", m.str());
+}
+
+/// A spacing the user gives, held to the memory (and to sim.max_particles only when set: the
+/// backend's default budget is what "auto" aims at, not a cap on deliberate runs).
+double CheckGivenSpacing(const SceneConfig& config, const ScenePlanner& planner,
+                         const PlanLimits& limits, std::ostringstream& why) {
     PlanLimits budget = limits;
-    if (config.sim.spacing > 0) budget.maxParticles = config.sim.maxParticles;
-    auto fitsAt = [&](double d) { return WhyNotFits(planner.Plan(d), budget); };
-    std::ostringstream why;
+    budget.maxParticles = config.sim.maxParticles;
+    const double d = config.sim.spacing;
+    const std::string no = WhyNotFits(planner.Plan(d), budget);
+    if (!no.empty()) {
+        std::ostringstream m;
+        m << "the scene at sim.spacing " << Metres(d) << " needs " << no << " ("
+          << DescribePlan(planner.Plan(d), limits.backend) << ")";
+        if (const auto fit = planner.FinestFitting(budget, d))
+            m << ". The finest spacing that fits is " << Metres(*fit)
+              << ": --set sim.spacing=" << Plain(*fit)
+              << " (or \"auto\"), or crop the input (--srcwin / --projwin)";
+        else
+            m << ". No spacing up to an eighth of the terrain fits: crop the input";
+        throw UsageError("sim.spacing", m.str());
+    }
+    why << "sim.spacing " << Metres(d) << " (set)";
+    return d;
+}
+
+/// sim.spacing = "auto": the finest spacing that fits `limits`, at least a third of the input
+/// cell, refused when it leaves the water less than 3 particles deep.
+double ChooseAutoSpacing(const TerrainProfile& profile, const ScenePlanner& planner,
+                         const PlanLimits& limits, std::ostringstream& why) {
+    const double finest = profile.cellSize / 3.0, depth = planner.MeanWaterDepth();
+    const auto d = planner.FinestFitting(limits, finest);
+    if (!d)
+        throw UsageError(
+            "sim.spacing",
+            "no spacing up to an eighth of the terrain fits: " +
+                WhyNotFits(planner.Plan(std::max(profile.sizeX, profile.sizeY) / 8), limits) +
+                ": crop the input");
+    if (*d > depth / 3.0) {
+        std::ostringstream m;
+        m << "the finest spacing that fits, " << Metres(*d) << " ("
+          << DescribePlan(planner.Plan(*d), limits.backend) << "), leaves the water (mean "
+          << "depth " << Metres(depth) << " over " << planner.WetArea() / 1e6
+          << " km^2) less than 3 particles deep: crop the input (--srcwin / --projwin), "
+          << "raise sim.max_particles, or set sim.spacing yourself";
+        throw UsageError("sim.spacing", m.str());
+    }
+    why << "sim.spacing auto = " << Metres(*d) << ": ";
+    if (*d == finest)
+        why << "a third of the input cell (" << Metres(profile.cellSize)
+            << "; finer adds no terrain detail)";
+    else
+        why << "the finest that fits "
+            << (limits.maxParticles ? "sim.max_particles = " + Count(double(limits.maxParticles))
+                                    : "the memory")
+            << " on " << BackendName(limits.backend);
+    why << "; the water is " << depth / *d << " particles deep on average";
+    return *d;
+}
+
+}  // namespace
+
+SpacingChoice ChooseSpacing(const SceneConfig& config, const TerrainProfile& profile,
+                            const PlanLimits& limits) {
+    const ScenePlanner planner(config, profile);
+    RefuseDryTerrain(config, profile, planner);
     if (config.sim.spacing <= 0 && config.sim.soluteSpacing > 0)
         throw UsageError("sim.solute_spacing",
                          "a rock spacing of its own needs an explicit sim.spacing (not auto)");
-    if (config.sim.spacing > 0) {
-        choice.spacing = config.sim.spacing;
-        const std::string no = fitsAt(choice.spacing);
-        if (!no.empty()) {
-            std::ostringstream m;
-            m << "the scene at sim.spacing " << Metres(choice.spacing) << " needs " << no << " ("
-              << DescribePlan(planner.Plan(choice.spacing), limits.backend) << ")";
-            if (const auto d = planner.FinestFitting(budget, choice.spacing))
-                m << ". The finest spacing that fits is " << Metres(*d)
-                  << ": --set sim.spacing=" << Plain(*d)
-                  << " (or \"auto\"), or crop the input (--srcwin / --projwin)";
-            else
-                m << ". No spacing up to an eighth of the terrain fits: crop the input";
-            throw UsageError("sim.spacing", m.str());
-        }
-        why << "sim.spacing " << Metres(choice.spacing) << " (set)";
-    } else {
-        const double finest = profile.cellSize / 3.0;
-        const auto d = planner.FinestFitting(limits, finest);
-        if (!d)
-            throw UsageError("sim.spacing", "no spacing up to an eighth of the terrain fits: " +
-                                                fitsAt(std::max(profile.sizeX, profile.sizeY) / 8) +
-                                                ": crop the input");
-        choice.spacing = *d;
-        if (*d > depth / 3.0) {
-            std::ostringstream m;
-            m << "the finest spacing that fits, " << Metres(*d) << " ("
-              << DescribePlan(planner.Plan(*d), limits.backend) << "), leaves the water (mean "
-              << "depth " << Metres(depth) << " over " << planner.WetArea() / 1e6
-              << " km^2) less than 3 particles deep: crop the input (--srcwin / --projwin), "
-              << "raise sim.max_particles, or set sim.spacing yourself";
-            throw UsageError("sim.spacing", m.str());
-        }
-        why << "sim.spacing auto = " << Metres(*d) << ": ";
-        if (*d <= finest * 1.0000001)
-            why << "a third of the input cell (" << Metres(profile.cellSize)
-                << "; finer adds no terrain detail)";
-        else
-            why << "the finest that fits "
-                << (limits.maxParticles
-                        ? "sim.max_particles = " + Count(double(limits.maxParticles))
-                        : "the memory")
-                << " on " << BackendName(limits.backend);
-        why << "; the water is " << depth / *d << " particles deep on average";
-    }
-    choice.soluteSpacing =
-        config.sim.soluteSpacing > 0 && config.sim.spacing > 0 ? config.sim.soluteSpacing : 0.0;
+    SpacingChoice choice;
+    std::ostringstream why;
+    choice.spacing = config.sim.spacing > 0 ? CheckGivenSpacing(config, planner, limits, why)
+                                            : ChooseAutoSpacing(profile, planner, limits, why);
+    choice.soluteSpacing = config.sim.soluteSpacing;
     choice.plan = planner.Plan(choice.spacing);
     choice.why = why.str();
     return choice;

@@ -71,6 +71,9 @@ class ScenePlanner {
     const TerrainProfile& profile() const { return profile_; }
 
   private:
+    /// Box walls two layers thick about the lattice, less those buried deeper than `reach`.
+    double WallCount(double reach, double zLow, double slabTop, double d) const;
+
     const SceneConfig& config_;
     const TerrainProfile& profile_;
     double soluteRatio_ = 1.0;
