@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "cuda/simulation.h"
@@ -77,26 +78,60 @@ TEST_P(Determinism, SameSceneSameBitsOnCuda) {
     EXPECT_TRUE(BitwiseEqual(a.energy, b.energy));
 }
 
-/// CPU and CUDA agree after 100 steps: positions within 1e-4 of the spacing (RMS) and 1e-2
-/// (max). They differ only by float rounding (nvcc contracts to FMA), which SPH amplifies.
-TEST_P(Determinism, CpuAndCudaAgree) {
-    if (!CudaUsable()) GTEST_SKIP() << "no usable CUDA device: CPU/GPU agreement not checked here";
-    const int steps = 100;
-    const HostParticles a = RunSteps(Backend::Cpu, steps, GetParam());
-    const HostParticles b = RunSteps(Backend::Cuda, steps, GetParam());
-    ASSERT_EQ(a.size(), b.size());
-    const float d = 0.05f;
-    double sum2 = 0.0, worst = 0.0;
+/// Position difference between two snapshots of the same scene (creation order).
+struct Divergence {
+    double rms = 0.0, worst = 0.0;
+    size_t worstId = 0;
+};
+Divergence Compare(const HostParticles& a, const HostParticles& b) {
+    Divergence d;
+    double sum2 = 0.0;
     for (size_t i = 0; i < a.size(); ++i) {
         const double e = std::sqrt(Norm2(Xyz(a.pos[i]) - Xyz(b.pos[i])));
         sum2 += e * e;
-        worst = std::max(worst, e);
+        if (e > d.worst) d = {0.0, e, i};
     }
-    const double rms = std::sqrt(sum2 / a.size());
+    d.rms = a.size() > 0 ? std::sqrt(sum2 / double(a.size())) : 0.0;
+    return d;
+}
+
+/// CPU and CUDA agree after 100 steps: positions within 1e-4 of the spacing (RMS) and 1e-2
+/// (max). They differ only by float rounding (nvcc contracts to FMA), which SPH amplifies.
+/// The two run in lockstep so that a failure says where they parted: the step, its dt on each
+/// backend, DFSPH's iteration counts and the particle furthest apart.
+TEST_P(Determinism, CpuAndCudaAgree) {
+    if (!CudaUsable()) GTEST_SKIP() << "no usable CUDA device: CPU/GPU agreement not checked here";
+    const int steps = 100;
+    const float d = 0.05f;
+    HostParticles init;
+    SimulationConfig cpuConfig = SmallScene(Backend::Cpu, GetParam(), init);
+    SimulationConfig cudaConfig = cpuConfig;
+    cudaConfig.backend = Backend::Cuda;
+    Simulation cpu(cpuConfig, init), cuda(cudaConfig, init);
+    Divergence last;
+    int reported = 0;
+    for (int step = 1; step <= steps; ++step) {
+        cpu.Step();
+        cuda.Step();
+        const TimeStepStats &a = cpu.stats(), &b = cuda.stats();
+        last = Compare(cpu.Snapshot(), cuda.Snapshot());
+        const bool iterationsDiffer = a.densityIterations != b.densityIterations ||
+                                      a.divergenceIterations != b.divergenceIterations;
+        // Report the first few steps where the backends part (iterations, or > 1e-5 d apart).
+        if ((iterationsDiffer || last.rms > 1e-5 * d) && reported < 8) {
+            ++reported;
+            std::printf(
+                "  step %d: dt %.9g / %.9g s, density iterations %ld / %ld, divergence %ld / %ld, "
+                "RMS %.3g m, max %.3g m (particle %zu, kind %d)\n",
+                step, a.lastDt, b.lastDt, a.densityIterations, b.densityIterations,
+                a.divergenceIterations, b.divergenceIterations, last.rms, last.worst, last.worstId,
+                KindOf(init.pos[last.worstId]));
+        }
+    }
     std::printf("CPU vs CUDA (%s) after %d steps: RMS %.3g m, max %.3g m (spacing %.3g m)\n",
-                PressureSolverName(GetParam()), steps, rms, worst, d);
-    EXPECT_LT(rms, 1e-4 * d);
-    EXPECT_LT(worst, 1e-2 * d);
+                PressureSolverName(GetParam()), steps, last.rms, last.worst, d);
+    EXPECT_LT(last.rms, 1e-4 * d);
+    EXPECT_LT(last.worst, 1e-2 * d);
 }
 
 }  // namespace
