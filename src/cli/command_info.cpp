@@ -10,6 +10,7 @@
 #include "src/common/error.h"
 #include "src/common/format_number.h"
 #include "src/erode/erode_plan.h"
+#include "src/erode/preset_fit.h"
 #include "src/params/preset_io.h"
 #include "src/terrain/gdal_heightfield.h"
 #include "src/terrain/heightfield_info.h"
@@ -67,6 +68,16 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
             std::cout << "plan: needs a preset's layers: give --preset\n";
             return;
         }
+        const PresetFit fit = FitToInput(
+            config, opts->preset,
+            [&](SceneConfig& c) {
+                for (const std::string& kv : opts->sets) ApplyOverride(c, kv);
+                c.input.band = config.input.band;
+                c.input.verticalMin = config.input.verticalMin;
+                c.input.verticalMax = config.input.verticalMax;
+            },
+            hf);
+        std::cout << fit.Text() << "\n";
         UseAutoSpacingOnInput(config, opts->preset, opts->sets, true);
         const Backend backend = ResolveBackend(opts->device);
         try {

@@ -31,11 +31,15 @@ std::string SafeName(std::string s) {
 
 }  // namespace
 
-SceneConfig ConfigureErode(const ErodeOptions& o) {
-    SceneConfig config = LoadPreset(o.preset);
+void ApplyErodeOptions(SceneConfig& config, const ErodeOptions& o) {
     for (const std::string& kv : o.overrides) ApplyOverride(config, kv);
     if (o.seed) config.seed = *o.seed;
     if (o.noDissolution) config.sim.dissolution = false;
+}
+
+SceneConfig ConfigureErode(const ErodeOptions& o) {
+    SceneConfig config = LoadPreset(o.preset);
+    ApplyErodeOptions(config, o);
     return config;
 }
 
@@ -144,6 +148,7 @@ std::string ErodeSummary::Text() const {
     s << "particles: " << counts.fluid << " fluid, " << counts.solute << " rock (erodible), "
       << counts.shell << " rock shell, " << counts.boundary << " walls; "
       << double(counts.bytes) / (1 << 20) << " MiB\n";
+    if (fit.applied) s << fit.Text() << "\n";
     s << plan.choice.why << "\n";
     s << "simulated " << steps.time << " s in " << steps.steps << " steps (dt " << steps.dtMin
       << ".." << steps.dtMax << " s), wall " << wallSeconds << " s, solver " << config.sim.solver;
@@ -187,6 +192,11 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     summary.device = DeviceDescription(backend);
 
     const Heightfield terrain = LoadErodeTerrain(o, config, io);
+    if (!paths.generated) {
+        summary.fit = FitToInput(
+            config, o.preset, [&](SceneConfig& c) { ApplyErodeOptions(c, o); }, terrain);
+        say(summary.fit.Text());
+    }
     UseAutoSpacingOnInput(config, o.preset, o.overrides, !paths.generated);
     summary.plan = PlanErode(config, terrain, backend);
     say(summary.plan.Text());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "src/erode/erode_plan.h"
+#include "src/erode/preset_fit.h"
 #include "src/erode/progress.h"
 #include "src/export/eroded_surface.h"
 #include "src/export/solid_topology.h"
@@ -34,6 +35,7 @@ struct ErodeOptions {
 
 struct ErodeSummary {
     SceneConfig config;
+    PresetFit fit;   ///< how the preset was fitted to the input heightfield
     ErodePlan plan;  ///< the spacing chosen and the estimate made before building
     SceneEstimate counts;
     TimeStepStats steps;
@@ -63,7 +65,9 @@ struct SimulationOutcome {
 };
 
 // The job's stages, in order (RunErode calls them; tests may call any).
-/// The preset with --set overrides, --seed and --no-dissolution applied.
+/// --set overrides, --seed and --no-dissolution, applied to `config`.
+void ApplyErodeOptions(SceneConfig& config, const ErodeOptions& o);
+/// The preset with ApplyErodeOptions applied.
 SceneConfig ConfigureErode(const ErodeOptions& o);
 /// The output paths; throws for outputs that could not be written (missing folder, unknown
 /// format or creation option, a writer this build lacks) before anything runs.

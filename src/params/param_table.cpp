@@ -119,6 +119,10 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.input.verticalMax; }},
     {"input.height_offset", "m", "Added to input heights so that water.level applies",
      [](SceneConfig& c) -> ParamRef { return &c.input.heightOffset; }},
+    {"input.fit", "-",
+     "auto | relief | none: relief scales the preset from its built-in terrain's relief to the "
+     "input's (Froude similarity); auto does when the preset has one; none: heights as written",
+     [](SceneConfig& c) -> ParamRef { return &c.input.fit; }},
 };
 
 constexpr LayerParam kLayerParams[] = {

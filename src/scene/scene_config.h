@@ -62,6 +62,8 @@ struct InputSettings {
     int band = 1;
     double verticalMin = 0.0, verticalMax = 0.0;  ///< for PNG / integer rasters (both 0 = unset)
     double heightOffset = 0.0;  ///< added to input heights so water.level applies (m)
+    /// auto | relief | none: how a preset meets an input heightfield (see preset_fit.h)
+    std::string fit = "auto";
 };
 
 struct SceneConfig {

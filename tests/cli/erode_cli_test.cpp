@@ -86,9 +86,11 @@ TEST(CliErode, NoDissolutionWithGdalOptionsWritesTheRequestedFormat) {
     EXPECT_TRUE(Contains(r.output, "arch:")) << r.output;
 }
 
-TEST(CliErode, ARealDemWithTheDefaultPresetIsRefusedAtOnceSayingWhy) {
+/// The preset as written (absolute heights): its 3.5 m sea lies 1.2 km below this DEM.
+TEST(CliErode, ARealDemWithThePresetAsWrittenIsRefusedAtOnceSayingWhy) {
     const fs::path dir = Scratch("default");
-    const RunResult r = RunStrata("erode " + kDem + " " + (dir / "out.tif").string());
+    const RunResult r =
+        RunStrata("erode " + kDem + " " + (dir / "out.tif").string() + " --set input.fit=none");
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_TRUE(Contains(r.output, "water.level")) << r.output;
     EXPECT_TRUE(Contains(r.output, "--set water.level=")) << r.output;
@@ -115,8 +117,9 @@ TEST(CliErode, ABadCreationOptionFailsBeforeSimulating) {
 
 TEST(CliErode, AnInputHeightfieldGetsTheAutoSpacing) {
     const fs::path dir = Scratch("auto");
-    const RunResult r = RunStrata("erode " + kDem + " " + (dir / "out.tif").string() +
-                                  " --preset river-bed --no-dissolution --set water.level=1400");
+    const RunResult r = RunStrata(
+        "erode " + kDem + " " + (dir / "out.tif").string() +
+        " --preset river-bed --no-dissolution --set input.fit=none --set water.level=1400");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(Contains(r.output, "sim.spacing auto = 10.2 m")) << r.output;
     EXPECT_TRUE(fs::exists(dir / "out.tif"));

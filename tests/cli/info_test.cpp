@@ -8,7 +8,8 @@ namespace {
 
 TEST(CliInfo, DescribesAGeoTiffAndRefusesADryPlanWithALevelThatFloodsIt) {
     const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
-                                  "/kagwene_cameroon_30m_utm32n.tif' --preset coastal-arch");
+                                  "/kagwene_cameroon_30m_utm32n.tif' --preset coastal-arch "
+                                  "--set input.fit=none");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("181 x 149"), std::string::npos) << r.output;
     // coastal-arch's sea at 3.5 m lies 1.2 km below the DEM.
@@ -16,10 +17,23 @@ TEST(CliInfo, DescribesAGeoTiffAndRefusesADryPlanWithALevelThatFloodsIt) {
     EXPECT_NE(r.output.find("--set water.level="), std::string::npos) << r.output;
 }
 
+/// The default: the preset's 1..7 m headland scaled to the DEM's relief, its sea at the same
+/// share of that relief (Froude similarity), and a plan that fits.
+TEST(CliInfo, FitsTheDefaultPresetToARealDemsRelief) {
+    const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
+                                  "/kagwene_cameroon_30m_utm32n.tif' --preset coastal-arch");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("preset fitted to the terrain's relief: scale"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("preset's 1..7 m"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("plan: refused"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("expected ~"), std::string::npos) << r.output;
+}
+
 TEST(CliInfo, PlansTheAutoSpacingOfAnInputHeightfield) {
     const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
                                   "/kagwene_cameroon_30m_utm32n.tif' --preset coastal-arch "
-                                  "--set water.level=1400");
+                                  "--set input.fit=none --set water.level=1400");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     // A third of the 30.7 m cell: the plan fits the CPU's default budget at that spacing.
     EXPECT_NE(r.output.find("sim.spacing auto = 10.2 m"), std::string::npos) << r.output;
@@ -27,9 +41,10 @@ TEST(CliInfo, PlansTheAutoSpacingOfAnInputHeightfield) {
 }
 
 TEST(CliInfo, OverridesChangeTheSimGrid) {
-    const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
-                                  "/kagwene_cameroon_30m_utm32n.tif' --preset canyon "
-                                  "--set sim.spacing=61 --set water.level=1400");
+    const RunResult r =
+        RunStrata("info '" STRATA_TERRAINS_DIR
+                  "/kagwene_cameroon_30m_utm32n.tif' --preset canyon "
+                  "--set input.fit=none --set sim.spacing=61 --set water.level=1400");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     // 180 x 148 cell spans of 30.70955 m.
     EXPECT_NE(r.output.find("sim grid at sim.spacing 61 m: 90 x 74"), std::string::npos)
