@@ -10,6 +10,7 @@
 #include "src/common/error.h"
 #include "src/common/format_number.h"
 #include "src/erode/erode_plan.h"
+#include "src/erode/lake.h"
 #include "src/erode/preset_fit.h"
 #include "src/params/preset_io.h"
 #include "src/terrain/gdal_heightfield.h"
@@ -78,6 +79,22 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
             },
             hf);
         std::cout << fit.Text() << "\n";
+        // Lake seeds for water.fill = lake: Priority-Flood is O(cells), ~1 s per 16 M cells.
+        if (hf.CellCount() <= (size_t(1) << 24)) {
+            const std::string seeds = DescribeLakeSeeds(hf, config.input.heightOffset, 5);
+            std::cout << (seeds.empty() ? "closed basins: none (no lake seeds)\n"
+                                        : "closed basins, largest first (lake seeds: --set "
+                                          "water.fill=lake --set water.lake_col=C --set "
+                                          "water.lake_row=R):\n" +
+                                              seeds);
+        }
+        try {
+            if (const std::string lake = ResolveLake(config, hf); !lake.empty())
+                std::cout << lake << "\n";
+        } catch (const Error& e) {
+            std::cout << "plan: refused: " << e.what() << "\n";
+            return;
+        }
         UseAutoSpacingOnInput(config, opts->preset, opts->sets, true);
         const Backend backend = ResolveBackend(opts->device);
         try {

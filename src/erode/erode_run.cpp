@@ -13,6 +13,7 @@
 #include "src/common/error.h"
 #include "src/erode/erode_io.h"
 #include "src/erode/erode_plan.h"
+#include "src/erode/lake.h"
 #include "src/params/preset_io.h"
 #include "src/scene/scene_builder.h"
 #include "src/scene/terrain_generators.h"
@@ -197,6 +198,7 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
             config, o.preset, [&](SceneConfig& c) { ApplyErodeOptions(c, o); }, terrain);
         say(summary.fit.Text());
     }
+    if (const std::string lake = ResolveLake(config, terrain); !lake.empty()) say(lake);
     UseAutoSpacingOnInput(config, o.preset, o.overrides, !paths.generated);
     summary.plan = PlanErode(config, terrain, backend);
     say(summary.plan.Text());

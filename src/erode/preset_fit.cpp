@@ -36,7 +36,8 @@ double Percentile(const std::vector<size_t>& histogram, size_t total, double fra
 }
 
 bool Scales(std::string_view key) {
-    return !key.starts_with("terrain.") && !key.starts_with("input.") && key != "water.level";
+    return !key.starts_with("terrain.") && !key.starts_with("input.") && key != "water.level" &&
+           key != "water.lake_level";
 }
 
 }  // namespace
@@ -84,6 +85,8 @@ void ScaleByFroude(SceneConfig& config, double s, double referenceLow, double in
         scale(*std::get<double*>(p.field(config)), p.unit);
     }
     config.water.level = inputLow + s * (config.water.level - referenceLow);
+    if (config.water.lakeLevel != 0.0)  // 0 = auto
+        config.water.lakeLevel = inputLow + s * (config.water.lakeLevel - referenceLow);
     const bool paper = config.sim.dissolutionModel == "paper";
     for (LayerSpec& layer : config.layers) {
         for (const LayerParam& p : LayerParams()) {

@@ -47,8 +47,19 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.water.splashHeight; }},
     {"water.fill", "-",
      "Where water fills below the level: sea (connected to the terrain's edge; closed pits stay "
-     "dry) | all (every column below it)",
+     "dry) | all (every column below it) | lake (connected to water.lake_col, lake_row, up to "
+     "water.lake_level)",
      [](SceneConfig& c) -> ParamRef { return &c.water.fill; }},
+    {"water.lake_col", "-",
+     "Lake seed: column of a cell in the input raster (0-based; `strata info` lists closed "
+     "basins)",
+     [](SceneConfig& c) -> ParamRef { return &c.water.lakeCol; }},
+    {"water.lake_row", "-", "Lake seed: row of that cell (0 = the raster's first, northern row)",
+     [](SceneConfig& c) -> ParamRef { return &c.water.lakeRow; }},
+    {"water.lake_level", "m",
+     "Lake surface height; \"auto\" = the spill height of the seed's basin (a lake full to its "
+     "outlet)",
+     [](SceneConfig& c) -> ParamRef { return &c.water.lakeLevel; }, std::nullopt, false, true},
     {"forces.wave_amplitude", "m/s^2", "Peak oscillating wave acceleration (0 = no waves)",
      [](SceneConfig& c) -> ParamRef { return &c.forces.waveAmplitude; }},
     {"forces.wave_period", "s", "Wave period",

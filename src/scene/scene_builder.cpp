@@ -55,7 +55,9 @@ std::vector<uint8_t> DistanceIntoRock(const RockLattice& L, int maxLevel) {
     std::vector<uint8_t> distance(size_t(L.nx) * L.ny * nz, kFar);
     // Only open voxels next to rock start a path into it, so only they are queued (the wetted
     // surface, not the whole water and air volume at 8 bytes a voxel): (i, j, k) touches rock
-    // when the voxel below it lies under the highest surface of its 3 x 3 columns.
+    // when the voxel below it lies under the highest surface of its 3 x 3 columns. Only
+    // columns water can reach start a path: rock beside a dry valley no water enters is not
+    // sampled.
     std::vector<float> highestNear(L.surface.size());
     for (int j = 0; j < L.ny; ++j)
         for (int i = 0; i < L.nx; ++i) {
@@ -71,7 +73,8 @@ std::vector<uint8_t> DistanceIntoRock(const RockLattice& L, int maxLevel) {
             for (int i = 0; i < L.nx; ++i) {
                 if (L.Rock(i, j, k)) continue;
                 distance[L.Voxel(i, j, k)] = 0;
-                if (L.Z(k - 1) < highestNear[L.Column(i, j)]) queue.push_back(L.Voxel(i, j, k));
+                if (L.reachable[L.Column(i, j)] && L.Z(k - 1) < highestNear[L.Column(i, j)])
+                    queue.push_back(L.Voxel(i, j, k));
             }
     while (!queue.empty()) {
         const size_t v = queue.front();
@@ -127,8 +130,13 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
         }
     if (lo > hi) throw Error(terrain.sourcePath, "the terrain has no valid heights to sample");
     L.closed = CloseInvalidHeights(L.surface, L.nx, L.ny);
-    L.wet = StillWaterColumns(L.surface, L.nx, L.ny, config.water);
+    std::optional<GridColumn> lake;
+    if (config.water.fill == "lake" && config.water.lakeXY)  // the column holding the seed
+        lake = GridColumn{int(std::floor((*config.water.lakeXY)[0] / d)),  // X(i) = (i + 1/2) d
+                          int(std::floor((*config.water.lakeXY)[1] / d))};
+    L.wet = StillWaterColumns(L.surface, L.nx, L.ny, config.water, lake);
     const double ceiling = config.water.level + config.water.splashHeight;
+    L.reachable = WaterReachableColumns(L.surface, L.nx, L.ny, L.wet, ceiling);
     L.zLow = std::min(lo, config.water.level) - config.sim.erosionDepth - 3 * d;
     L.nz = int(std::ceil((std::max(hi, ceiling) - L.zLow) / d)) + 1;
     L.simTopK = std::clamp(int(std::ceil((ceiling - L.zLow) / d)), 0, L.nz);

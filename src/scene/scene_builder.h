@@ -29,6 +29,7 @@ struct RockLattice {
     std::vector<uint8_t> closed;
     std::vector<int> voxelOfParticle;  ///< per particle id: voxel index, -1 for fluid/walls
     std::vector<uint8_t> wet;          ///< per column: 1 under still water (water.fill)
+    std::vector<uint8_t> reachable;    ///< per column: 1 where water can reach (rock is kept)
 
     size_t Column(int i, int j) const { return size_t(j) * size_t(nx) + size_t(i); }
     size_t Voxel(int i, int j, int k) const { return (size_t(k) * ny + j) * nx + i; }

@@ -1,7 +1,9 @@
 // SceneConfig: everything a run needs (terrain source, strata, water, forces, resolution).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +27,14 @@ struct WaterSettings {
     double level = 4.0;         ///< m, local heights
     double splashHeight = 2.0;  ///< rock above level + splash is never reached: not simulated
     /// Where the terrain holds water below `level`: "sea" (connected to the terrain's edge, so
-    /// closed pits stay dry) or "all" (every column below the level).
+    /// closed pits stay dry), "all" (every column below the level) or "lake" (connected to the
+    /// seed cell lake_col, lake_row; `level` becomes lake_level, see ResolveLake).
     std::string fill = "sea";
+    double lakeCol = -1.0, lakeRow = -1.0;  ///< the lake's seed: a cell of the input raster
+    double lakeLevel = 0.0;                 ///< m; 0 = "auto": the seed basin's spill height
+    /// The seed in local metres (x east, y north of the terrain's first column and last row),
+    /// set by ResolveLake; without it a "lake" fill is refused.
+    std::optional<std::array<double, 2>> lakeXY;
 };
 
 struct ForceSettings {

@@ -36,13 +36,13 @@ void LowestInWindow(const float* in, float* out, int n, size_t stride, int r,
 
 /// The lowest height within `r` entries (Chebyshev) of each entry: along rows, then along
 /// columns with whole rows at a time (the same block minima, cache-friendly).
-std::vector<float> LowestWithin(const TerrainProfile& t, int r) {
-    if (r <= 0) return t.height;
+std::vector<float> LowestWithin(const TerrainProfile& t, const std::vector<float>& height, int r) {
+    if (r <= 0) return height;
     r = std::min(r, std::max(t.nx, t.ny));
     const size_t nx = size_t(t.nx);
-    std::vector<float> rows(t.height.size()), out(t.height.size()), prefix, suffix;
+    std::vector<float> rows(height.size()), out(height.size()), prefix, suffix;
     for (int j = 0; j < t.ny; ++j)
-        LowestInWindow(&t.height[t.Index(0, j)], &rows[t.Index(0, j)], t.nx, 1, r, prefix, suffix);
+        LowestInWindow(&height[t.Index(0, j)], &rows[t.Index(0, j)], t.nx, 1, r, prefix, suffix);
     const int w = 2 * r + 1, n = t.ny, m = (n + 2 * r + w - 1) / w * w;
     std::vector<float> pre(size_t(m) * nx), suf(size_t(m) * nx);
     auto padded = [&](int k, size_t i) {
@@ -63,20 +63,22 @@ std::vector<float> LowestWithin(const TerrainProfile& t, int r) {
     return out;
 }
 
-/// The lowest terrain within `reach` metres (Chebyshev) of every entry: neighbouring entries'
-/// heights, or, for a reach within half an entry, the entry's own slope (|dz/dx| + |dz/dy| = g
-/// drops g * reach at most).
+/// The lowest of `height` (the terrain, or its exposed part) within `reach` metres (Chebyshev)
+/// of every entry: neighbouring entries' heights, or, for a reach within half an entry, the
+/// entry's own slope (|dz/dx| + |dz/dy| = g drops g * reach at most).
 struct LowestNear {
+    const std::vector<float>& height;
     std::vector<float> neighbours;
     double subEntry = 0.0;  ///< metres of the reach inside the entry
-    LowestNear(const TerrainProfile& t, double reach) {
+    LowestNear(const TerrainProfile& t, const std::vector<float>& heights, double reach)
+        : height(heights) {
         const double step = std::min(t.stepX, t.stepY);
         const int r = int(std::min(std::round(reach / step), 1e6));
-        neighbours = LowestWithin(t, r);
+        neighbours = LowestWithin(t, height, r);
         subEntry = r == 0 ? std::min(reach, 0.5 * step) : 0.0;
     }
     double At(const TerrainProfile& t, size_t e) const {
-        return std::min(double(neighbours[e]), t.height[e] - t.slope[e] * subEntry);
+        return std::min(double(neighbours[e]), height[e] - t.slope[e] * subEntry);
     }
 };
 
@@ -175,7 +177,11 @@ ScenePlanner::ScenePlanner(const SceneConfig& config, const TerrainProfile& prof
             fixedTop_[e] = float(t.closed[e] ? 1e30 : std::min(top, s));
         }
     // Still water as water.fill has it (the builder applies the same rule to its lattice).
-    wet_ = StillWaterColumns(t.height, t.nx, t.ny, config.water);
+    std::optional<GridColumn> lake;
+    if (config.water.fill == "lake" && config.water.lakeXY)
+        lake = GridColumn{int(std::lround(((*config.water.lakeXY)[0] - t.originX) / t.stepX)),
+                          int(std::lround((t.originY - (*config.water.lakeXY)[1]) / t.stepY))};
+    wet_ = StillWaterColumns(t.height, t.nx, t.ny, config.water, lake);
     double volume = 0.0;
     for (size_t e = 0; e < t.height.size(); ++e)
         if (wet_[e]) {
@@ -183,6 +189,13 @@ ScenePlanner::ScenePlanner(const SceneConfig& config, const TerrainProfile& prof
             volume += t.area[e] * (config.water.level - t.height[e]);
         }
     meanWaterDepth_ = wetArea_ > 0 ? volume / wetArea_ : 0.0;
+    // Rock as Classify keeps it: only near surfaces water can reach.
+    const double ceiling = config.water.level + config.water.splashHeight;
+    const std::vector<uint8_t> reachable =
+        WaterReachableColumns(t.height, t.nx, t.ny, wet_, ceiling);
+    exposedHeight_.resize(t.height.size());
+    for (size_t e = 0; e < t.height.size(); ++e)
+        exposedHeight_[e] = reachable[e] ? t.height[e] : 1e30f;
 }
 
 double ScenePlanner::WallCount(double reach, double zLow, double slabTop, double d) const {
@@ -193,7 +206,7 @@ double ScenePlanner::WallCount(double reach, double zLow, double slabTop, double
     const bool wallsX = !(config_.forces.periodic && std::fabs(std::sin(a)) > 0.5);
     const bool wallsY = !(config_.forces.periodic && std::fabs(std::cos(a)) > 0.5);
     double walls = 0;
-    const LowestNear nearWall(t, 2.0 * d);
+    const LowestNear nearWall(t, t.height, 2.0 * d);
     auto wallLayers = [&](double lowest, double below, double above) {
         return std::max(0.0, above - std::max(below, lowest - reach)) / d;
     };
@@ -230,8 +243,8 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     const int fluidLayers = std::max(0, int(std::floor((level - zLow) / d)));
     const double fluidTop = zLow + fluidLayers * d;
     double solute = 0, kept = 0, fluid = 0;
-    const LowestNear nearSolute(t, erodeVoxels * ds), nearShell(t, (erodeVoxels + 2) * ds),
-        nearFixed(t, 2 * ds);
+    const LowestNear nearSolute(t, exposedHeight_, erodeVoxels * ds),
+        nearShell(t, exposedHeight_, (erodeVoxels + 2) * ds), nearFixed(t, exposedHeight_, 2 * ds);
     for (size_t e = 0; e < t.height.size(); ++e) {
         const double s = t.height[e], g = t.slope[e], columns = t.area[e] / (ds * ds);
         const double fixed = fixedTop_[e];
@@ -260,11 +273,11 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
         std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) * std::ceil((slabTop - zLow) / h + 2);
     const PressureSolver solver = ParsePressureSolver(c.sim.solver, "sim.solver");
     p.counts.bytes = EngineBytes(p.counts.Total(), size_t(cells), solver);
-    // Classify: heights, closure, still water and the highest neighbour per column (4 + 1 + 1
-    // + 4 B), a distance byte per simulated voxel, and its queue: the open voxels touching
-    // rock (~2 per column) and the kept rock (8 B each).
+    // Classify: heights, closure, still water, reach and the highest neighbour per column
+    // (4 + 1 + 1 + 1 + 4 B), a distance byte per simulated voxel, and its queue: the open
+    // voxels touching rock (~2 per column) and the kept rock (8 B each).
     const double columns = double(p.columnsX) * double(p.columnsY);
-    p.latticeBytes = size_t(columns * 10.0 + columns * p.simLayers + 8.0 * (2.0 * columns + kept));
+    p.latticeBytes = size_t(columns * 11.0 + columns * p.simLayers + 8.0 * (2.0 * columns + kept));
     p.hostBytes = p.counts.Total() * kHostBytesPerParticle + p.latticeBytes;
     // Time steps at the expected speed (Simulation::NextTimeStep's rules, c0 = 10 max_speed).
     const double vmax = std::max(c.sim.maxSpeed, 1e-3);

@@ -79,6 +79,9 @@ class ScenePlanner {
     double soluteRatio_ = 1.0;
     std::vector<float> fixedTop_;  ///< per entry: top of the non-erodible rock (m)
     std::vector<uint8_t> wet_;     ///< per entry: under still water (water.fill)
+    /// per entry: the terrain height where water can reach (WaterReachableColumns), else
+    /// 1e30: rock is kept only within reach of these surfaces
+    std::vector<float> exposedHeight_;
     double wetArea_ = 0.0, meanWaterDepth_ = 0.0;
 };
 

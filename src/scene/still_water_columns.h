@@ -2,16 +2,33 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "src/scene/scene_config.h"
 
 namespace strata {
 
+/// A grid column (i, j), row-major index j * nx + i.
+struct GridColumn {
+    int i = 0, j = 0;
+};
+
 /// 1 for the columns of the nx x ny grid `heights` (row-major, no holes) under still water at
-/// `water.level`: connected through columns below it to the grid's edge ("sea"), or all below
-/// it ("all"). Throws UsageError naming water.fill for another value.
+/// `water.level`: connected through columns below it to the grid's edge ("sea"), all below it
+/// ("all"), or connected to `lakeSeed` ("lake": the grid column of water.lakeXY;
+/// the lowest of it and its 8 neighbours seeds the flood, so a seed in a narrow lake still
+/// lands in water on a coarse grid). Throws UsageError naming water.fill for another value or
+/// for "lake" without a seed.
 std::vector<uint8_t> StillWaterColumns(const std::vector<float>& heights, int nx, int ny,
-                                       const WaterSettings& water);
+                                       const WaterSettings& water,
+                                       std::optional<GridColumn> lakeSeed);
+
+/// 1 for the columns water can reach: the `wet` ones and those 8-connected to them through
+/// columns whose terrain lies below `ceiling` (water.level + water.splash_height, the top of
+/// the simulated slab: water never rises above it). Rock is sampled only under and beside
+/// these, so a dry valley that no water can enter costs no particles. O(N).
+std::vector<uint8_t> WaterReachableColumns(const std::vector<float>& heights, int nx, int ny,
+                                           const std::vector<uint8_t>& wet, double ceiling);
 
 }  // namespace strata

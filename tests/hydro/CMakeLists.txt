@@ -1,7 +1,7 @@
 # Hydrology tests: synthetic fields in every build; the sample DEMs (terrains/) through GDAL in the
 # full build only (skipped where the files are missing).
 set(STRATA_HYDRO_TEST_SOURCES hydro_test_fields.cpp radix_heap_test.cpp still_water_test.cpp
-  priority_flood_test.cpp flow_routing_test.cpp river_network_test.cpp)
+  priority_flood_test.cpp flow_routing_test.cpp river_network_test.cpp basins_test.cpp)
 if(NOT STRATA_CORE_ONLY)
   list(APPEND STRATA_HYDRO_TEST_SOURCES real_dem_test.cpp)
 endif()

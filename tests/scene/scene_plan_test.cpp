@@ -197,6 +197,32 @@ TEST(ScenePlan, ClosedPitsStayDryUnlessWaterFillsAll) {
     EXPECT_THROW(BuildScene(config, terrain, Backend::Cpu), UsageError);
 }
 
+size_t RockInThePit(const BuiltScene& scene) {
+    size_t n = 0;
+    for (const Vec4& x : scene.particles.pos)
+        if (KindOf(x) == int(ParticleKind::Solute) &&
+            std::hypot(x.x - 55 * 0.25, x.y - 40 * 0.25) < 2.5)
+            ++n;
+    return n;
+}
+
+// A dry pit behind a plateau above the slab's top (water.level + splash_height) is out of the
+// water's reach: no rock is sampled there, unless water fills it or the splash reaches over.
+TEST(ScenePlan, NoRockWhereNoWaterCanReach) {
+    SceneConfig config = LoadPreset("coastal-arch");  // ceiling 3.5 + 1.5 m, under the 6 m plateau
+    const Heightfield terrain = CoastWithAPit();
+    const BuiltScene sea = BuildScene(config, terrain, Backend::Cpu);
+    EXPECT_EQ(RockInThePit(sea), 0u);
+    EXPECT_GT(sea.counts.solute, 1000u);  // the coast's rock is kept
+    config.water.fill = "all";
+    EXPECT_GT(RockInThePit(BuildScene(config, terrain, Backend::Cpu)), 100u);
+    config.water.fill = "sea";
+    config.water.splashHeight = 3.0;  // ceiling 6.5 m: the surf spills over the plateau
+    const BuiltScene over = BuildScene(config, terrain, Backend::Cpu);
+    EXPECT_GT(RockInThePit(over), 100u);
+    ExpectPlanMatches(config, terrain, "pit, splash");
+}
+
 TEST(ScenePlan, WaterOnlyInClosedBasinsIsRefusedSayingSo) {
     SceneConfig config = LoadPreset("coastal-arch");
     Heightfield terrain = CoastWithAPit();
