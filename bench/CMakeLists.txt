@@ -26,3 +26,10 @@ if(NOT STRATA_CORE_ONLY)
 endif()
 set_target_properties(strata_hydrology_bench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The rock's connected components (issue 16): labelling time on about 1M rock particles.
+add_executable(strata_components_bench components_bench.cpp)
+target_include_directories(strata_components_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_components_bench PRIVATE strata_scene strata_core CLI11::CLI11)
+set_target_properties(strata_components_bench PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -3,7 +3,8 @@ add_library(strata_core
   platform.cpp
   memory.cpp
   simulation.cpp
-  engine_cpu.cpp)
+  engine_cpu.cpp
+  rock_components.cpp)
 target_include_directories(strata_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_core PUBLIC OpenMP::OpenMP_CXX)
 if(STRATA_WITH_CUDA)

@@ -6,6 +6,7 @@
 #include "dissolution_params.h"
 #include "neighbour_grid.h"
 #include "particles.h"
+#include "rock_components.h"
 #include "sph_params.h"
 
 namespace strata {
@@ -45,6 +46,12 @@ class StepEngine {
     virtual double SoluteVolume() = 0;
     /// Neighbours within h of each particle, indexed by creation id (-1 for dissolved ones).
     virtual std::vector<int> NeighbourCounts() = 0;
+    /// Labels the rock's connected components (rock_components.h). The first call finds the
+    /// bonds on the neighbour grid as the rock lies then (a fresh engine sorts first); later
+    /// calls need no neighbour search and no sort.
+    virtual RockComponentCounts LabelRockComponents(const ComponentParams& params) = 0;
+    /// The last labelling's labels by creation id; empty before the first.
+    virtual std::vector<uint32_t> RockLabelsById() = 0;
 };
 
 struct EngineConfig {

@@ -8,6 +8,7 @@
 #include "device_buffer.h"
 #include "dfsph_functions.h"
 #include "engine.h"
+#include "rock_labeler.h"
 #include "step_functions.h"
 
 namespace strata {
@@ -275,6 +276,21 @@ class EngineImpl final : public StepEngine {
         return byId;
     }
 
+    RockComponentCounts LabelRockComponents(const ComponentParams& params) override {
+        if (!labeler_.HasBonds()) {
+            if (!sorted_) SortByCell();
+            crowded_ = labeler_.FindBonds(ex_, View(), Grid(), params);
+        }
+        RockComponentCounts counts = labeler_.Label(ex_, View());
+        counts.crowded = crowded_;
+        labelled_ = true;
+        return counts;
+    }
+
+    std::vector<uint32_t> RockLabelsById() override {
+        return labelled_ ? labeler_.Labels() : std::vector<uint32_t>{};
+    }
+
   private:
     struct SolveReport {
         int iterations = 0;
@@ -334,6 +350,7 @@ class EngineImpl final : public StepEngine {
         RunCellRanges(ex_, n_, keysSorted_.data(), sentinel, cellStart_.data(), cellEnd_.data(),
                       scalars_.data());
         active_ = n_ > 0 ? ex_.ReadInt(scalars_.data()) : 0;
+        sorted_ = true;
     }
 
     ParticleView View() {
@@ -367,6 +384,10 @@ class EngineImpl final : public StepEngine {
     DeviceBuffer<double> volume_;  ///< per-particle rock volume for SoluteVolume (made on use)
     size_t fluidCount_ = 0;
     float lastDt_ = 0.0f;  ///< the step the divergence solve corrects after
+    RockLabeler<Exec> labeler_;
+    bool sorted_ = false;    ///< the cell ranges index the particles (after one sort)
+    bool labelled_ = false;  ///< labeler_ holds a labelling
+    int crowded_ = 0;        ///< RockComponentCounts::crowded of the bonds found
 };
 
 }  // namespace strata

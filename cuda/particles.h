@@ -1,6 +1,7 @@
 // Particle kinds, the host-side particle set, and the structure-of-arrays view kernels use.
 #pragma once
 
+#include <cfloat>
 #include <cstdint>
 #include <vector>
 
@@ -15,6 +16,12 @@ enum class ParticleKind : int {
     Boundary = 2,   ///< static, non-erodible boundary (bedrock shell, box walls)
     Dissolved = 3,  ///< left the solid; kept at the end of the arrays for the record
 };
+
+/// E0 that marks rock the scene holds fixed (kind Solute): the non-erodible shell that closes the
+/// sampled band from below, closed nodata columns and non-erodible layers. It never dissolves,
+/// and it anchors the rock's components (rock_components.h). Erodible rock with an infinite E0
+/// never dissolves either, but is not fixed: undercut, it breaks off.
+constexpr float kFixedRockActivation = FLT_MAX;
 
 STRATA_HD inline int KindOf(const Vec4& pos) { return int(pos.w); }
 STRATA_HD inline bool IsSolid(int kind) { return kind == 1 || kind == 2; }

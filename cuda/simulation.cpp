@@ -220,6 +220,7 @@ void Simulation::Step(double timeLimit) {
         dt = float(0.5 * remaining);
     const StepOutcome outcome = engine_->FinishStep(dt, float(stats_.time));
     solidChanged_ = outcome.dissolvedAny;
+    rockDissolvedSinceLabel_ = rockDissolvedSinceLabel_ || outcome.dissolvedAny;
     stats_.divergenceIterations += probe.divergenceIterations;
     stats_.densityIterations += outcome.densityIterations;
     stats_.maxDensityIterations = std::max(stats_.maxDensityIterations, outcome.densityIterations);
@@ -236,6 +237,38 @@ void Simulation::AdvanceTo(double time, const std::function<bool(const Simulatio
         Step(time);
         if (onStep && !onStep(*this)) break;
     }
+}
+
+RockComponentCounts Simulation::LabelRock() {
+    const ComponentParams params =
+        FaceConnectedRock(config_.dissolution.soluteSpacing, config_.sph.spacing);
+    const float cell = std::min({grid_.cellSize.x, grid_.cellSize.y, grid_.cellSize.z});
+    if (std::max(params.rockRadius, params.wallReach) > cell) {
+        std::ostringstream s;
+        s << "rock spacing " << config_.dissolution.soluteSpacing << " m is too coarse for the "
+          << "neighbour grid's " << cell << " m cells: the rock's components need rock "
+          << "neighbours within " << params.rockRadius << " m (rock spacing at most 1.67 x the "
+          << "fluid spacing)";
+        throw Error("rock components", s.str());
+    }
+    lastLabel_ = engine_->LabelRockComponents(params);
+    if (lastLabel_.crowded > 0)
+        throw Error("rock components", std::to_string(lastLabel_.crowded) +
+                                           " rock particles have two rock neighbours on one side "
+                                           "within " +
+                                           std::to_string(params.rockRadius) +
+                                           " m: the rock is not a lattice of its spacing");
+    rockDissolvedSinceLabel_ = false;
+    return lastLabel_;
+}
+
+RockComponents Simulation::RockLabels() {
+    RockComponents c;
+    c.labelById = engine_->RockLabelsById();
+    if (c.labelById.empty()) return c;
+    c.counts = lastLabel_;
+    c.bodies = BodiesOf(c.labelById);
+    return c;
 }
 
 HostParticles Simulation::Snapshot() const {

@@ -53,6 +53,17 @@ class Simulation {
     /// count, so this falls continuously.
     double SoluteVolume() const { return engine_->SoluteVolume(); }
     std::vector<int> NeighbourCounts() { return engine_->NeighbourCounts(); }
+    /// Labels the connected components of the rock as it is now (cuda/rock_components.h) and
+    /// returns their counts (one read of two integers). Rock is bonded to its face neighbours
+    /// (FaceConnectedRock) as it lies at the first call; pieces joined to neither the fixed rock
+    /// nor the walls are bodies. Throws strata::Error when the rock lattice is too coarse for the
+    /// neighbour grid (rock spacing above 1.67 x the fluid spacing) or the rock is no lattice.
+    RockComponentCounts LabelRock();
+    /// The last LabelRock's labels by creation id and its bodies; empty before the first.
+    RockComponents RockLabels();
+    /// True when rock dissolved since the last LabelRock (and before the first): only then can
+    /// a piece have come loose, so the step loop labels only then.
+    bool RockDissolvedSinceLabel() const { return rockDissolvedSinceLabel_; }
     const SimulationConfig& config() const { return config_; }
     const GridSpec& grid() const { return grid_; }
     size_t fluidCount() const { return fluidCount_; }
@@ -67,6 +78,8 @@ class Simulation {
     std::unique_ptr<StepEngine> engine_;
     TimeStepStats stats_;
     bool solidChanged_ = true;
+    bool rockDissolvedSinceLabel_ = true;
+    RockComponentCounts lastLabel_;
     size_t fluidCount_ = 0, solidCount_ = 0, dissolvedInitially_ = 0;
 };
 

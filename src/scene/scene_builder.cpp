@@ -99,6 +99,14 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     const double d = config.SoluteSpacing();
     if (!(d > 0)) throw UsageError("sim.spacing", "particle spacing must be positive");
     if (!(config.sim.erosionDepth > 0)) throw UsageError("sim.erosion_depth", "must be positive");
+    // The rock's components bond face neighbours (and rock touching the walls) through the
+    // water's neighbour grid, whose cells are a support radius h = 2 sim.spacing wide.
+    const ComponentParams reach = FaceConnectedRock(float(d), float(config.sim.spacing));
+    if (std::max(reach.rockRadius, reach.wallReach) > 2.0 * config.sim.spacing)
+        throw UsageError("sim.solute_spacing",
+                         "rock spacing " + FormatMetres(d) + " is more than 1.67 x sim.spacing " +
+                             FormatMetres(config.sim.spacing) +
+                             ": rock neighbours would lie beyond the water's neighbour cells");
     if (!(config.sim.cfl > 0 && config.sim.cfl <= 1))
         throw UsageError("sim.cfl", "the CFL number must be in (0, 1]");
     if (!(config.sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
@@ -196,10 +204,11 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                 if (!active && !shell) continue;
                 (active ? e.solute : e.shell) += 1;
                 if (!p) continue;
-                // Shell particles are rock that never dissolves (E0 = FLT_MAX): they close
-                // the sampled band from below with the same volume weighting as the solute.
+                // Shell particles are fixed rock that never dissolves (kFixedRockActivation):
+                // they close the sampled band from below with the same volume weighting as the
+                // solute, and anchor the rock's components.
                 p->Add({float(L.X(i)), float(L.Y(j)), float(L.Z(k))}, ParticleKind::Solute, layer,
-                       active ? float(spec.activationEnergy) : FLT_MAX);
+                       active ? float(spec.activationEnergy) : kFixedRockActivation);
                 voxelOf->push_back(int(L.Voxel(i, j, k)));
             }
     // Water: the fluid lattice below the water level, clear of rock. A fluid particle stands
