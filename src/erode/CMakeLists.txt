@@ -1,5 +1,5 @@
 # The erode job as a library (the CLI and the tests call RunErode).
-add_library(strata_erode STATIC erode_run.cpp erode_plan.cpp)
+add_library(strata_erode STATIC erode_run.cpp erode_plan.cpp detached_rock.cpp)
 target_include_directories(strata_erode PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_erode PUBLIC strata_eroded strata_scene strata_params
   strata_terrain_raw strata_topology)

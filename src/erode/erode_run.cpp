@@ -92,13 +92,15 @@ SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& conf
         return progress({"simulating", duration > 0 ? s.time() / duration : 1.0, s.time(), duration,
                          s.stats().steps});
     });
-    return {sim.stats(), sim.Snapshot()};
+    sim.LabelRock();
+    return {sim.stats(), sim.Snapshot(), sim.RockLabels()};
 }
 
-void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene, const HostParticles& final) {
-    summary.eroded = ComputeErodedSurface(scene, final);
+void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
+                      const SimulationOutcome& run) {
+    summary.eroded = ComputeErodedSurface(scene, run.final);
     summary.arch = FindArch(summary.eroded.solid);
-    summary.detached = FindDetachedRock(summary.eroded.solid);
+    summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing);
 }
 
 void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& p,
@@ -210,7 +212,7 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
 
     const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
     if (progress) progress({"exporting", 0.0, summary.steps.time, duration, summary.steps.steps});
-    ReconstructErode(summary, scene, run.final);
+    ReconstructErode(summary, scene, run);
     summary.config = config;
     ExportErode(summary, o, paths, s, io, say);
 

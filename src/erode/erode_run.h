@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "src/erode/detached_rock.h"
 #include "src/erode/erode_plan.h"
 #include "src/erode/progress.h"
 #include "src/export/eroded_surface.h"
@@ -60,6 +61,7 @@ struct ErodePaths {
 struct SimulationOutcome {
     TimeStepStats stats;
     HostParticles final;
+    RockComponents rock;  ///< the rock's connected components at the end
 };
 
 // The job's stages, in order (RunErode calls them; tests may call any).
@@ -75,7 +77,7 @@ SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& conf
                                 const std::function<void(const Simulation&)>& observe,
                                 const ProgressFn& progress);
 /// The eroded solid, its arch and detached pieces, into `summary`.
-void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene, const HostParticles& final);
+void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene, const SimulationOutcome& run);
 /// Heightmap, terrain before (generated), masks, solid and renders, each added to `written`.
 void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& paths,
                  const ErodeScene& s, const ErodeIo& io, const MessageFn& say);

@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 #include "src/common/error.h"
@@ -341,28 +340,6 @@ long long EulerCharacteristic(const OccupancyGrid& g) {
 }
 
 TopologyReport AnalyzeTopology(const OccupancyGrid& g) { return Analyze(g, nullptr); }
-
-DetachedRock FindDetachedRock(const OccupancyGrid& g) {
-    CheckGrid(g);
-    TopologyReport t;  // only the rock components: no air labelling or Euler count
-    const Runs runs = MakeRuns(g, true);
-    DisjointSets sets(runs.begin.size());
-    LabelRock(g, runs, sets, t);
-    DetachedRock d;
-    if (t.components <= 1) return d;
-    d.pieces = t.components - 1;
-    d.voxels = t.solidVoxels - t.largestComponentVoxels;
-    d.volume = double(d.voxels) * g.voxel * g.voxel * g.voxel;
-    return d;
-}
-
-std::string DetachedRock::Summary() const {
-    if (pieces == 0) return "none";
-    std::ostringstream s;
-    s << pieces << " piece(s), " << volume
-      << " m^3, cut loose from the terrain and left in place (no rigid-body motion)";
-    return s.str();
-}
 
 OccupancyGrid LargestComponent(const OccupancyGrid& g) {
     CheckGrid(g);

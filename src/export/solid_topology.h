@@ -28,19 +28,6 @@ struct ArchReport {
     std::string summary;                                    ///< one line for a person
 };
 
-/// Rock cut loose: every 26-connected rock component other than the largest (the terrain's
-/// body, joined through the rock below the erosion depth). Such pieces would fall or be carried
-/// off; strata leaves them where they are (no rigid-body motion), so a run reports them.
-struct DetachedRock {
-    int pieces = 0;               ///< components other than the largest
-    long long voxels = 0;         ///< their voxels
-    double volume = 0.0;          ///< m^3 (voxels * voxel^3)
-    std::string Summary() const;  ///< one line for a person
-};
-
-/// The rock components of `g` other than its largest one.
-DetachedRock FindDetachedRock(const OccupancyGrid& g);
-
 /// Euler characteristic V - E + F - C of the union of the closed solid voxel cubes.
 long long EulerCharacteristic(const OccupancyGrid& g);
 

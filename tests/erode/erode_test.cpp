@@ -73,8 +73,22 @@ TEST(Erode, EveryBuiltinPresetRuns) {
         EXPECT_GT(s.counts.fluid, 0u) << name;
         EXPECT_GT(s.counts.solute, 0u) << name;
         EXPECT_NEAR(s.steps.time, 0.2, 1e-6) << name;
+        // The scene's rock is all held by its fixed rock and walls when it starts; 0.2 s cuts
+        // nothing loose.
+        EXPECT_EQ(s.detached.pieces, 0) << name << ": " << s.detached.Summary();
         EXPECT_TRUE(fs::exists(dir / "out" / "heightmap.tif")) << name;
     }
+}
+
+TEST(DetachedRock, SummaryCountsTheBodiesAndTheirVolume) {
+    RockComponents rock;
+    rock.bodies = {{7, 8}, {40, 1}};
+    const DetachedRock d = DescribeDetachedRock(rock, 0.5);
+    EXPECT_EQ(d.pieces, 2);
+    EXPECT_EQ(d.particles, 9);
+    EXPECT_DOUBLE_EQ(d.volume, 9 * 0.125);
+    EXPECT_NE(d.Summary().find("2 piece(s), 1.125 m^3"), std::string::npos) << d.Summary();
+    EXPECT_EQ(DescribeDetachedRock({}, 0.5).Summary(), "none");
 }
 
 /// The README's demo, unchanged: the default coastal-arch preset on the CPU.

@@ -129,30 +129,6 @@ TEST(AnalyzeTopology, GridWithoutRock) {
     EXPECT_EQ(t.tunnels, 0);
 }
 
-TEST(FindDetachedRock, PiecesOffTheLargestBodyAreCountedWithTheirVolume) {
-    // A 10 x 10 x 2 base; a 2 x 2 x 2 block floating one voxel above it (detached); a voxel
-    // touching the base only at an edge (26-connected: attached); a lone voxel apart (detached).
-    OccupancyGrid g = Make(12, 12, 8, [](int i, int j, int k) {
-        return InBox(i, j, k, 1, 11, 1, 11, 1, 3) || InBox(i, j, k, 4, 6, 4, 6, 4, 6) ||
-               (i == 11 && j == 5 && k == 3) || (i == 2 && j == 2 && k == 6);
-    });
-    g.voxel = 0.5;
-    const DetachedRock d = FindDetachedRock(g);
-    EXPECT_EQ(d.pieces, 2);
-    EXPECT_EQ(d.voxels, 9);
-    EXPECT_DOUBLE_EQ(d.volume, 9 * 0.125);
-    EXPECT_NE(d.Summary().find("2 piece(s)"), std::string::npos) << d.Summary();
-}
-
-TEST(FindDetachedRock, OneBodyHasNone) {
-    const OccupancyGrid g =
-        Make(6, 6, 6, [](int i, int j, int k) { return InBox(i, j, k, 1, 5, 1, 5, 1, 3); });
-    const DetachedRock d = FindDetachedRock(g);
-    EXPECT_EQ(d.pieces, 0);
-    EXPECT_EQ(d.volume, 0.0);
-    EXPECT_EQ(d.Summary(), "none");
-}
-
 TEST(FindArch, BridgeIsAnArchWithTheOpeningUnderTheSlab) {
     OccupancyGrid g = Make(18, 10, 13, Bridge);
     g.originX = 100;
