@@ -7,6 +7,7 @@ add_subdirectory(scene)
 add_subdirectory(params)
 add_subdirectory(cli)
 add_subdirectory(hydro)
+add_subdirectory(rigid)
 add_subdirectory(fuzz)          # replay of the fuzz corpus; libFuzzer targets with STRATA_FUZZ
 if(NOT STRATA_CORE_ONLY)
   add_subdirectory(terrain)

@@ -1,0 +1,53 @@
+// RigidBody: principal frame from the inertia tensor, world-frame inertia and velocities.
+#include "src/rigid/rigid_body.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+
+#include "src/rigid/mass_properties.h"
+
+namespace strata {
+
+RigidBody::RigidBody(const std::vector<Eigen::Vector3d>& points, double spacing, double density)
+    : spacing_(spacing) {
+    const MassProperties p = LatticeMassProperties(points, spacing, density);
+    mass_ = p.mass;
+    centre = p.centre;
+    // I = V diag(I_k) V^T; V with det +1 is the rotation from the principal frame to the world.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(p.inertia);
+    Eigen::Matrix3d axes = eigen.eigenvectors();
+    if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+    moments_ = eigen.eigenvalues();
+    orientation = Eigen::Quaterniond(axes).normalized();
+    offsets_.reserve(points.size());
+    const Eigen::Matrix3d toBody = orientation.toRotationMatrix().transpose();
+    for (const Eigen::Vector3d& x : points) {
+        offsets_.push_back(toBody * (x - centre));
+        radius_ = std::max(radius_, offsets_.back().norm());
+    }
+}
+
+Eigen::Matrix3d RigidBody::InertiaWorld() const {
+    const Eigen::Matrix3d r = Rotation();
+    return r * moments_.asDiagonal() * r.transpose();
+}
+
+Eigen::Vector3d RigidBody::AngularVelocity() const {
+    const Eigen::Matrix3d r = Rotation();
+    return r * (r.transpose() * angularMomentum).cwiseQuotient(moments_);
+}
+
+Eigen::Vector3d RigidBody::PointVelocity(const Eigen::Vector3d& x) const {
+    return Velocity() + AngularVelocity().cross(x - centre);
+}
+
+double RigidBody::KineticEnergy() const {
+    return 0.5 * momentum.squaredNorm() / mass_ + 0.5 * angularMomentum.dot(AngularVelocity());
+}
+
+void RigidBody::SetVelocity(const Eigen::Vector3d& v, const Eigen::Vector3d& omega) {
+    momentum = mass_ * v;
+    angularMomentum = InertiaWorld() * omega;
+}
+
+}  // namespace strata

@@ -1,0 +1,53 @@
+// RigidWorld: rigid bodies under gravity on one ground, advanced by a step loop.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "src/rigid/contact.h"
+#include "src/rigid/integrator.h"
+
+namespace strata {
+
+/// Bodies under gravity resting on (or falling onto) a ground; bodies do not touch each other
+/// yet. Each body is sub-stepped on its own: within its StableContactStep, and so that no
+/// particle moves more than a tenth of a spacing in one sub-step.
+class RigidWorld {
+  public:
+    RigidWorld(std::unique_ptr<ContactSurface> ground, const Eigen::Vector3d& gravity);
+
+    /// Adds a body with its contact parameters; returns its index.
+    size_t Add(RigidBody body, const ContactParams& contact);
+    size_t size() const { return bodies_.size(); }
+    const RigidBody& body(size_t b) const { return bodies_[b].body; }
+    RigidBody& body(size_t b) { return bodies_[b].body; }
+    const ContactParams& contact(size_t b) const { return bodies_[b].contact; }
+    /// The contact of body b at its last sub-step.
+    const ContactReport& lastContact(size_t b) const { return bodies_[b].report; }
+    /// The deepest penetration of body b at any sub-step since it was added (m).
+    double deepestPenetration(size_t b) const { return bodies_[b].deepest; }
+    const ContactSurface& ground() const { return *ground_; }
+    /// Sub-steps taken so far, over all bodies.
+    long substeps() const { return substeps_; }
+
+    /// Advances every body by dt. `external[b]` (empty: none) is a wrench on body b held over
+    /// the whole dt, e.g. the fluid's from the step that produced it (ParticleForcesWrench);
+    /// gravity and the contact are evaluated at every sub-step.
+    void Advance(double dt, const std::vector<Wrench>& external = {});
+
+  private:
+    struct Entry {
+        RigidBody body;
+        ContactParams contact;
+        double stableStep;
+        ContactState state;
+        ContactReport report;
+        double deepest = 0.0;
+    };
+    std::unique_ptr<ContactSurface> ground_;
+    Eigen::Vector3d gravity_;
+    std::vector<Entry> bodies_;
+    long substeps_ = 0;
+};
+
+}  // namespace strata
