@@ -74,6 +74,9 @@ const std::vector<ValidationScene>& ValidationScenes() {
          &RunHardLongRun},
         {"hard-cfl-edge", "coarse dam break at CFL 0.8-1.0: stable or a clear error, never garbage",
          10, 6, &RunHardCflEdge},
+        {"rigid-fall",
+         "a tumbling rock block dropped 2 m onto the floor comes to rest (rigid body, no water)",
+         12, 6, &RunRigidFall},
     };
     return scenes;
 }

@@ -71,6 +71,10 @@ ValidationResult RunResolution(const ValidationOptions& options);
 ValidationResult RunTimestep(const ValidationOptions& options);
 /// A three-layer block under a current: the weak middle layer recedes fastest.
 ValidationResult RunLayers(const ValidationOptions& options);
+/// A tumbling block released in air lands on the floor and comes to rest (src/rigid): kinetic
+/// energy below 1e-3 of the fall's, penetration never deeper than d / 2. Resolution: particles
+/// along it.
+ValidationResult RunRigidFall(const ValidationOptions& options);
 
 struct TimeStepStats;
 /// " (N density / M divergence iterations per step, K unconverged)" for DFSPH runs, "" else.

@@ -45,6 +45,21 @@ TEST(Validation, HydrostaticWithDfsph) { ExpectHydrostaticTargets(RunDfsph("hydr
 
 TEST(Validation, DamBreakWithDfsph) { ExpectDamBreakTargets(RunDfsph("dam-break", 20)); }
 
+/// Issue 16's rigid-fall: the block lands, stops (kinetic energy below 1e-3 of the fall's) and
+/// never sinks d/2 into the floor; it also falls freely until it touches. Measured at CI size
+/// (48 particles, d = 0.2 m): kinetic energy 1e-28 of the fall's at 6 s (below 1e-3 from 2.37 s),
+/// deepest 0.097 d in the impacts, 9e-5 d at rest, first contact at 0.635 s; 0.14 s.
+TEST(Validation, RigidFallComesToRest) {
+    const ValidationResult r = RunValidationAtCiSize("rigid-fall");
+    std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
+    EXPECT_TRUE(r.pass) << r.Verdict();
+    EXPECT_LT(r.Figure("ke_ratio"), 1e-3);
+    EXPECT_LT(r.Figure("max_penetration_over_d"), 0.5);  // at any sub-step, impacts included
+    EXPECT_LT(r.Figure("penetration_over_d"), 0.01);     // at rest: the column's weight on k
+    EXPECT_GT(r.Figure("first_contact"), 0.5);           // 2 m of free fall take 0.64 s
+    EXPECT_LT(r.Figure("free_fall_error"), 1e-3);
+}
+
 TEST(Validation, SolverChoiceOnlyWhereHonoured) {
     ValidationOptions o;
     o.solver = PressureSolver::Dfsph;
