@@ -115,6 +115,11 @@ Heightfield GenerateTerrain(const TerrainGenerator& g, uint32_t /*seed*/) {
     hf.width = int(std::lround(g.sizeX / g.cellSize)) + 1;
     hf.height = int(std::lround(g.sizeY / g.cellSize)) + 1;
     hf.cellSizeX = hf.cellSizeY = g.cellSize;
+    // A local frame without a CRS: pixel centres at x = col * cell, y = (height - 1 - row) *
+    // cell, so terrain_before.tif read back as an input has the generator's cell size.
+    hf.geo.hasGeotransform = true;
+    hf.geo.geotransform = {-0.5 * g.cellSize, g.cellSize, 0.0, (hf.height - 0.5) * g.cellSize, 0.0,
+                           -g.cellSize};
     hf.z.resize(hf.CellCount());
     hf.valid.assign(hf.CellCount(), 1);
     hf.sourceDataType = "Float32";

@@ -173,14 +173,14 @@ Heightfield CoastWithAPit() {
     return hf;
 }
 
-size_t FluidInThePit(const BuiltScene& scene) {
+size_t InThePit(const BuiltScene& scene, ParticleKind kind) {
     size_t n = 0;
     for (const Vec4& x : scene.particles.pos)
-        if (KindOf(x) == int(ParticleKind::Fluid) &&
-            std::hypot(x.x - 55 * 0.25, x.y - 40 * 0.25) < 2.5)
-            ++n;
+        if (KindOf(x) == int(kind) && std::hypot(x.x - 55 * 0.25, x.y - 40 * 0.25) < 2.5) ++n;
     return n;
 }
+size_t FluidInThePit(const BuiltScene& scene) { return InThePit(scene, ParticleKind::Fluid); }
+size_t RockInThePit(const BuiltScene& scene) { return InThePit(scene, ParticleKind::Solute); }
 
 TEST(ScenePlan, ClosedPitsStayDryUnlessWaterFillsAll) {
     SceneConfig config = LoadPreset("coastal-arch");  // water.level 3.5 m, fill = sea
@@ -195,15 +195,6 @@ TEST(ScenePlan, ClosedPitsStayDryUnlessWaterFillsAll) {
     ExpectPlanMatches(config, terrain, "pit, all");
     config.water.fill = "lake";
     EXPECT_THROW(BuildScene(config, terrain, Backend::Cpu), UsageError);
-}
-
-size_t RockInThePit(const BuiltScene& scene) {
-    size_t n = 0;
-    for (const Vec4& x : scene.particles.pos)
-        if (KindOf(x) == int(ParticleKind::Solute) &&
-            std::hypot(x.x - 55 * 0.25, x.y - 40 * 0.25) < 2.5)
-            ++n;
-    return n;
 }
 
 // A dry pit behind a plateau above the slab's top (water.level + splash_height) is out of the

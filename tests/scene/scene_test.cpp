@@ -111,7 +111,7 @@ TEST(Scene, RockIsSampledOnlyWithinReachOfTheWater) {
 // Water and rock fill the space between them without a gap or an overlap, whatever the solute
 // spacing: the nearest water particle sits (df + ds) / 2 from the rock's particles.
 TEST(Scene, WaterMeetsRockAtHalfTheSumOfTheSpacings) {
-    for (double ds : {0.4, 0.2, 0.8}) {
+    for (double ds : {0.4, 0.2, 0.6}) {  // coarser than 1.67 d is refused (below)
         SceneConfig c = Headland();
         c.sim.soluteSpacing = ds;
         const BuiltScene s = BuildScene(c, GenerateTerrain(c.terrain, 1), Backend::Cpu);
@@ -137,6 +137,19 @@ TEST(Scene, WaterMeetsRockAtHalfTheSumOfTheSpacings) {
         // The lattices are not aligned: somewhere along the shore water comes within a
         // quarter spacing of the bound (measured: 0.332 for 0.3, 0.663 for 0.6).
         EXPECT_LT(std::sqrt(nearest), expected + 0.25 * c.sim.spacing) << "ds " << ds;
+    }
+}
+
+// Rock's face neighbours (the rock components' bonds) must lie within the water's neighbour
+// cells: a rock spacing above 1.67 x sim.spacing is refused, naming the key.
+TEST(Scene, TooCoarseARockSpacingIsRefused) {
+    SceneConfig c = Headland();
+    c.sim.soluteSpacing = 0.8;
+    try {
+        BuildScene(c, GenerateTerrain(c.terrain, 1), Backend::Cpu);
+        FAIL() << "rock at 2x the water's spacing was not refused";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("sim.solute_spacing"), std::string::npos) << e.what();
     }
 }
 
