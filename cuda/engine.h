@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "body_coupling.h"
 #include "dissolution_params.h"
 #include "neighbour_grid.h"
 #include "particles.h"
@@ -26,6 +27,13 @@ struct StepOutcome {
     int densityIterations = 0;  ///< DFSPH's density solve (0 for WCSPH)
     int clampedAtDomain = 0;    ///< fluid particles kept from leaving the domain this step
     bool densityConverged = true;
+};
+
+/// The fluid's force on one body (N) and its torque about the body's centre (N m), world frame:
+/// the ordered sum of BodyFluidForceAt over its particles.
+struct BodyLoad {
+    double force[3] = {0.0, 0.0, 0.0};
+    double torque[3] = {0.0, 0.0, 0.0};
 };
 
 /// Backend-neutral interface; EngineImpl<Exec> implements it for the CPU and for CUDA.
@@ -52,6 +60,17 @@ class StepEngine {
     virtual RockComponentCounts LabelRockComponents(const ComponentParams& params) = 0;
     /// The last labelling's labels by creation id; empty before the first.
     virtual std::vector<uint32_t> RockLabelsById() = 0;
+    /// Makes particles into rigid bodies' particles: bodyById[id] is the body of the particle of
+    /// creation id `id` (-1: none), offsetById[id] its offset in the body frame. From then on
+    /// PrepareStep also computes the fluid's force on each body particle. Until then no body
+    /// array exists and no body pass runs.
+    virtual void AttachBodies(const std::vector<int32_t>& bodyById,
+                              const std::vector<Vec4>& offsetById, int bodies) = 0;
+    /// Moves every body particle to its body's pose (one per body) with its body's velocity.
+    virtual void SetBodyPoses(const std::vector<BodyPose>& poses) = 0;
+    /// The fluid's force and torque on each body from the last PrepareStep, summed on the host
+    /// in particle order (deterministic); the torque is about the centre of the last poses.
+    virtual std::vector<BodyLoad> BodyLoads() = 0;
 };
 
 struct EngineConfig {

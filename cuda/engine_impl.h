@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "body_coupling.h"
 #include "device_buffer.h"
 #include "dfsph_functions.h"
 #include "engine.h"
@@ -90,6 +91,15 @@ void RunIntegrate(Exec& ex, int n, ParticleView p, StepConstants c, float dt, in
     ex.For(n, [=] STRATA_HD(int i) { IntegrateAt(i, p, c, dt, clamped); });
 }
 template <class Exec>
+void RunBodyPoses(Exec& ex, int n, ParticleView p, BodyView b) {
+    ex.For(n, [=] STRATA_HD(int i) { BodyParticlePoseAt(i, p, b); });
+}
+template <class Exec>
+void RunBodyForces(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, bool withPressure,
+                   BodyView b) {
+    ex.For(n, [=] STRATA_HD(int i) { BodyFluidForceAt(i, p, g, c, withPressure, b); });
+}
+template <class Exec>
 void RunNeighbourCount(Exec& ex, int n, ParticleView p, GridView g, float h2, int* counts) {
     ex.For(n, [=] STRATA_HD(int i) {
         const Vec3 xi = Xyz(p.pos[i]);
@@ -110,7 +120,9 @@ struct SortedArrays {
     DeviceBuffer<float> energy, activation, dissolvedAt;
     DeviceBuffer<int32_t> layer;
     DeviceBuffer<uint32_t> id;
-    DeviceBuffer<Vec2> kSum;  ///< DFSPH only: the k sums of the density and divergence solves
+    DeviceBuffer<Vec2> kSum;        ///< DFSPH only: the k sums of the density and divergence solves
+    DeviceBuffer<int32_t> body;     ///< rigid bodies only (empty without): BodyView::body
+    DeviceBuffer<Vec4> bodyOffset;  ///< rigid bodies only: BodyView::offset
 
     SortedArrays() = default;
     SortedArrays(Backend b, size_t n, bool dfsph)
@@ -136,6 +148,14 @@ struct SortedArrays {
         RunGather(ex, n, order, src.layer.data(), layer.data());
         RunGather(ex, n, order, src.id.data(), id.data());
         if (kSum.size() > 0) RunGather(ex, n, order, src.kSum.data(), kSum.data());
+        if (src.body.size() > 0) {
+            if (body.size() == 0) {
+                body = DeviceBuffer<int32_t>(Exec::kBackend, src.body.size());
+                bodyOffset = DeviceBuffer<Vec4>(Exec::kBackend, src.body.size());
+            }
+            RunGather(ex, n, order, src.body.data(), body.data());
+            RunGather(ex, n, order, src.bodyOffset.data(), bodyOffset.data());
+        }
     }
 };
 
@@ -198,6 +218,8 @@ class EngineImpl final : public StepEngine {
             RunDensity(ex_, active_, View(), Grid(), cfg_.constants);
         }
         RunAcceleration(ex_, active_, View(), Grid(), cfg_.constants, time, !dfsph, stats_.data());
+        if (bodies_ > 0)
+            RunBodyForces(ex_, active_, View(), Grid(), cfg_.constants, !dfsph, Bodies());
         const Vec2 m = ex_.MaxReduce(stats_.data(), active_);
         probe.maxSpeed2 = m.x;
         probe.maxAccel2 = m.y;
@@ -291,6 +313,52 @@ class EngineImpl final : public StepEngine {
         return labelled_ ? labeler_.Labels() : std::vector<uint32_t>{};
     }
 
+    void AttachBodies(const std::vector<int32_t>& bodyById, const std::vector<Vec4>& offsetById,
+                      int bodies) override {
+        const std::vector<uint32_t> ids = cur_.id.Download(size_t(n_));
+        std::vector<int32_t> body(size_t(n_), -1);
+        std::vector<Vec4> offset(size_t(n_), Vec4{0.0f, 0.0f, 0.0f, 0.0f});
+        for (size_t i = 0; i < ids.size(); ++i) {
+            body[i] = bodyById[ids[i]];
+            offset[i] = offsetById[ids[i]];
+        }
+        const Backend b = Exec::kBackend;
+        cur_.body = DeviceBuffer<int32_t>(b, body);
+        cur_.bodyOffset = DeviceBuffer<Vec4>(b, offset);
+        bodyForce_ = DeviceBuffer<Vec4>(b, size_t(n_));
+        ex_.Fill(reinterpret_cast<uint32_t*>(bodyForce_.data()), 0u, 4 * size_t(n_));
+        poses_.assign(size_t(bodies), BodyPose{});
+        posesDevice_ = DeviceBuffer<BodyPose>(b, poses_);
+        bodies_ = bodies;
+    }
+
+    void SetBodyPoses(const std::vector<BodyPose>& poses) override {
+        poses_ = poses;
+        posesDevice_.Upload(poses_);
+        RunBodyPoses(ex_, n_, View(), Bodies());
+    }
+
+    std::vector<BodyLoad> BodyLoads() override {
+        std::vector<BodyLoad> loads(static_cast<size_t>(bodies_));
+        const size_t n = size_t(active_);
+        const std::vector<int32_t> body = cur_.body.Download(n);
+        const std::vector<Vec4> force = bodyForce_.Download(n);
+        const std::vector<Vec4> pos = cur_.pos.Download(n);
+        for (size_t i = 0; i < n; ++i) {
+            if (body[i] < 0) continue;
+            BodyLoad& l = loads[size_t(body[i])];
+            const Vec3 c = poses_[size_t(body[i])].centre;
+            const double f[3] = {force[i].x, force[i].y, force[i].z};
+            const double r[3] = {double(pos[i].x) - c.x, double(pos[i].y) - c.y,
+                                 double(pos[i].z) - c.z};
+            for (int k = 0; k < 3; ++k) l.force[k] += f[k];
+            l.torque[0] += r[1] * f[2] - r[2] * f[1];
+            l.torque[1] += r[2] * f[0] - r[0] * f[2];
+            l.torque[2] += r[0] * f[1] - r[1] * f[0];
+        }
+        return loads;
+    }
+
   private:
     struct SolveReport {
         int iterations = 0;
@@ -366,6 +434,9 @@ class EngineImpl final : public StepEngine {
                 cur_.dissolvedAt.data(),
                 cur_.id.data()};
     }
+    BodyView Bodies() {
+        return {cur_.body.data(), cur_.bodyOffset.data(), posesDevice_.data(), bodyForce_.data()};
+    }
     GridView Grid() const { return {cfg_.grid, cellStart_.data(), cellEnd_.data()}; }
 
     EngineConfig cfg_;
@@ -388,6 +459,12 @@ class EngineImpl final : public StepEngine {
     bool sorted_ = false;    ///< the cell ranges index the particles (after one sort)
     bool labelled_ = false;  ///< labeler_ holds a labelling
     int crowded_ = 0;        ///< RockComponentCounts::crowded of the bonds found
+    // Rigid bodies (all empty and bodies_ == 0 until AttachBodies): the fluid's force on each
+    // body particle in cell order, and the poses (host copy and device copy).
+    int bodies_ = 0;
+    DeviceBuffer<Vec4> bodyForce_;
+    std::vector<BodyPose> poses_;
+    DeviceBuffer<BodyPose> posesDevice_;
 };
 
 }  // namespace strata

@@ -174,7 +174,9 @@ std::string Simulation::Where() const {
 
 void Simulation::Step(double timeLimit) {
     const SphParams& sph = config_.sph;
-    const StepProbe probe = engine_->PrepareStep(float(stats_.time), solidChanged_);
+    // Moving rock's colour field (phi_s for dissolution) changes with every step it moves.
+    const bool movedRock = bodyCount_ > 0 && config_.dissolution.enabled;
+    const StepProbe probe = engine_->PrepareStep(float(stats_.time), solidChanged_ || movedRock);
     if (!std::isfinite(probe.maxSpeed2) || !std::isfinite(probe.maxAccel2))
         throw Error("simulation", "non-finite velocity or acceleration at " + Where() +
                                       ": the scene is unstable (reduce the time step limits or "
@@ -237,6 +239,40 @@ void Simulation::AdvanceTo(double time, const std::function<bool(const Simulatio
         Step(time);
         if (onStep && !onStep(*this)) break;
     }
+}
+
+void Simulation::AttachBodies(const std::vector<int32_t>& bodyById,
+                              const std::vector<Vec4>& offsetById, int bodies) {
+    if (config_.sph.solver == PressureSolver::Dfsph)
+        throw Error("rigid bodies",
+                    "bodies in the water need the wcsph solver: DFSPH's pressure "
+                    "solves do not yet return their impulses to the bodies");
+    if (bodyCount_ > 0) throw Error("rigid bodies", "bodies are already attached");
+    const size_t n = totalCount();
+    if (bodyById.size() != n || offsetById.size() != n)
+        throw Error("rigid bodies", "one body index and one offset per particle are needed (" +
+                                        std::to_string(n) + " particles)");
+    if (bodies <= 0) throw Error("rigid bodies", "no bodies to attach");
+    const HostParticles now = Snapshot();
+    for (size_t id = 0; id < n; ++id) {
+        const int32_t b = bodyById[id];
+        if (b < -1 || b >= bodies)
+            throw Error("rigid bodies", "body index " + std::to_string(b) + " of particle " +
+                                            std::to_string(id) + " is outside [-1, " +
+                                            std::to_string(bodies) + ")");
+        if (b >= 0 && !IsSolid(KindOf(now.pos[id])))
+            throw Error("rigid bodies", "particle " + std::to_string(id) + " of body " +
+                                            std::to_string(b) + " is not solid");
+    }
+    engine_->AttachBodies(bodyById, offsetById, bodies);
+    bodyCount_ = bodies;
+}
+
+void Simulation::SetBodyPoses(const std::vector<BodyPose>& poses) {
+    if (poses.size() != size_t(bodyCount_))
+        throw Error("rigid bodies", std::to_string(poses.size()) + " poses for " +
+                                        std::to_string(bodyCount_) + " bodies");
+    engine_->SetBodyPoses(poses);
 }
 
 RockComponentCounts Simulation::LabelRock() {

@@ -64,6 +64,20 @@ class Simulation {
     /// True when rock dissolved since the last LabelRock (and before the first): only then can
     /// a piece have come loose, so the step loop labels only then.
     bool RockDissolvedSinceLabel() const { return rockDissolvedSinceLabel_; }
+    /// Rigid bodies moving in the water (issue 16; cuda/body_coupling.h). bodyById[id] is the
+    /// body (0 .. bodies - 1) of the particle of creation id `id`, -1 for none; offsetById[id]
+    /// its offset in the body frame. Body particles must be solid. Each step then also computes
+    /// the fluid's force on every body, read with BodyLoads. Throws strata::Error for DFSPH
+    /// (its solves' pressure impulses are not yet returned to the bodies) and for malformed
+    /// input. Scenes that never call this run no body pass and hold no body array.
+    void AttachBodies(const std::vector<int32_t>& bodyById, const std::vector<Vec4>& offsetById,
+                      int bodies);
+    /// Places each body's particles at its pose and moves them with its velocity (one pose per
+    /// body, in body order); call before the step that should see them there.
+    void SetBodyPoses(const std::vector<BodyPose>& poses);
+    /// The fluid's force and torque (about each pose's centre) on every body in the last step.
+    std::vector<BodyLoad> BodyLoads() { return engine_->BodyLoads(); }
+    int bodyCount() const { return bodyCount_; }
     const SimulationConfig& config() const { return config_; }
     const GridSpec& grid() const { return grid_; }
     size_t fluidCount() const { return fluidCount_; }
@@ -81,6 +95,7 @@ class Simulation {
     bool rockDissolvedSinceLabel_ = true;
     RockComponentCounts lastLabel_;
     size_t fluidCount_ = 0, solidCount_ = 0, dissolvedInitially_ = 0;
+    int bodyCount_ = 0;
 };
 
 /// The uniform grid a scene needs: covers every particle and the fluid domain; periodic axes

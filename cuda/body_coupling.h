@@ -1,0 +1,83 @@
+// Two-way coupling of rigid bodies with the SPH water (Akinci et al. 2012, Sec. 5): the body's
+// particles are boundary particles that move with their body, and the fluid's force on each of
+// them is the exact opposite of the boundary term AccelerationAt applies to the fluid from it.
+// Per-particle gathers, written once for both compilers; the per-body sums are made on the host
+// in a fixed order (no float atomics), so the same input gives the same bits.
+#pragma once
+
+#include "neighbour_grid.h"
+#include "particles.h"
+#include "sph_params.h"
+#include "step_functions.h"
+
+namespace strata {
+
+/// A body's placement and motion for one step: x_i = centre + R o_i (o_i the particle's offset in
+/// the body frame), v_i = v + omega x (R o_i). R is stored by rows.
+struct BodyPose {
+    Vec3 centre{0.0f, 0.0f, 0.0f};
+    Vec3 row0{1.0f, 0.0f, 0.0f}, row1{0.0f, 1.0f, 0.0f}, row2{0.0f, 0.0f, 1.0f};
+    Vec3 velocity{0.0f, 0.0f, 0.0f};
+    Vec3 angularVelocity{0.0f, 0.0f, 0.0f};
+};
+
+/// The body arrays that travel with the particles through the per-step sort, and the poses.
+struct BodyView {
+    int32_t* body;  ///< body index, -1 for particles of no body
+    Vec4* offset;   ///< body-frame offset o_i (w unused)
+    const BodyPose* poses;
+    Vec4* force;  ///< the fluid's force on the particle (N; w unused), body particles only
+};
+
+STRATA_HD inline Vec3 Cross(Vec3 a, Vec3 b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+/// Places body particle i at its body's pose and gives it the velocity of the body's material
+/// there, v + omega x r (the boundary terms read the solid's velocity).
+STRATA_HD inline void BodyParticlePoseAt(int i, const ParticleView& p, const BodyView& b) {
+    const int body = b.body[i];
+    if (body < 0 || KindOf(p.pos[i]) == int(ParticleKind::Dissolved)) return;
+    const BodyPose q = b.poses[body];
+    const Vec3 o = Xyz(b.offset[i]);
+    const Vec3 r{Dot(q.row0, o), Dot(q.row1, o), Dot(q.row2, o)};
+    p.pos[i] = MakeVec4(q.centre + r, p.pos[i].w);
+    p.vel[i] = MakeVec4(q.velocity + Cross(q.angularVelocity, r), 0.0f);
+}
+
+/// The fluid's force on body particle b: for every fluid neighbour f, minus m times the boundary
+/// acceleration AccelerationAt gives f from b (Akinci et al. 2012 Eq. 10 mirrored, and Eq. 11's
+/// reaction), term for term:
+///   pressure   a_f += -Psi_b 2 (p_f / rho_f^2) gradW(x_f - x_b)      (withPressure: WCSPH)
+///   friction   a_f += 2 nu_b (Psi_b / rho_f) (r_fb . gradW) / (r^2 + eta^2) v_fb  (walls only)
+/// so F_b = -m sum_f a_f|_b and sum_b F_b = -sum_f m a_f|_bodies to float rounding. With
+/// r_bf = -r_fb and gradW(-r) = -gradW(r) the pressure sum is m sum_f Psi_b 2 (p_f / rho_f^2)
+/// gradW(r_fb), written here from b's side.
+STRATA_HD inline void BodyFluidForceAt(int i, const ParticleView& p, const GridView& g,
+                                       const StepConstants& c, bool withPressure,
+                                       const BodyView& b) {
+    if (b.body[i] < 0) return;
+    const Vec4 xb4 = p.pos[i];
+    const int kb = KindOf(xb4);
+    const Vec3 vb = Xyz(p.vel[i]);
+    const float psi = p.rhoP[i].x;
+    const float eta2 = 0.01f * c.kernel.h * c.kernel.h;
+    Vec3 f{0.0f, 0.0f, 0.0f};
+    ForEachNeighbourInSupport(i, p, g, c, [&](uint32_t j, int kj, Vec3 rbf, float r2) {
+        if (kj != int(ParticleKind::Fluid)) return;
+        const Vec3 rfb = (-1.0f) * rbf;
+        const float r = sqrtf(r2);
+        const Vec3 gradW = CubicGradW(rfb, r, c.kernel);
+        const Vec2 rpf = p.rhoP[j];
+        Vec3 af{0.0f, 0.0f, 0.0f};
+        if (withPressure) af += (-psi * 2.0f * rpf.y) * gradW;
+        if (kb == int(ParticleKind::Boundary)) {
+            const Vec3 vfb = Xyz(p.vel[j]) - vb;
+            af += (2.0f * c.wallViscosity * (psi / rpf.x) * Dot(rfb, gradW) / (r2 + eta2)) * vfb;
+        }
+        f += (-c.mass) * af;
+    });
+    b.force[i] = MakeVec4(f, 0.0f);
+}
+
+}  // namespace strata

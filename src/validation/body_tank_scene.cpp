@@ -1,0 +1,44 @@
+#include "src/validation/body_tank_scene.h"
+
+#include <cmath>
+
+#include "src/scene/lattice.h"
+
+namespace strata {
+
+BodyTankScene MakeBodyTankScene(float length, float width, float depth, int res,
+                                const std::vector<Box>& boxes, Backend backend) {
+    BodyTankScene s;
+    const float d = depth / float(res);
+    auto snap = [d](float x) { return d * std::round(x / d); };
+    s.spacing = d;
+    s.depth = depth;
+    s.tank = Box{{0, 0, 0}, {snap(length), snap(width), 2.0f * depth}};
+    for (const Box& b : boxes)
+        s.boxes.push_back(Box{{snap(b.lo.x), snap(b.lo.y), snap(b.lo.z)},
+                              {snap(b.hi.x), snap(b.hi.y), snap(b.hi.z)}});
+    s.config.backend = backend;
+    s.config.sph = MakeSphParams(d, std::sqrt(2.0f * 9.81f * depth), s.tank);  // the presets' c0
+    s.config.dissolution.enabled = false;
+    s.config.dissolution.soluteSpacing = d;
+    const Box water{{0, 0, 0}, {s.tank.hi.x, s.tank.hi.y, depth}};
+    const std::vector<Box> solid = s.boxes;
+    AddLattice(s.particles, water, d, ParticleKind::Fluid, -1, 0.0f, [&solid](Vec3 x) {
+        for (const Box& b : solid)
+            if (b.Contains(x)) return false;
+        return true;
+    });
+    s.fluidCount = s.particles.size();
+    CompressToHydrostaticRest(s.particles, s.config.sph, depth);
+    for (const Box& b : s.boxes) {
+        const size_t first = s.particles.size();
+        AddLattice(s.particles, b, d, ParticleKind::Solute, 0, kFixedRockActivation);
+        std::vector<uint32_t> ids;
+        for (size_t i = first; i < s.particles.size(); ++i) ids.push_back(uint32_t(i));
+        s.boxIds.push_back(std::move(ids));
+    }
+    AddBoxWalls(s.particles, s.tank, d, 2, WallFaces{});
+    return s;
+}
+
+}  // namespace strata

@@ -1,0 +1,148 @@
+// Rigid bodies in the particle core (cuda/body_coupling.h): body particles follow their poses,
+// and the fluid's force on them is exactly the opposite of their boundary force on the fluid.
+#include "cuda/body_coupling.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "cuda/sph_kernels.h"
+#include "src/validation/body_tank_scene.h"
+#include "tests/common/expect_error.h"
+
+namespace strata {
+namespace {
+
+/// A 0.5 m tank of 10 particles per 0.5 m with one 4 d rock cube in the middle of the water.
+BodyTankScene SubmergedCube() {
+    return MakeBodyTankScene(0.5f, 0.5f, 0.5f, 10,
+                             {Box{{0.15f, 0.15f, 0.15f}, {0.35f, 0.35f, 0.35f}}}, Backend::Cpu);
+}
+
+/// Body 0 = the cube's particles, offsets from the cube's centre; returns that centre.
+Vec3 AttachCube(Simulation& sim, const BodyTankScene& s) {
+    std::vector<int32_t> body(s.particles.size(), -1);
+    std::vector<Vec4> offset(s.particles.size(), Vec4{0, 0, 0, 0});
+    const Box& b = s.boxes[0];
+    const Vec3 c = 0.5f * (b.lo + b.hi);
+    for (uint32_t id : s.boxIds[0]) {
+        body[id] = 0;
+        offset[id] = MakeVec4(Xyz(s.particles.pos[id]) - c, 0.0f);
+    }
+    sim.AttachBodies(body, offset, 1);
+    BodyPose pose;
+    pose.centre = c;
+    sim.SetBodyPoses({pose});
+    return c;
+}
+
+/// The body's force is the opposite of the boundary pressure term AccelerationAt gives the
+/// fluid from the body's particles, recomputed here by brute force over all fluid-body pairs
+/// (no grid) from the step's own positions, densities and pressures.
+TEST(BodyCoupling, FluidForceIsMinusTheBoundaryForceOnTheFluid) {
+    const BodyTankScene s = SubmergedCube();
+    Simulation sim(s.config, s.particles);
+    const Vec3 c = AttachCube(sim, s);
+    const HostParticles before = sim.Snapshot();  // the positions the step sees
+    sim.Step();
+    const HostParticles after = sim.Snapshot();  // its densities and pressures
+    const std::vector<BodyLoad> loads = sim.BodyLoads();
+    ASSERT_EQ(loads.size(), 1u);
+
+    const KernelConstants k = MakeKernelConstants(s.config.sph.supportRadius);
+    const double psi = double(s.config.sph.restDensity) * std::pow(double(s.spacing), 3);
+    const double m = s.config.sph.particleMass;
+    double fluid[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
+    for (size_t f = 0; f < before.size(); ++f) {
+        if (KindOf(before.pos[f]) != int(ParticleKind::Fluid)) continue;
+        const double rho = after.density[f];
+        const double pOverRho2 = after.pressure[f] / (rho * rho);
+        for (uint32_t b : s.boxIds[0]) {
+            const Vec3 r = Xyz(before.pos[f]) - Xyz(before.pos[b]);
+            const float r2 = Norm2(r);
+            if (r2 >= k.h2) continue;
+            const Vec3 g = CubicGradW(r, std::sqrt(r2), k);
+            // m a_f|_b = -m Psi_b 2 (p_f / rho_f^2) gradW(x_f - x_b); the body gets minus that.
+            const double a = -psi * 2.0 * pOverRho2;
+            const double gf[3] = {g.x, g.y, g.z};
+            const Vec3 arm = Xyz(before.pos[b]) - c;
+            const double ar[3] = {arm.x, arm.y, arm.z};
+            double fb[3];
+            for (int i = 0; i < 3; ++i) {
+                fb[i] = -m * a * gf[i];
+                fluid[i] += m * a * gf[i];
+            }
+            torque[0] += ar[1] * fb[2] - ar[2] * fb[1];
+            torque[1] += ar[2] * fb[0] - ar[0] * fb[2];
+            torque[2] += ar[0] * fb[1] - ar[1] * fb[0];
+        }
+    }
+    const double archimedes = double(s.config.sph.restDensity) * 9.81 * std::pow(0.2, 3);
+    std::printf("body force (%.6g, %.6g, %.6g) N, fluid's (%.6g, %.6g, %.6g) N, rho0 g V %.6g N\n",
+                loads[0].force[0], loads[0].force[1], loads[0].force[2], fluid[0], fluid[1],
+                fluid[2], archimedes);
+    for (int i = 0; i < 3; ++i) {
+        // float terms summed in float per particle: agreement to float rounding of the total
+        EXPECT_NEAR(loads[0].force[i], -fluid[i], 2e-5 * archimedes) << "axis " << i;
+        EXPECT_NEAR(loads[0].torque[i], torque[i], 2e-5 * archimedes * 0.2) << "axis " << i;
+    }
+}
+
+/// Body particles go to centre + R o with velocity v + omega x (R o), whatever the sort did.
+TEST(BodyCoupling, ParticlesFollowTheirPose) {
+    const BodyTankScene s = SubmergedCube();
+    Simulation sim(s.config, s.particles);
+    const Vec3 c = AttachCube(sim, s);
+    sim.Step();  // sorted once: the body arrays must have travelled with the particles
+    BodyPose pose;
+    pose.centre = c + Vec3{0.01f, -0.02f, 0.03f};
+    const float a = 0.3f, ca = std::cos(a), sa = std::sin(a);  // about z
+    pose.row0 = {ca, -sa, 0.0f};
+    pose.row1 = {sa, ca, 0.0f};
+    pose.row2 = {0.0f, 0.0f, 1.0f};
+    pose.velocity = {0.1f, 0.2f, -0.3f};
+    pose.angularVelocity = {0.0f, 0.0f, 2.0f};
+    sim.SetBodyPoses({pose});
+    const HostParticles h = sim.Snapshot();
+    for (uint32_t id : s.boxIds[0]) {
+        const Vec3 o = Xyz(s.particles.pos[id]) - c;
+        const Vec3 r{ca * o.x - sa * o.y, sa * o.x + ca * o.y, o.z};
+        const Vec3 x = pose.centre + r;
+        const Vec3 v = pose.velocity + Cross(pose.angularVelocity, r);
+        EXPECT_NEAR(h.pos[id].x, x.x, 1e-6f);
+        EXPECT_NEAR(h.pos[id].y, x.y, 1e-6f);
+        EXPECT_NEAR(h.pos[id].z, x.z, 1e-6f);
+        EXPECT_NEAR(h.vel[id].x, v.x, 1e-6f);
+        EXPECT_NEAR(h.vel[id].y, v.y, 1e-6f);
+        EXPECT_NEAR(h.vel[id].z, v.z, 1e-6f);
+    }
+    // The walls and the water are not bodies: untouched by the pose.
+    const HostParticles s0 = s.particles;
+    const size_t wall = s.particles.size() - 1;
+    EXPECT_EQ(h.pos[wall].x, s0.pos[wall].x);
+    EXPECT_EQ(h.pos[wall].z, s0.pos[wall].z);
+}
+
+TEST(BodyCoupling, RefusesDfsphAndMalformedBodies) {
+    BodyTankScene s = SubmergedCube();
+    const size_t n = s.particles.size();
+    {
+        Simulation sim(s.config, s.particles);
+        std::vector<int32_t> body(n, -1);
+        body[0] = 0;  // a fluid particle
+        test::ExpectError([&] { sim.AttachBodies(body, std::vector<Vec4>(n), 1); }, "rigid bodies",
+                          "is not solid");
+        test::ExpectError([&] { sim.AttachBodies(body, std::vector<Vec4>(n - 1), 1); },
+                          "rigid bodies", "one body index and one offset");
+    }
+    s.config.sph.solver = PressureSolver::Dfsph;
+    Simulation sim(s.config, s.particles);
+    test::ExpectError(
+        [&] { sim.AttachBodies(std::vector<int32_t>(n, -1), std::vector<Vec4>(n), 1); },
+        "rigid bodies", "wcsph");
+}
+
+}  // namespace
+}  // namespace strata
