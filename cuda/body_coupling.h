@@ -45,14 +45,21 @@ STRATA_HD inline void BodyParticlePoseAt(int i, const ParticleView& p, const Bod
     p.vel[i] = MakeVec4(q.velocity + Cross(q.angularVelocity, r), 0.0f);
 }
 
+/// Marks body particles for MirroredPressureSum's hydrostatic extrapolation (rhoP.y = 1; solids
+/// keep their boundary weight in rhoP.x and nothing else in rhoP.y). Runs after SolidVolumeAt,
+/// which writes (Psi, 0).
+STRATA_HD inline void MarkBodyParticleAt(int i, const ParticleView& p, const BodyView& b) {
+    if (b.body[i] >= 0) p.rhoP[i].y = 1.0f;
+}
+
 /// The fluid's force on body particle b: for every fluid neighbour f, minus m times the boundary
 /// acceleration AccelerationAt gives f from b (Akinci et al. 2012 Eq. 10 mirrored, and Eq. 11's
 /// reaction), term for term:
-///   pressure   a_f += -Psi_b 2 (p_f / rho_f^2) gradW(x_f - x_b)      (withPressure: WCSPH)
+///   pressure   a_f += -Psi_b (p_f + p_b) / rho_f^2 gradW(x_f - x_b)   (withPressure: WCSPH;
+///              p_b extrapolated hydrostatically, MirroredPressureSum)
+///   viscosity  a_f += -Psi_b Pi_fb gradW(x_f - x_b)                  (BodyViscosityPi)
 ///   friction   a_f += 2 nu_b (Psi_b / rho_f) (r_fb . gradW) / (r^2 + eta^2) v_fb  (walls only)
-/// so F_b = -m sum_f a_f|_b and sum_b F_b = -sum_f m a_f|_bodies to float rounding. With
-/// r_bf = -r_fb and gradW(-r) = -gradW(r) the pressure sum is m sum_f Psi_b 2 (p_f / rho_f^2)
-/// gradW(r_fb), written here from b's side.
+/// so F_b = -m sum_f a_f|_b and sum_b F_b = -sum_f m a_f|_bodies to float rounding.
 STRATA_HD inline void BodyFluidForceAt(int i, const ParticleView& p, const GridView& g,
                                        const StepConstants& c, bool withPressure,
                                        const BodyView& b) {
@@ -70,9 +77,10 @@ STRATA_HD inline void BodyFluidForceAt(int i, const ParticleView& p, const GridV
         const Vec3 gradW = CubicGradW(rfb, r, c.kernel);
         const Vec2 rpf = p.rhoP[j];
         Vec3 af{0.0f, 0.0f, 0.0f};
-        if (withPressure) af += (-psi * 2.0f * rpf.y) * gradW;
+        if (withPressure) af += (-psi * MirroredPressureSum(rpf, p.rhoP[i].y, rfb, c)) * gradW;
+        const Vec3 vfb = Xyz(p.vel[j]) - vb;
+        af += (-psi * BodyViscosityPi(p.rhoP[i].y, rpf.x, Dot(vfb, rfb), r2, eta2, c)) * gradW;
         if (kb == int(ParticleKind::Boundary)) {
-            const Vec3 vfb = Xyz(p.vel[j]) - vb;
             af += (2.0f * c.wallViscosity * (psi / rpf.x) * Dot(rfb, gradW) / (r2 + eta2)) * vfb;
         }
         f += (-c.mass) * af;

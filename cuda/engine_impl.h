@@ -95,6 +95,10 @@ void RunBodyPoses(Exec& ex, int n, ParticleView p, BodyView b) {
     ex.For(n, [=] STRATA_HD(int i) { BodyParticlePoseAt(i, p, b); });
 }
 template <class Exec>
+void RunMarkBodies(Exec& ex, int n, ParticleView p, BodyView b) {
+    ex.For(n, [=] STRATA_HD(int i) { MarkBodyParticleAt(i, p, b); });
+}
+template <class Exec>
 void RunBodyForces(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, bool withPressure,
                    BodyView b) {
     ex.For(n, [=] STRATA_HD(int i) { BodyFluidForceAt(i, p, g, c, withPressure, b); });
@@ -204,6 +208,7 @@ class EngineImpl final : public StepEngine {
             RunSolidVolumes(
                 ex_, active_, View(), Grid(), cfg_.constants, SoluteCellVolume(),
                 cfg_.dissolution.enabled && cfg_.dissolution.model == DissolutionModel::Surface);
+        if (bodies_ > 0) RunMarkBodies(ex_, active_, View(), Bodies());
         const bool dfsph = cfg_.solver == PressureSolver::Dfsph;
         if (dfsph) {
             RunDfsphFactor(ex_, active_, View(), Grid(), cfg_.constants, invDiagonal_.data());
@@ -272,7 +277,9 @@ class EngineImpl final : public StepEngine {
         for (int i = 0; i < n_; ++i) {
             const float pOverRho2 = kSum.empty() ? rhoP[i].y : kSum[i].x + kSum[i].y;
             h.density[i] = rhoP[i].x;
-            h.pressure[i] = pOverRho2 * rhoP[i].x * rhoP[i].x;
+            // Solids hold (Psi, 0) or, body particles, (Psi, 1): no pressure of their own.
+            const bool fluid = KindOf(h.pos[size_t(i)]) == int(ParticleKind::Fluid);
+            h.pressure[i] = fluid ? pOverRho2 * rhoP[i].x * rhoP[i].x : 0.0f;
         }
         return h;
     }

@@ -114,6 +114,32 @@ STRATA_HD inline void DensityAt(int i, const ParticleView& p, const GridView& g,
     p.rhoP[i] = {rho, pressure / (rho * rho)};
 }
 
+/// p_f / rho_f^2 + p_b / rho_f^2 for fluid f next to boundary particle b, r_fb = x_f - x_b.
+/// Static solids mirror the fluid's pressure, p_b = p_f (the term doubled: see AccelerationAt).
+/// Rigid bodies' particles (rhoP.y = 1, cuda/body_coupling.h) extrapolate it hydrostatically,
+/// p_b = max(p_f + rho_f g . (x_b - x_f), 0) (Adami et al. 2012 Eq. 27 for a body at rest): with
+/// p_b = p_f the pressure across a face is the first water layer's, d/2 out, and a body of
+/// height L feels the lift of L + d. For static solids (rhoP.y = 0) the sum is 2 p_f / rho_f^2,
+/// the term as it was, to the bit.
+STRATA_HD inline float MirroredPressureSum(Vec2 rpf, float extrapolate, Vec3 rfb,
+                                           const StepConstants& c) {
+    if (extrapolate == 0.0f) return rpf.y + rpf.y;  // static solids: no extra work
+    const float pb = rpf.y - Dot(c.gravity, rfb) / rpf.x;
+    return rpf.y + (pb > 0.0f ? pb : 0.0f);
+}
+
+/// Akinci et al. 2012 Eq. 11-12's viscosity between fluid f and a rigid body's particle b,
+/// Pi_fb = -nu min(v_fb . r_fb, 0) / (r^2 + eta^2), nu = 2 alpha h c0 / (rho_f + rho_b) with
+/// rho_b = rho_f (Monaghan 1992's, as between water particles; a_f += -Psi_b Pi_fb gradW): a
+/// moving body's only friction with the water (rock is free-slip), and what damps the coupling.
+/// 0 for static solids (isBody = 0) and receding pairs.
+STRATA_HD inline float BodyViscosityPi(float isBody, float rhoF, float vr, float r2, float eta2,
+                                       const StepConstants& c) {
+    if (isBody == 0.0f || vr >= 0.0f) return 0.0f;
+    const float nu = c.alpha * c.kernel.h * c.c0 / rhoF;
+    return -nu * vr / (r2 + eta2);
+}
+
 /// External acceleration from the scene's driving forces at x and time t.
 STRATA_HD inline Vec3 DrivingAcceleration(Vec3 x, Vec3 v, float t, const DrivingForces& f) {
     Vec3 a{0.0f, 0.0f, 0.0f};
@@ -175,7 +201,8 @@ STRATA_HD inline void AccelerationAt(int i, const ParticleView& p, const GridVie
             a += (-coef) * gradW;
         } else {
             const float psi = rpj.x;
-            if (withPressure) a += (-psi * 2.0f * rpi.y) * gradW;
+            if (withPressure) a += (-psi * MirroredPressureSum(rpi, rpj.y, rij, c)) * gradW;
+            if (rpj.y != 0.0f) a += (-psi * BodyViscosityPi(rpj.y, rpi.x, vr, r2, eta2, c)) * gradW;
             if (kj == int(ParticleKind::Boundary)) {
                 // Wall friction: the Morris et al. 1997 laminar form, nu_b 2 sum_b V_b v_ib
                 // (r . gradW) / (r^2 + eta^2), on the full relative velocity (no-slip walls).

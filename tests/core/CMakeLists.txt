@@ -4,7 +4,7 @@ add_executable(strata_core_tests kernels_test.cpp neighbour_test.cpp determinism
   body_coupling_test.cpp)
 target_include_directories(strata_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_core_tests PRIVATE strata_validation strata_scene strata_core
-  GTest::gtest_main)
+  strata_coupling GTest::gtest_main)
 gtest_discover_tests(strata_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # The dissolution validations at CI size. One ctest entry for the whole binary: its scenes share

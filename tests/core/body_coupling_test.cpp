@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "cuda/sph_kernels.h"
+#include "src/rigid/fluid_coupling.h"
 #include "src/validation/body_tank_scene.h"
 #include "tests/common/expect_error.h"
 
@@ -39,7 +42,8 @@ Vec3 AttachCube(Simulation& sim, const BodyTankScene& s) {
 }
 
 /// The body's force is the opposite of the boundary pressure term AccelerationAt gives the
-/// fluid from the body's particles, recomputed here by brute force over all fluid-body pairs
+/// fluid from the body's particles (MirroredPressureSum), recomputed here in double by brute
+/// force over all fluid-body pairs
 /// (no grid) from the step's own positions, densities and pressures.
 TEST(BodyCoupling, FluidForceIsMinusTheBoundaryForceOnTheFluid) {
     const BodyTankScene s = SubmergedCube();
@@ -64,8 +68,11 @@ TEST(BodyCoupling, FluidForceIsMinusTheBoundaryForceOnTheFluid) {
             const float r2 = Norm2(r);
             if (r2 >= k.h2) continue;
             const Vec3 g = CubicGradW(r, std::sqrt(r2), k);
-            // m a_f|_b = -m Psi_b 2 (p_f / rho_f^2) gradW(x_f - x_b); the body gets minus that.
-            const double a = -psi * 2.0 * pOverRho2;
+            // m a_f|_b = -m Psi_b (p_f + p_b) / rho_f^2 gradW(x_f - x_b) with the body's
+            // pressure extrapolated, p_b = max(p_f + rho_f g . (x_b - x_f), 0); the body gets
+            // minus that. (The viscosity term is 0: nothing moves before the first step.)
+            const double pb = std::max(pOverRho2 + 9.81 * double(r.z) / rho, 0.0);
+            const double a = -psi * (pOverRho2 + pb);
             const double gf[3] = {g.x, g.y, g.z};
             const Vec3 arm = Xyz(before.pos[b]) - c;
             const double ar[3] = {arm.x, arm.y, arm.z};
@@ -123,6 +130,44 @@ TEST(BodyCoupling, ParticlesFollowTheirPose) {
     const size_t wall = s.particles.size() - 1;
     EXPECT_EQ(h.pos[wall].x, s0.pos[wall].x);
     EXPECT_EQ(h.pos[wall].z, s0.pos[wall].z);
+}
+
+/// Two-way coupling end to end (FluidCoupling): a 2500 kg/m^3 cube of 3 d released in the
+/// middle of a 0.5 m tank (d = 0.0625 m) sinks, lands on the floor later than free fall would
+/// and stays there.
+TEST(BodyCoupling, HeavyCubeSinksToTheFloorAndStays) {
+    const BodyTankScene s = MakeBodyTankScene(
+        0.5f, 0.5f, 0.5f, 8, {Box{{0.1875f, 0.1875f, 0.1875f}, {0.375f, 0.375f, 0.375f}}},
+        Backend::Cpu);
+    const double d = s.spacing;
+    std::vector<Eigen::Vector3d> points;
+    for (uint32_t id : s.boxIds[0]) {
+        const Vec4& x = s.particles.pos[id];
+        points.emplace_back(x.x, x.y, x.z);
+    }
+    const RigidBody cube(points, d, 2500.0);
+    RigidWorld world(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
+    world.Add(cube, DesignContact(cube, 1.0, 9.81, 0.6));
+    Simulation sim(s.config, s.particles);
+    FluidCoupling coupling(sim, world, s.boxIds);
+    const RigidBody& b = world.body(0);
+    const double volume = double(b.size()) * d * d * d;
+    double landed = -1.0, highestAfter = -1.0;
+    coupling.AdvanceTo(1.2, [&] {
+        double bottom = 1e30;
+        for (size_t i = 0; i < b.size(); ++i)
+            bottom = std::min(bottom, b.ParticlePosition(i).z() - 0.5 * d);
+        if (landed < 0.0 && bottom < 0.1 * d) landed = sim.time();
+        if (landed >= 0.0) highestAfter = std::max(highestAfter, bottom);
+        return true;
+    });
+    std::printf("%zu particles, %.3g m^3: landed at %.3f s, highest after %.3f d; deepest %.3f d\n",
+                b.size(), volume, landed, highestAfter / d, world.deepestPenetration(0) / d);
+    // Free fall from 0.1875 m takes 0.196 s; with the lift (3/5 g) at least 0.25 s, drag more.
+    EXPECT_GT(landed, 0.25);
+    EXPECT_LT(landed, 1.0);
+    EXPECT_LT(highestAfter, 0.25 * d);  // stays down
+    EXPECT_LT(world.deepestPenetration(0), 0.5 * d);
 }
 
 TEST(BodyCoupling, RefusesDfsphAndMalformedBodies) {

@@ -1,0 +1,44 @@
+// FluidCoupling: two-way coupling of a RigidWorld's bodies with a Simulation's water.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "cuda/simulation.h"
+#include "src/rigid/rigid_world.h"
+
+namespace strata {
+
+/// Explicit (staggered) coupling, Akinci et al. 2012 Sec. 5: each step the water's step
+/// computes its force on every body particle (cuda/body_coupling.h) with the bodies where the
+/// last step left them; those forces make one wrench per body, held over the step while
+/// RigidWorld advances the body by the same dt (gravity and ground contact at every sub-step);
+/// the new poses and velocities go back to the body particles before the next step.
+class FluidCoupling {
+  public:
+    /// particleIds[b][k]: creation id in `sim` of particle k of world body b, in the order of
+    /// the points the body was built from (its offsets()). Attaches the bodies to `sim` and
+    /// places their particles at the bodies' poses. Both references must outlive this.
+    /// Throws strata::Error as Simulation::AttachBodies does, or for ids that do not match.
+    FluidCoupling(Simulation& sim, RigidWorld& world,
+                  const std::vector<std::vector<uint32_t>>& particleIds);
+    /// One water step, then the bodies over the same dt.
+    void Step(double timeLimit = 1e30);
+    /// Steps until `time`; `onStep` (may be empty) is called after each and may return false.
+    void AdvanceTo(double time, const std::function<bool()>& onStep = {});
+    /// The water's wrench on each body in the last step (about its centre then).
+    const std::vector<Wrench>& fluidWrenches() const { return fluid_; }
+
+  private:
+    void UploadPoses();
+
+    Simulation& sim_;
+    RigidWorld& world_;
+    std::vector<Wrench> fluid_;
+};
+
+/// A body's pose for the particle core: its centre, rotation, velocity and angular velocity.
+BodyPose MakeBodyPose(const RigidBody& body);
+
+}  // namespace strata
