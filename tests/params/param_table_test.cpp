@@ -56,7 +56,7 @@ std::string OtherValue(const ParamRow<Record>& p) {
 // A field added to SceneConfig, one of its sections or LayerSpec without a table row fails here.
 TEST(ParamTable, CoversEveryField) {
     EXPECT_EQ(FieldCount<TerrainGenerator>(), RowsIn("terrain"));
-    EXPECT_EQ(FieldCount<WaterSettings>(), RowsIn("water"));
+    EXPECT_EQ(FieldCount<WaterSettings>(), RowsIn("water") + 1);  // + lakeXY (ResolveLake's)
     EXPECT_EQ(FieldCount<ForceSettings>(), RowsIn("forces"));
     EXPECT_EQ(FieldCount<SimSettings>(), RowsIn("sim"));
     EXPECT_EQ(FieldCount<InputSettings>(), RowsIn("input"));
