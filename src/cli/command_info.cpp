@@ -25,6 +25,8 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
         std::vector<double> verticalRange;
         std::vector<std::string> sets;
         std::string device = "cpu";
+        std::vector<int> srcWin;
+        std::vector<double> projWin;
     };
     auto opts = std::make_shared<Options>();
     CLI::App* sub = app.add_subcommand(
@@ -45,6 +47,12 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
                     "Override a preset key: KEY=VALUE (repeatable; keys: strata presets --help)")
         ->allow_extra_args(false);  // one KEY=VALUE each: the input may follow
     AddDeviceOption(sub, opts->device);
+    sub->add_option("--srcwin", opts->srcWin,
+                    "Pixel window, as strata erode reads it: xoff yoff xsize ysize")
+        ->expected(4);
+    sub->add_option("--projwin", opts->projWin,
+                    "Georeferenced window, as strata erode reads it: ulx uly lrx lry")
+        ->expected(4);
     sub->callback([opts, band, range] {
         SceneConfig config = opts->preset.empty() ? SceneConfig{} : LoadPreset(opts->preset);
         for (const std::string& s : opts->sets) ApplyOverride(config, s);
@@ -58,6 +66,10 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
         read.band = config.input.band;
         if (config.input.verticalMin != 0.0 || config.input.verticalMax != 0.0)
             read.verticalRange = {config.input.verticalMin, config.input.verticalMax};
+        if (opts->srcWin.size() == 4)
+            read.srcWin = {opts->srcWin[0], opts->srcWin[1], opts->srcWin[2], opts->srcWin[3]};
+        if (opts->projWin.size() == 4)
+            read.projWin = {opts->projWin[0], opts->projWin[1], opts->projWin[2], opts->projWin[3]};
         const Heightfield hf = ReadHeightfield(opts->input, read);
         std::cout << DescribeHeightfield(hf);
 

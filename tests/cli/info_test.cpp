@@ -30,6 +30,21 @@ TEST(CliInfo, FitsTheDefaultPresetToARealDemsRelief) {
     EXPECT_NE(r.output.find("expected ~"), std::string::npos) << r.output;
 }
 
+/// A window as strata erode reads it: the basins and the lake seed in the window's cells (the
+/// DEM's largest basin, col 159 row 57, is col 29 row 22 of the window from col 130, row 35).
+TEST(CliInfo, PlansALakeInAWindowOfTheInput) {
+    const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
+                                  "/kagwene_cameroon_30m_utm32n.tif' -srcwin 130 35 50 45 "
+                                  "--preset river-bed --set water.fill=lake "
+                                  "--set water.lake_col=29 --set water.lake_row=22 "
+                                  "--set water.lake_level=1645 --set sim.spacing=3");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("50 x 45 cells"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("col 29 row 22: spill height 1648 m"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("lake: seeded at cell (29, 22)"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("plan: refused"), std::string::npos) << r.output;
+}
+
 TEST(CliInfo, PlansTheAutoSpacingOfAnInputHeightfield) {
     const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
                                   "/kagwene_cameroon_30m_utm32n.tif' --preset coastal-arch "
