@@ -10,6 +10,7 @@
 #include "src/common/error.h"
 #include "src/common/format_number.h"
 #include "src/erode/erode_plan.h"
+#include "src/erode/erode_run.h"
 #include "src/erode/lake.h"
 #include "src/erode/preset_fit.h"
 #include "src/params/preset_io.h"
@@ -20,7 +21,7 @@ namespace strata::cli {
 
 void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
     struct Options {
-        std::string input, preset;
+        std::string input, preset = ErodeOptions{}.preset;  // strata erode's default
         int band = 1;
         std::vector<double> verticalRange;
         std::vector<std::string> sets;
@@ -42,7 +43,8 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
             ->type_name("MIN MAX");
     sub->add_option("--preset", opts->preset,
                     "Preset (built-in name or .toml) whose resolution and layers to use for the "
-                    "estimate");
+                    "estimate, as strata erode would")
+        ->capture_default_str();
     sub->add_option("--set", opts->sets,
                     "Override a preset key: KEY=VALUE (repeatable; keys: strata presets --help)")
         ->allow_extra_args(false);  // one KEY=VALUE each: the input may follow
@@ -54,7 +56,7 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
                     "Georeferenced window, as strata erode reads it: ulx uly lrx lry")
         ->expected(4);
     sub->callback([opts, band, range] {
-        SceneConfig config = opts->preset.empty() ? SceneConfig{} : LoadPreset(opts->preset);
+        SceneConfig config = LoadPreset(opts->preset);
         for (const std::string& s : opts->sets) ApplyOverride(config, s);
         if (*band) config.input.band = opts->band;
         if (*range) {
@@ -78,7 +80,7 @@ void AddInfoCommand(CLI::App& app, GlobalOptions& /*global*/) {
         std::cout << "extent: " << FormatNumber(sizeX, 6) << " x " << FormatNumber(sizeY, 6)
                   << " m\n";
         if (config.layers.empty()) {
-            std::cout << "plan: needs a preset's layers: give --preset\n";
+            std::cout << "plan: preset '" << opts->preset << "' has no [[layers]] to sample\n";
             return;
         }
         const PresetFit fit = FitToInput(

@@ -356,7 +356,10 @@ double CheckGivenSpacing(const SceneConfig& config, const ScenePlanner& planner,
 /// cell, refused when it leaves the water less than 3 particles deep.
 double ChooseAutoSpacing(const TerrainProfile& profile, const ScenePlanner& planner,
                          const PlanLimits& limits, std::ostringstream& why) {
-    const double finest = profile.cellSize / 3.0, depth = planner.MeanWaterDepth();
+    // A third of the input cell (finer adds no terrain detail), unless the water is shallower
+    // than a cell: it needs 3 particles through its mean depth whatever the terrain's detail.
+    const double depth = planner.MeanWaterDepth(), cellThird = profile.cellSize / 3.0;
+    const double finest = std::min(cellThird, depth / 3.0);
     const auto d = planner.FinestFitting(limits, finest);
     if (!d)
         throw UsageError(
@@ -374,9 +377,12 @@ double ChooseAutoSpacing(const TerrainProfile& profile, const ScenePlanner& plan
         throw UsageError("sim.spacing", m.str());
     }
     why << "sim.spacing auto = " << Metres(*d) << ": ";
-    if (*d == finest)
+    if (*d == finest && finest == cellThird)
         why << "a third of the input cell (" << Metres(profile.cellSize)
             << "; finer adds no terrain detail)";
+    else if (*d == finest)
+        why << "a third of the mean water depth (finer than a third of the "
+            << Metres(profile.cellSize) << " input cell: the water needs 3 particles)";
     else
         why << "the finest that fits "
             << (limits.maxParticles ? "sim.max_particles = " + Count(double(limits.maxParticles))

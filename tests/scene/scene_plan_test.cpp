@@ -98,6 +98,20 @@ TEST(ScenePlan, AutoSpacingIsNeverFinerThanAThirdOfTheCell) {
     EXPECT_NE(choice.why.find("third of the input cell"), std::string::npos) << choice.why;
 }
 
+// Water shallower than a cell still gets 3 particles through its mean depth: the third-of-a-cell
+// floor gives way (a 3 m-cell coast under 1-2 m of sea; a third of the cell would be 1 m).
+TEST(ScenePlan, AutoSpacingGoesFinerThanACellForShallowWater) {
+    SceneConfig config = LoadPreset("coastal-arch");
+    config.sim.spacing = 0.0;
+    const Heightfield terrain = Coast(12, 3.0, 0.0, 8.0);
+    const TerrainProfile profile = ProfileTerrain(terrain, 0.0);
+    const double depth = ScenePlanner(config, profile).MeanWaterDepth();
+    ASSERT_LT(depth, 3.0);
+    const SpacingChoice choice = ChooseSpacing(config, profile, LimitsFor(config, Backend::Cpu));
+    EXPECT_DOUBLE_EQ(choice.spacing, depth / 3.0);
+    EXPECT_NE(choice.why.find("third of the mean water depth"), std::string::npos) << choice.why;
+}
+
 TEST(ScenePlan, AHugeSceneIsRefusedNamingTheSpacingThatFits) {
     SceneConfig config = LoadPreset("coastal-arch");  // 0.3 m particles
     config.sim.maxParticles = 1000000;
