@@ -6,11 +6,8 @@ set -uo pipefail
 deadline=${STRATA_GPU_DEADLINE:-220}
 logs=/tmp/strata-gpu-logs
 mkdir -p "$logs"
-nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
-cmake -S . -B build-gpu -G Ninja -DSTRATA_CORE_ONLY=ON -DCMAKE_BUILD_TYPE=Release \
-  -DSTRATA_TOMLPP_INCLUDE="$PWD/.deps/include" > "$logs/configure.log" 2>&1 || { tail -30 "$logs/configure.log"; exit 1; }
-ninja -C build-gpu strata_bench strata_core_tests > "$logs/build.log" 2>&1 || { grep -E "error" "$logs/build.log" | head -30; exit 1; }
-echo "build ok (t = ${SECONDS} s)"
+source "$(dirname "$0")/gpu_build.sh"
+build_core_gpu "$logs" strata_bench strata_core_tests
 left=$((deadline - SECONDS))
 timeout $((left / 2)) env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinism*:*Cuda*:*Gpu*' 2>&1 |
   grep -E "OK|FAIL|CPU vs CUDA|SKIP|PASSED"
