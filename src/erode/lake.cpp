@@ -29,31 +29,28 @@ std::string ResolveLake(SceneConfig& config, const Heightfield& terrain) {
     if (!terrain.IsValid(col, row))
         throw Error(terrain.sourcePath, "the lake seed " + where + " is nodata");
     const double ground = double(terrain.At(col, row)) + config.input.heightOffset;
-    std::ostringstream s;
+    const char* why = " (water.lake_level)";
     if (w.lakeLevel == 0.0) {  // auto: full to the brim
         const hydro::FilledSurface filled = hydro::FillDepressions(terrain);
-        const double spill = hydro::SpillHeightAt(filled, col, row) + config.input.heightOffset;
-        if (!(spill > ground))
+        w.level = hydro::SpillHeightAt(filled, col, row) + config.input.heightOffset;
+        why = ", its basin's spill height";
+        if (!(w.level > ground))
             throw Error("water.lake_col",
                         "the lake seed " + where + " at " + FormatNumber(ground, 6) +
                             " m is in no closed basin: water there runs off to the raster's "
                             "edge (`strata info IN` lists the closed basins), or set "
                             "water.lake_level");
-        w.level = spill;
-        s << "lake: seeded at " << where << " (" << FormatNumber(ground, 6) << " m), level "
-          << FormatNumber(spill, 6) << " m, its basin's spill height";
     } else {
         if (!(w.lakeLevel > ground))
             throw UsageError("water.lake_level",
                              FormatNumber(w.lakeLevel, 6) + " m is not above the seed " + where +
                                  " at " + FormatNumber(ground, 6) + " m: the lake would be dry");
         w.level = w.lakeLevel;
-        s << "lake: seeded at " << where << " (" << FormatNumber(ground, 6) << " m), level "
-          << FormatNumber(w.level, 6) << " m (water.lake_level)";
     }
     // Local metres as SampleHeight has them: x east from column 0, y north from the last row.
     w.lakeXY = {col * terrain.cellSizeX, (terrain.height - 1 - row) * terrain.cellSizeY};
-    return s.str();
+    return "lake: seeded at " + where + " (" + FormatNumber(ground, 6) + " m), level " +
+           FormatNumber(w.level, 6) + " m" + why;
 }
 
 std::string DescribeLakeSeeds(const Heightfield& terrain, double heightOffset, int count) {
