@@ -10,6 +10,7 @@
 
 #include "src/common/error.h"
 #include "src/scene/height_closure.h"
+#include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
 #include "src/scene/still_water_columns.h"
 
@@ -289,7 +290,7 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
         sc.dissolution.rate = float(config.sim.dissolutionRate);
         // Water at rest under its own weight from the first step (not at rho0 and p = 0, which
         // free-falls for ~2H/c0 and rings): the lattice's top face is the still surface.
-        CompressToHydrostaticRest(*p, sc.sph, float(L.zLow + fz * df));
+        CompressToHydrostaticRest(*p, sc.sph, float(L.zLow + fz * df), float(L.spacing));
         if (config.forces.waveAmplitude > 0) {
             sc.forces.waves.enabled = true;
             sc.forces.waves.region = domain;

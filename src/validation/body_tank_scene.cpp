@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
 
 namespace strata {
@@ -29,7 +30,6 @@ BodyTankScene MakeBodyTankScene(float length, float width, float depth, int res,
         return true;
     });
     s.fluidCount = s.particles.size();
-    CompressToHydrostaticRest(s.particles, s.config.sph, depth);
     for (const Box& b : s.boxes) {
         const size_t first = s.particles.size();
         AddLattice(s.particles, b, d, ParticleKind::Solute, 0, kFixedRockActivation);
@@ -38,6 +38,8 @@ BodyTankScene MakeBodyTankScene(float length, float width, float depth, int res,
         s.boxIds.push_back(std::move(ids));
     }
     AddBoxWalls(s.particles, s.tank, d, 2, WallFaces{});
+    // At rest under its own weight, the boxes' and walls' share of each kernel counted.
+    CompressToHydrostaticRest(s.particles, s.config.sph, depth, d);
     return s;
 }
 

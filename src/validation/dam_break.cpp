@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cuda/simulation.h"
+#include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
 #include "src/validation/dam_break_scene.h"
 #include "src/validation/validation.h"
@@ -60,11 +61,11 @@ DamBreakScene MakeDamBreakScene(float L, int res, float tankLength, Backend back
     s.config.sph = MakeSphParams(d, std::sqrt(2.0f * g * 2.0f * L), domain);
     s.config.sph.periodicY = true;
     AddLattice(s.particles, column, d, ParticleKind::Fluid);
-    // At rest under its own weight (Tait), not at rho0 with p = 0 free-falling onto the floor.
-    CompressToHydrostaticRest(s.particles, s.config.sph, column.hi.z);
     WallFaces faces;
     faces.yLo = faces.yHi = false;
     AddBoxWalls(s.particles, domain, d, 2, faces);
+    // At rest under its own weight (Tait), not at rho0 with p = 0 free-falling onto the floor.
+    CompressToHydrostaticRest(s.particles, s.config.sph, column.hi.z, d);
     s.config.dissolution.enabled = false;
     return s;
 }

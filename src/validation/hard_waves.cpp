@@ -48,8 +48,12 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
     const Heightfield hf = MakeHeightfield(
         101, 31, cell, [](double x, double) { return x < kCliffX ? kSeabed : kCliffTop; });
     const BuiltScene scene = BuildScene(c, hf, options.backend);
-    SimulationConfig presetSound = scene.sim;
-    presetSound.sph.soundSpeed = 10.0f * 3.0f;
+    // Built again at max_speed 3 (c0 = 30 m/s), not the first scene's particles run at another
+    // c0: the hydrostatic start is the Tait compression of its own c0, and water squeezed for
+    // c0 = 94 m/s fell onto its own compression at 30 and rang (12.3 m/s against the bound).
+    SceneConfig preset = c;
+    preset.sim.maxSpeed = 3.0;
+    const BuiltScene presetScene = BuildScene(preset, hf, options.backend);
 
     MonitorOptions m;
     m.sampleInterval = 0.02;
@@ -58,9 +62,9 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
     rep.name = "hard-waves";
     rep.runs.push_back(RunMonitored("waves", scene.sim, scene.particles, kDuration, m));
     rep.runs.push_back(
-        RunMonitored("waves, c0 = 30 m/s", presetSound, scene.particles, kDuration, m));
+        RunMonitored("waves, c0 = 30 m/s", presetScene.sim, presetScene.particles, kDuration, m));
     const RunRecord& run = rep.runs[0];
-    const RunRecord& preset = rep.runs[1];
+    const RunRecord& presetRun = rep.runs[1];
 
     // A parcel falls at most from the ceiling to the sea bed and the forcing adds at most
     // A T / pi in a half period (the integral of A sin over it): any faster is not physics.
@@ -84,9 +88,9 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
               run.maxSpeed <= bound);
     rep.Check("worst particle compression", run.worstCompression, "<= 0.05",
               run.worstCompression <= 0.05);
-    rep.Check("c0 = 30 m/s: finished clean", preset.Clean(), "1", preset.Clean());
-    rep.Check("c0 = 30 m/s: max speed", preset.maxSpeed, "<= " + FormatNumber(bound, 3) + " m/s",
-              preset.maxSpeed <= bound);
+    rep.Check("c0 = 30 m/s: finished clean", presetRun.Clean(), "1", presetRun.Clean());
+    rep.Check("c0 = 30 m/s: max speed", presetRun.maxSpeed, "<= " + FormatNumber(bound, 3) + " m/s",
+              presetRun.maxSpeed <= bound);
     std::ostringstream n;
     const double staticAt30 = std::pow(1.0 + 7.0 * g * (kLevel - kSeabed) / 900.0, 1.0 / 7) - 1;
     n << "  c0 = 30 m/s (the preset's max_speed = 3): density reported, not required; its "
@@ -94,7 +98,7 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
       << staticAt30 << "\n";
     n << "  max speed " << run.maxSpeed << " m/s = " << run.maxSpeed / c0
       << " c0 (the sound speed assumes 0.1)\n";
-    for (const RunRecord* r : {&run, &preset}) {
+    for (const RunRecord* r : {&run, &presetRun}) {
         const std::vector<double> gone = DissolvedPerLayer(r->last, scene.strata.count(), voxel);
         n << "  " << r->label << ": dissolved (m^3)";
         for (int i = 0; i < scene.strata.count(); ++i)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
 
 namespace strata {
@@ -17,8 +18,8 @@ StillTankScene MakeStillTankScene(float depth, int res, float cfl, Backend backe
     AddLattice(s.particles, water, d, ParticleKind::Fluid);
     // Released at its hydrostatic (Tait) density: at rest from the first step, where the
     // rest-density lattice at p = 0 would fall ~2H/c0 and then ring acoustically.
-    CompressToHydrostaticRest(s.particles, s.config.sph, water.hi.z);
     AddBoxWalls(s.particles, domain, d, 2, WallFaces{});
+    CompressToHydrostaticRest(s.particles, s.config.sph, water.hi.z, d);
     if (cfl > 0.0f) s.config.sph.cflNumber = cfl;
     s.config.dissolution.enabled = false;
     return s;

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "cuda/simulation.h"
+#include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
 
 namespace strata {
@@ -36,12 +38,14 @@ TEST(HydrostaticRest, DisplacementIsTheIntegralOfTheTaitCompression) {
     AddLattice(p, Box{{0, 0, 0.1f}, {d, d, 0.1f + 8 * d}}, d, ParticleKind::Fluid);
     AddLattice(p, Box{{d, 0, 0.3f}, {2 * d, d, 0.3f + 4 * d}}, d, ParticleKind::Fluid);
     AddLattice(p, Box{{d, 0, 0.05f}, {2 * d, d, 0.05f + 2 * d}}, d, ParticleKind::Fluid);
-    AddLattice(p, Box{{0, 0, 0}, {2 * d, d, d}}, d, ParticleKind::Boundary);
+    // A solid out of every fluid particle's reach (solids within it scale the squeeze: tested
+    // below), to check that only fluid moves.
+    AddLattice(p, Box{{0, 0, -4 * d}, {2 * d, d, -3 * d}}, d, ParticleKind::Boundary);
     const HostParticles before = p;
     SphParams s = MakeSphParams(d, 0.3f, Box{{0, 0, 0}, {1, 1, 1}});
     s.gravity = {0.0f, 0.0f, -12.0f};  // any magnitude along -z
     const float surface = 0.5f;
-    CompressToHydrostaticRest(p, s, surface);
+    CompressToHydrostaticRest(p, s, surface, d);
     for (size_t i = 0; i < p.size(); ++i) {
         const Vec4 a = before.pos[i], b = p.pos[i];
         EXPECT_EQ(a.x, b.x);
@@ -61,7 +65,7 @@ TEST(HydrostaticRest, DisplacementIsTheIntegralOfTheTaitCompression) {
     // Without gravity nothing moves.
     HostParticles still = before;
     s.gravity = {0.0f, 0.0f, 0.0f};
-    CompressToHydrostaticRest(still, s, surface);
+    CompressToHydrostaticRest(still, s, surface, d);
     for (size_t i = 0; i < still.size(); ++i) EXPECT_EQ(still.pos[i].z, before.pos[i].z);
 }
 
@@ -81,8 +85,8 @@ TankMotion MotionOfStillTank(float depth, int res, float duration, bool hydrosta
     c.dissolution.enabled = false;
     HostParticles p;
     AddLattice(p, water, d, ParticleKind::Fluid);
-    if (hydrostaticStart) CompressToHydrostaticRest(p, c.sph, depth);
     AddBoxWalls(p, domain, d, 2, WallFaces{});
+    if (hydrostaticStart) CompressToHydrostaticRest(p, c.sph, depth, d);
     Simulation sim(c, p);
     TankMotion m;
     sim.AdvanceTo(duration, [&](const Simulation& s) {
@@ -102,6 +106,90 @@ TankMotion MotionOfStillTank(float depth, int res, float duration, bool hydrosta
         return true;
     });
     return m;
+}
+
+/// The SPH density of the water in a rock shaft two particles wide (0.5 m deep under 0.2 m of
+/// open water, rock at solute spacing ds), one step after a hydrostatic start, against the Tait
+/// density of its lattice depth: the largest |rho / rho_target - 1| over the shaft's interior
+/// (a kernel radius clear of its floor and mouth), in units of the hydrostatic compression
+/// there. `countSolids` false gives the start that ignored the rock (compressed as open water).
+double ShaftDensityError(float ds, bool countSolids) {
+    const float d = 0.05f, g = 9.81f;
+    const float top = 0.8f, rockTop = 0.6f, shaftFloor = 0.1f;
+    const Box shaft{{0.2f, 0.2f, shaftFloor}, {0.3f, 0.3f, rockTop}};
+    const Box domain{{0, 0, 0}, {0.5f, 0.5f, 1.2f}};
+    SimulationConfig c;
+    c.sph = MakeSphParams(d, std::sqrt(2.0f * g * (top - shaftFloor)), domain);
+    c.dissolution.enabled = false;
+    c.dissolution.soluteSpacing = ds;
+    HostParticles p;
+    AddLattice(p, Box{{0, 0, shaftFloor}, {0.5f, 0.5f, top}}, d, ParticleKind::Fluid, -1, 0.0f,
+               [&](Vec3 x) { return x.z > rockTop || shaft.Contains(x); });
+    const HostParticles lattice = p;
+    if (!countSolids) CompressToHydrostaticRest(p, c.sph, top, ds);  // fluid alone: open water
+    AddLattice(p, Box{{0, 0, 0}, {0.5f, 0.5f, rockTop}}, ds, ParticleKind::Solute, 0, 1e9f,
+               [&](Vec3 x) { return !shaft.Contains(x); });
+    AddBoxWalls(p, domain, d, 2, WallFaces{});
+    if (countSolids) CompressToHydrostaticRest(p, c.sph, top, ds);
+    Simulation sim(c, p);
+    sim.Step();
+    const HostParticles snap = sim.Snapshot();
+    double worst = 0.0;
+    for (size_t i = 0; i < lattice.size(); ++i) {
+        const Vec4 x = lattice.pos[i];
+        if (!shaft.Contains(Xyz(x)) || x.z < shaftFloor + 2 * d || x.z > rockTop - 2 * d) continue;
+        const double pressure = c.sph.restDensity * g * (top - x.z);
+        const double target =
+            c.sph.restDensity * std::pow(1.0 + pressure / c.sph.Stiffness(), 1.0 / c.sph.gamma);
+        const double compression = target / c.sph.restDensity - 1.0;
+        worst = std::max(worst, std::fabs(snap.density[i] / target - 1.0) / compression);
+    }
+    return worst;
+}
+
+TEST(HydrostaticRest, WaterInARockShaftStartsAtItsWeight) {
+    // Rock holds most of a shaft particle's kernel (share ~0.4) and does not move: squeezing
+    // the water as open water raised its density by only that share of the compression, and
+    // the column started light and bounced (the hard-terrain pit: 16 m/s jets out of a 1.6 m/s
+    // slosh). Rock on the water's lattice (ds = d), where the rest sums are exact. (At rock
+    // spacing d/2 the rock itself weighs 3 % too much at a face, whatever the start: see the
+    // next test.)
+    const float ds = 0.05f;
+    const double open = ShaftDensityError(ds, false), counted = ShaftDensityError(ds, true);
+    std::printf("density error / compression: open-water start %.3f, solids counted %.3f\n", open,
+                counted);
+    EXPECT_GT(open, 0.2) << "the open-water start is short of its weight";
+    EXPECT_LT(counted, 0.02);
+}
+
+TEST(HydrostaticRest, FluidShareBesideAFlatFace) {
+    // The first water layer, d/2 over a flat rock face (h = 2d): the water's half-lattice sums
+    // to 0.8503 of the full lattice; rock on the same lattice adds the missing 0.1497 (share
+    // 0.8503), rock at d/2 adds 0.1799 (share 0.8254: the finer rock tends to the kernel's
+    // integral below the face, 0.188, and overweighs the water's lattice by 3 %).
+    const float d = 0.05f;
+    const SphParams s = MakeSphParams(d, 1.0f, Box{{0, 0, -1}, {1, 1, 1}});
+    const double fluidHalf = 0.8503;
+    for (auto [ds, rockSum] : {std::pair{d, 0.1497}, std::pair{d / 2, 0.1799}}) {
+        HostParticles p;
+        AddLattice(p, Box{{0, 0, 0}, {0.5f, 0.5f, 0.5f}}, d, ParticleKind::Fluid);
+        AddLattice(p, Box{{0, 0, -0.2f}, {0.5f, 0.5f, 0}}, ds, ParticleKind::Solute, 0, 1.0f);
+        const std::vector<float> share = FluidKernelShares(p, s, ds);
+        int checked = 0;
+        for (size_t i = 0; i < p.size(); ++i) {
+            const Vec4 x = p.pos[i];
+            if (KindOf(x) != int(ParticleKind::Fluid)) {
+                EXPECT_EQ(share[i], 0.0f);
+            } else if (x.z > 2 * d) {
+                EXPECT_EQ(share[i], 1.0f) << "z " << x.z;  // no solid within h = 2d
+            } else if (x.z < d && x.x > 2 * d && x.x < 0.5f - 2 * d && x.y > 2 * d &&
+                       x.y < 0.5f - 2 * d) {
+                EXPECT_NEAR(share[i], fluidHalf / (fluidHalf + rockSum), 2e-4) << "ds " << ds;
+                ++checked;
+            }
+        }
+        EXPECT_GT(checked, 0);
+    }
 }
 
 TEST(HydrostaticRest, StillTankStaysAtRest) {
