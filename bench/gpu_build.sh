@@ -1,6 +1,6 @@
-# Sourced by the device scripts: prints the GPU, then configures and builds the core-only tree
-# with CUDA in build-gpu (toml++ carried in .deps/include), logs in $1; exits on failure.
-# Usage: build_core_gpu LOGDIR TARGET...
+# Sourced by the device scripts: build_core_gpu prints the GPU, then configures and builds the
+# core-only tree with CUDA in build-gpu (toml++ carried in .deps/include), logs in $1; exits on
+# failure. Usage: build_core_gpu LOGDIR TARGET... Also the stage helpers log and within.
 build_core_gpu() {
   local logs=$1
   shift
@@ -11,4 +11,15 @@ build_core_gpu() {
     { tail -30 "$logs/configure.log"; exit 1; }
   ninja -C build-gpu "$@" > "$logs/build.log" 2>&1 || { grep -E "error" "$logs/build.log" | head -30; exit 1; }
   echo "build ok (t = ${SECONDS} s)"
+}
+
+# log WHAT: a stage header with the seconds since the script started.
+log() { echo "== $* (t = ${SECONDS} s)"; }
+# within N CMD...: runs CMD for at most N seconds, and never past $deadline (seconds).
+within() {
+  local n=$1; shift
+  local left=$((deadline - SECONDS))
+  ((left < n)) && n=$left
+  ((n <= 5)) && { echo "skipped (deadline): $*"; return 1; }
+  timeout "$n" "$@"
 }

@@ -10,14 +10,6 @@ mkdir -p "$out" "$logs"
 deadline=${STRATA_GPU_DEADLINE:-560}
 source "$(dirname "$0")/gpu_build.sh"
 build_core_gpu "$logs" strata strata_bench strata_core_tests
-log() { echo "== $* (t = ${SECONDS} s)"; }
-within() {
-  local n=$1; shift
-  local left=$((deadline - SECONDS))
-  ((left < n)) && n=$left
-  ((n <= 5)) && { echo "skipped (deadline): $*"; return 1; }
-  timeout "$n" "$@"
-}
 tests=./build-gpu/tests/core/strata_core_tests
 log gpu tests
 within 90 env STRATA_CUDA_SYNC=1 "$tests" --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*' 2>&1 |

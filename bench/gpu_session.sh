@@ -11,15 +11,7 @@ logs=/tmp/strata-gpu-logs
 mkdir -p "$out" "$logs"
 deadline=${STRATA_GPU_DEADLINE:-560}
 OUT=$logs bash bench/gpu_run.sh || exit 1
-log() { echo "== $* (t = ${SECONDS} s)"; }
-# within N CMD...: runs CMD for at most N seconds, and never past the deadline.
-within() {
-  local n=$1; shift
-  local left=$((deadline - SECONDS))
-  ((left < n)) && n=$left
-  ((n <= 5)) && { echo "skipped (deadline): $*"; return 1; }
-  timeout "$n" "$@"
-}
+source "$(dirname "$0")/gpu_build.sh"
 log tests
 within 80 env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*' 2>&1 |
   grep -E "OK|FAIL|CPU vs CUDA|SKIP"

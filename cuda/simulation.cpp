@@ -32,25 +32,51 @@ void HostParticles::SortById() {
     if (pressure.size() == order.size()) apply(pressure);
 }
 
-PressureSolver ParsePressureSolver(const std::string& name, const std::string& key) {
-    if (name == "wcsph") return PressureSolver::Wcsph;
-    if (name == "dfsph") return PressureSolver::Dfsph;
-    throw UsageError(key, "unknown pressure solver '" + name + "' (known: wcsph, dfsph)");
+namespace {
+/// A configuration enum's spellings, in one table for parsing and naming.
+template <class E>
+struct Choice {
+    const char* name;
+    E value;
+};
+constexpr Choice<PressureSolver> kSolvers[] = {{"wcsph", PressureSolver::Wcsph},
+                                               {"dfsph", PressureSolver::Dfsph}};
+constexpr Choice<DissolutionModel> kModels[] = {{"surface", DissolutionModel::Surface},
+                                                {"paper", DissolutionModel::Paper}};
+
+/// The value spelled `name`; anything else throws strata::UsageError naming `key`, `what` and
+/// the known spellings.
+template <class E, size_t N>
+E ParseChoice(const Choice<E> (&choices)[N], const std::string& name, const std::string& key,
+              const char* what) {
+    std::string known;
+    for (const Choice<E>& c : choices) {
+        if (name == c.name) return c.value;
+        known += (known.empty() ? "" : ", ") + std::string(c.name);
+    }
+    throw UsageError(key,
+                     "unknown " + std::string(what) + " '" + name + "' (known: " + known + ")");
 }
 
-const char* PressureSolverName(PressureSolver solver) {
-    return solver == PressureSolver::Dfsph ? "dfsph" : "wcsph";
+template <class E, size_t N>
+const char* ChoiceName(const Choice<E> (&choices)[N], E value) {
+    for (const Choice<E>& c : choices)
+        if (c.value == value) return c.name;
+    return choices[0].name;
 }
+}  // namespace
+
+PressureSolver ParsePressureSolver(const std::string& name, const std::string& key) {
+    return ParseChoice(kSolvers, name, key, "pressure solver");
+}
+
+const char* PressureSolverName(PressureSolver solver) { return ChoiceName(kSolvers, solver); }
 
 DissolutionModel ParseDissolutionModel(const std::string& name, const std::string& key) {
-    if (name == "surface") return DissolutionModel::Surface;
-    if (name == "paper") return DissolutionModel::Paper;
-    throw UsageError(key, "unknown dissolution model '" + name + "' (known: surface, paper)");
+    return ParseChoice(kModels, name, key, "dissolution model");
 }
 
-const char* DissolutionModelName(DissolutionModel model) {
-    return model == DissolutionModel::Paper ? "paper" : "surface";
-}
+const char* DissolutionModelName(DissolutionModel model) { return ChoiceName(kModels, model); }
 
 size_t AvailableMemory(Backend backend) {
     if (backend == Backend::Cuda) return cuda_runtime::FreeMemory();

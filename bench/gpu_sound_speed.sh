@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# One device call (issue 13): does coastal-arch's erosion depend on the sound speed? The preset
+# at 0.3 / 0.2 / 0.15 m with sim.max_speed 3 / 6 / 10 (c0 = 30 / 60 / 100 m/s) on CUDA: shale
+# and limestone dissolved, arch, Mach, steps, wall time per run.
+set -uo pipefail
+source "$(dirname "$0")/gpu_build.sh"
+build_core_gpu /tmp/strata-gpu-logs strata
+for v in 3 6 10; do
+  for s in 0.3 0.2 0.15; do
+    echo "== spacing $s m, max_speed $v m/s"
+    timeout 90 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset coastal-arch \
+      --device cuda --set sim.spacing=$s --set sim.max_speed=$v "/tmp/arch_${s}_$v" 2>&1 |
+      grep -E "simulated|Mach|shale|limestone|arch:|wall"
+  done
+done
