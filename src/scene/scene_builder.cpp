@@ -229,8 +229,6 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     const double df = config.sim.spacing;
     const double clearance = 0.5 * (df + L.spacing);
     const double sizeX = L.nx * L.spacing, sizeY = L.ny * L.spacing;
-    const Box water{{0.0f, 0.0f, float(L.zLow)},
-                    {float(sizeX), float(sizeY), float(config.water.level)}};
     const int fx = int(std::floor(sizeX / df)), fy = int(std::floor(sizeY / df));
     const int fz = std::max(0, int(std::floor((config.water.level - L.zLow) / df)));
     for (int k = 0; k < fz; ++k)
@@ -247,7 +245,6 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                 p->Add(x, ParticleKind::Fluid);
                 voxelOf->push_back(-1);
             }
-    (void)water;
     // Box walls, two fluid spacings thick, open at the top and along periodic axes.
     const Vec3 dir = Direction(config.forces.currentDirection);
     const bool periodicX = config.forces.periodic && std::fabs(dir.x) > 0.5f;
