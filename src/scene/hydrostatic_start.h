@@ -14,7 +14,8 @@ namespace strata {
 /// with Psi_b = rho0 V_b as the core weights solids (walls and rock-shell at the fluid spacing
 /// d: V_b = d^3; erodible and fixed rock at `soluteSpacing`: V_b = d_s^3). 1 in open water and
 /// at a free surface (air adds nothing), 0.85 over a flat face on the water's lattice, about
-/// 0.4 in a shaft two particles wide. Indexed like `p`; non-fluid entries are 0.
+/// 0.4 in a shaft two particles wide. Indexed like `p`; non-fluid entries are 0. Periodic
+/// images are not followed: beside a periodic face both sums miss the same far side.
 std::vector<float> FluidKernelShares(const HostParticles& p, const SphParams& sph,
                                      float soluteSpacing);
 

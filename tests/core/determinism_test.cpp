@@ -79,20 +79,24 @@ TEST_P(Determinism, SameSceneSameBitsOnCuda) {
 }
 
 /// Position difference between two snapshots of the same scene (creation order), the
-/// minimum image along SmallScene's periodic y (a particle that wrapped in one run and not yet in
-/// the other is a rounding's distance away, not the period's: the first versions of this test
-/// read those as 0.4 m).
+/// minimum image along the scene's periodic axes (a particle that wrapped in one run and not yet
+/// in the other is a rounding's distance away, not the period's: the first versions of this
+/// test read those as SmallScene's 0.4 m width).
 struct Divergence {
     double rms = 0.0, worst = 0.0;
     size_t worstId = 0;
 };
-Divergence Compare(const HostParticles& a, const HostParticles& b) {
-    const double period = 0.4;  // SmallScene's domain in y
+Divergence Compare(const HostParticles& a, const HostParticles& b, const SphParams& sph) {
+    const Vec3 period = sph.domain.hi - sph.domain.lo;
+    auto image = [](float r, float length, bool periodic) {
+        return periodic ? float(double(r) - length * std::round(double(r) / length)) : r;
+    };
     Divergence d;
     double sum2 = 0.0;
     for (size_t i = 0; i < a.size(); ++i) {
         Vec3 r = Xyz(a.pos[i]) - Xyz(b.pos[i]);
-        r.y = float(double(r.y) - period * std::round(double(r.y) / period));
+        r.x = image(r.x, period.x, sph.periodicX);
+        r.y = image(r.y, period.y, sph.periodicY);
         const double e = std::sqrt(Norm2(r));
         sum2 += e * e;
         if (e > d.worst) d = {0.0, e, i};
@@ -119,7 +123,7 @@ Divergence RoundingSensitivity(PressureSolver solver, int steps) {
         a.Step();
         b.Step();
     }
-    return Compare(a.Snapshot(), b.Snapshot());
+    return Compare(a.Snapshot(), b.Snapshot(), c.sph);
 }
 
 /// What CPU/CUDA agreement can be asked for. WCSPH: a one-ulp nudge stays within 1e-4 d (RMS)
@@ -164,7 +168,7 @@ TEST_P(Determinism, CpuAndCudaAgree) {
         cpu.Step();
         cuda.Step();
         const TimeStepStats &a = cpu.stats(), &b = cuda.stats();
-        last = Compare(cpu.Snapshot(), cuda.Snapshot());
+        last = Compare(cpu.Snapshot(), cuda.Snapshot(), cpuConfig.sph);
         const bool iterationsDiffer = a.densityIterations != b.densityIterations ||
                                       a.divergenceIterations != b.divergenceIterations;
         // Report the first few steps where the backends part (iterations, or > 1e-5 d apart).

@@ -126,15 +126,14 @@ TEST(Scene, WaterMeetsRockAtHalfTheSumOfTheSpacings) {
         for (const Vec3& w : water)
             for (const Vec3& r : rock) nearest = std::min(nearest, double(Norm2(w - r)));
         const double expected = 0.5 * (c.sim.spacing + ds);
-        // The hydrostatic start then moves water down by at most the squeeze of the whole
-        // column, H (1 - (1 + rho0 g H / B)^(-1/gamma)), scaled up by at most 4 where rock
-        // holds part of the kernels (CompressToHydrostaticRest's least fluid share, 1/4).
+        // The hydrostatic start then moves water down by the squeeze of the whole column,
+        // H (1 - (1 + rho0 g H / B)^(-1/gamma)) (CompressToHydrostaticRest; squeezed harder
+        // where rock holds part of a kernel, and still within this bound of the rock).
         const SphParams& sph = s.sim.sph;
         const double depth = c.water.level - s.lattice.zLow;
         const double squeeze =
-            4.0 * depth *
-            (1.0 -
-             std::pow(1.0 + sph.restDensity * 9.81 * depth / sph.Stiffness(), -1.0 / sph.gamma));
+            depth * (1.0 - std::pow(1.0 + sph.restDensity * 9.81 * depth / sph.Stiffness(),
+                                    -1.0 / sph.gamma));
         EXPECT_GE(std::sqrt(nearest), expected * (1 - 1e-3) - squeeze) << "ds " << ds;
         // The lattices are not aligned: somewhere along the shore water comes within a
         // quarter spacing of the bound (measured: 0.332 for 0.3, 0.663 for 0.6).
