@@ -1,5 +1,5 @@
 // Uniform grid of cells of edge h over the domain: cell keys, ranges of the cell-sorted
-// particle arrays, and the 27-cell neighbour loop (with optional periodic x/y).
+// particle arrays, and the 27-cell neighbour loop (with optional periodic axes).
 #pragma once
 
 #include <cstdint>
@@ -14,7 +14,7 @@ struct GridSpec {
     Vec3 extent;     ///< domain size (periodic length on periodic axes)
     Vec3 cellSize;   ///< per axis, each >= h (periodic axes divide their period exactly)
     int nx, ny, nz;  ///< cells per axis
-    bool periodicX, periodicY;
+    bool periodicX, periodicY, periodicZ;
 
     STRATA_HD uint32_t CellCount() const { return uint32_t(nx) * uint32_t(ny) * uint32_t(nz); }
     /// Key of the sentinel "cell" that dissolved particles sort into (after every real cell).
@@ -45,6 +45,18 @@ struct GridView {
 
 constexpr uint32_t kEmptyCell = 0xffffffffu;
 
+/// Brings a neighbour cell index c (one past either end at most) into [0, n) across a periodic
+/// axis of length `extent`, setting the shift that takes its particles to this side's image;
+/// false when c lies outside a non-periodic axis.
+STRATA_HD inline bool WrapCell(int& c, int n, bool periodic, float extent, float& shift) {
+    shift = 0.0f;
+    if (c >= 0 && c < n) return true;
+    if (!periodic) return false;
+    shift = c < 0 ? -extent : extent;
+    c = c < 0 ? c + n : c - n;
+    return true;
+}
+
 /// Calls f(j, shift) for every particle j in the 27 cells around x, where shift is added to
 /// pos[j] to bring it to x's periodic image. Includes the particle itself. Cells are keyed x
 /// fastest, so the (up to) three cells of an x-row are one contiguous range of the sorted arrays:
@@ -55,16 +67,13 @@ STRATA_HD inline void ForEachNeighbourCandidate(const GridView& g, Vec3 x, F&& f
     int cx, cy, cz;
     s.CellOf(x, cx, cy, cz);
     for (int dz = -1; dz <= 1; ++dz) {
-        const int z = cz + dz;
-        if (z < 0 || z >= s.nz) continue;
+        int z = cz + dz;
+        float shiftZ;
+        if (!WrapCell(z, s.nz, s.periodicZ, s.extent.z, shiftZ)) continue;
         for (int dy = -1; dy <= 1; ++dy) {
             int y = cy + dy;
-            float shiftY = 0.0f;
-            if (y < 0 || y >= s.ny) {
-                if (!s.periodicY) continue;
-                shiftY = y < 0 ? -s.extent.y : s.extent.y;
-                y = y < 0 ? y + s.ny : y - s.ny;
-            }
+            float shiftY;
+            if (!WrapCell(y, s.ny, s.periodicY, s.extent.y, shiftY)) continue;
             // The in-range part of the row: one contiguous run of cells.
             const int x0 = cx > 0 ? cx - 1 : 0;
             const int x1 = cx < s.nx - 1 ? cx + 1 : s.nx - 1;
@@ -76,7 +85,7 @@ STRATA_HD inline void ForEachNeighbourCandidate(const GridView& g, Vec3 x, F&& f
                 if (begin == kEmptyCell) begin = b;
                 end = g.cellEnd[key];
             }
-            const Vec3 shift{0.0f, shiftY, 0.0f};
+            const Vec3 shift{0.0f, shiftY, shiftZ};
             if (begin != kEmptyCell)
                 for (uint32_t j = begin; j < end; ++j) f(j, shift);
             // Periodic images across x (only when the row was clipped).
@@ -85,7 +94,7 @@ STRATA_HD inline void ForEachNeighbourCandidate(const GridView& g, Vec3 x, F&& f
                 const uint32_t key = s.Key(xc, y, z);
                 const uint32_t b = g.cellStart[key];
                 if (b != kEmptyCell) {
-                    const Vec3 wrap{cx == 0 ? -s.extent.x : s.extent.x, shiftY, 0.0f};
+                    const Vec3 wrap{cx == 0 ? -s.extent.x : s.extent.x, shiftY, shiftZ};
                     const uint32_t e = g.cellEnd[key];
                     for (uint32_t j = b; j < e; ++j) f(j, wrap);
                 }

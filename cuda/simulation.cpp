@@ -116,9 +116,11 @@ GridSpec MakeGrid(const SphParams& sph, const HostParticles& particles) {
          sph.domain.hi.x, "x");
     axis(g.origin.y, g.extent.y, g.cellSize.y, g.ny, lo.y, hi.y, sph.periodicY, sph.domain.lo.y,
          sph.domain.hi.y, "y");
-    axis(g.origin.z, g.extent.z, g.cellSize.z, g.nz, lo.z, hi.z, false, 0, 0, "z");
+    axis(g.origin.z, g.extent.z, g.cellSize.z, g.nz, lo.z, hi.z, sph.periodicZ, sph.domain.lo.z,
+         sph.domain.hi.z, "z");
     g.periodicX = sph.periodicX;
     g.periodicY = sph.periodicY;
+    g.periodicZ = sph.periodicZ;
     const double cells = double(g.nx) * double(g.ny) * double(g.nz);
     if (cells > double(1u << 28))
         throw Error("scene", "neighbour grid of " + std::to_string(cells) +
@@ -184,6 +186,7 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     ec.constants.domain = sph.domain;
     ec.constants.periodicX = sph.periodicX;
     ec.constants.periodicY = sph.periodicY;
+    ec.constants.periodicZ = sph.periodicZ;
     ec.constants.forces = config_.forces;
     ec.grid = grid_;
     ec.dissolution = config_.dissolution;

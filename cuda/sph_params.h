@@ -26,13 +26,16 @@ struct CurrentForce {
 };
 
 /// Waves as an oscillating horizontal acceleration a(t) = A sin(2 pi t / T) d in a region
-/// (a shaking-tank wave maker: water sloshes with period T).
+/// (a shaking-tank wave maker: water sloshes with period T). With a quadrature direction q the
+/// acceleration is A (sin(2 pi t / T) d + cos(2 pi t / T) q): for q a unit vector normal to d it
+/// turns at constant magnitude in the plane of d and q (circular stirring, no preferred face).
 struct WaveForce {
     bool enabled = false;
     Box region{};
-    Vec3 direction{1, 0, 0};  ///< unit vector
-    float amplitude = 0.0f;   ///< m/s^2
-    float period = 1.0f;      ///< s
+    Vec3 direction{1, 0, 0};   ///< unit vector
+    Vec3 quadrature{0, 0, 0};  ///< driven a quarter period ahead of `direction`; 0 = none
+    float amplitude = 0.0f;    ///< m/s^2
+    float period = 1.0f;       ///< s
 };
 
 /// An inflow/outflow pair that keeps a river running: fluid crossing the outflow plane along
@@ -107,7 +110,7 @@ struct SphParams {
     float ArtificialViscosity() const { return 0.1f * viscosityAlpha * supportRadius * soundSpeed; }
     Vec3 gravity{0.0f, 0.0f, -9.81f};
     Box domain{};  ///< particles are kept inside (box walls, safety clamp)
-    bool periodicX = false, periodicY = false;
+    bool periodicX = false, periodicY = false, periodicZ = false;
     float cflNumber = 0.4f;     ///< WCSPH: dt <= C h / (c0 + vmax); DFSPH: dt <= C d / vmax
     float forceNumber = 0.25f;  ///< dt <= C sqrt(h / amax)
     float dtMax = 5e-3f;
@@ -127,7 +130,7 @@ struct StepConstants {
     float boundaryVolume;      ///< volume of a wall particle, d^3 (walls use the fluid lattice)
     Vec3 gravity;
     Box domain;
-    bool periodicX, periodicY;
+    bool periodicX, periodicY, periodicZ;
     DrivingForces forces;
 };
 

@@ -154,8 +154,10 @@ STRATA_HD inline Vec3 DrivingAcceleration(Vec3 x, Vec3 v, float t, const Driving
         if (on) a += push;
     }
     if (f.waves.enabled && f.waves.region.Contains(x)) {
-        const float s = sinf(6.28318530718f * t / f.waves.period);
-        a += (f.waves.amplitude * s) * f.waves.direction;
+        const float phase = 6.28318530718f * t / f.waves.period;
+        a += (f.waves.amplitude * sinf(phase)) * f.waves.direction;
+        if (Norm2(f.waves.quadrature) > 0.0f)
+            a += (f.waves.amplitude * cosf(phase)) * f.waves.quadrature;
     }
     return a;
 }
@@ -265,7 +267,7 @@ STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants&
     };
     keepInside(x.x, v.x, d.lo.x, d.hi.x, c.periodicX);
     keepInside(x.y, v.y, d.lo.y, d.hi.y, c.periodicY);
-    keepInside(x.z, v.z, d.lo.z, d.hi.z, false);
+    keepInside(x.z, v.z, d.lo.z, d.hi.z, c.periodicZ);
     if (outside) AtomicIncrement(clamped);
     p.pos[i] = MakeVec4(x, x4.w);
     p.vel[i] = MakeVec4(v, 0.0f);

@@ -76,7 +76,7 @@ void AddCalibrateCommand(CLI::App& app, GlobalOptions& global) {
         for (RockShape shape : shapes)
             for (float e0 : opts->activations) {
                 samples.push_back(MeasureDissolutionTimes({shape}, {e0}, opts->resolution, backend,
-                                                          opts->realizations)
+                                                          opts->realizations, kShapeSweepStirring)
                                       .front());
                 const DissolutionSample& s = samples.back();
                 if (!global.quiet)

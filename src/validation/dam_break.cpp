@@ -24,10 +24,12 @@ constexpr double kExperimentZ[] = {1.217, 1.474, 2.292, 2.995};
 /// release simulated here. The simulated front leads theirs by a delay, not a speed: without
 /// the offset it is 10-17 % ahead at every resolution, while from T = 2 to 2.55 both advance at
 /// dZ/dT = 1.3. One value for every resolution, fitted once: least squares of the relative
-/// errors at the four points for L/d = 20, 40 and 60 together, constrained to 0 <= t0 <= 0.3,
-/// gave 0.241 (each resolution alone 0.235, 0.248, 0.243). 0.24 in T is 13 ms for their
-/// a = 2.25 in column, 38 ms for L = 0.5 m here.
-constexpr double kGateOffset = 0.24;
+/// errors at the four points for L/d = 20, 40 and 60 together, constrained to 0 <= t0 <= 0.3.
+/// Refitted with the solid-share hydrostatic start (session 11, CUDA on an H100, front series of
+/// `strata validate dam-break --csv` at L/d 20-120): 0.250 (each resolution alone 0.256, 0.247,
+/// 0.245; 80, 100 and 120 alone 0.245, 0.245, 0.243; all six together 0.247; the earlier start
+/// gave 0.241). 0.25 in T is 13.5 ms for their a = 2.25 in column, 40 ms for L = 0.5 m here.
+constexpr double kGateOffset = 0.25;
 /// The water's Reynolds number sqrt(g L) L / nu, fixed for every resolution. Water's own
 /// (4e4 in the experiment) would need a boundary layer far thinner than any spacing affordable
 /// here; at 3000 the floor's layer, L / sqrt(Re) = 9 mm, is about one spacing at L/d = 60,

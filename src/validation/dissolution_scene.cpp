@@ -24,6 +24,14 @@ constexpr float kCurrentPush = 4.0f;       // m/s^2 while below kFlowSpeed
 constexpr float kWaveSpeed = 0.35f;        // m/s, cross-flow amplitude
 constexpr float kWavePeriod = 0.4f;        // s: two passes of the flow past the rock
 constexpr float kExpectedMaxSpeed = 1.0f;  // m/s, flow accelerated around the rock: c0 = 10 m/s
+// Stirring::Rotating: the flow's speed and its period of turning. One turn in 0.2 s, one flow
+// past the rock at kFlowSpeed, so that even the first tenth of a rock to go (~0.03 s at the
+// softest E0) meets the flow from a range of directions; the water's excursion U T / (2 pi) is
+// 0.16 L (Keulegan-Carpenter number U T / L = 1): an oscillating flow with no settled wake.
+constexpr float kRotatingPeriod = 0.2f;  // s
+// The plane of turning, normal to (1, 1, 1): an orthonormal pair in it.
+constexpr Vec3 kTurnA{0.70710678f, -0.70710678f, 0.0f};
+constexpr Vec3 kTurnB{0.40824829f, 0.40824829f, -0.81649658f};
 // The tank is closed, and the rock it dissolves (8 % of the water's volume) must be filled by
 // the water expanding: a linear equation of state (gamma = 1, the sound speed c0 at any
 // density) with a background pressure of 0.1 rho0 c0^2 keeps the pressure positive, and the
@@ -37,7 +45,10 @@ constexpr float kViscosity = 1.0e-3f;  // m^2/s
 // The surface model's rate constant: the sphere's T95 is ~0.5 s (2-3 flows past it) at the
 // reference E0.
 constexpr float kDissolutionRate = 0.15f;  // m/s
-constexpr double kMaxRunTime = 10.0;       // s: a rock still there by then fails its check
+// Under Stirring::Rotating the water near the rock is slower on average (no settled current): Z
+// chosen for the same ~0.5 s at the reference E0 (0.15 m/s gave 0.65 s at L/d = 8, 0.74 at 16).
+constexpr float kRotatingDissolutionRate = 0.2f;  // m/s
+constexpr double kMaxRunTime = 10.0;              // s: a rock still there by then fails its check
 
 // Spiky cube: a core cube of side c with a square spike (side s, length l) on every face,
 // scaled by k to unit volume: V = (c^3 + 6 s^2 l) k^3 = 1, S = (6 c^2 + 24 s l) k^2.
@@ -165,20 +176,28 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     if (tank.realization > 0)
         PerturbFluid(p, scene.rockCount, scene.fluidCount, tank.realization,
                      kRealizationJitter * d);
-    WallFaces faces;
-    faces.xLo = faces.xHi = faces.yLo = faces.yHi = false;
-    faces.zHi = true;  // the lid: the tank is completely filled
-    scene.boundaryCount = AddBoxWalls(p, domain, d, 2, faces);
+    const bool rotating = tank.stirring == Stirring::Rotating;
+    if (!rotating) {
+        WallFaces faces;
+        faces.xLo = faces.xHi = faces.yLo = faces.yHi = false;
+        faces.zHi = true;  // the lid: the tank is completely filled
+        scene.boundaryCount = AddBoxWalls(p, domain, d, 2, faces);
+    }
 
     const bool waves = tank.stirring == Stirring::CurrentAndWaves;
-    // v_y(0) = -U_w makes the wave's velocity -U_w cos(2 pi t / T): zero mean, no drift.
+    // v_y(0) = -U_w makes the wave's velocity -U_w cos(2 pi t / T): zero mean, no drift. Under
+    // rotation a(t) = A (sin(w t) a + cos(w t) b) integrates to U (-cos(w t) a + sin(w t) b)
+    // from v(0) = -U a, with U = A / w.
+    const Vec3 v0 =
+        rotating ? (-kFlowSpeed) * kTurnA : Vec3{kFlowSpeed, waves ? -kWaveSpeed : 0.0f, 0.0f};
     for (size_t i = scene.rockCount; i < scene.rockCount + scene.fluidCount; ++i)
-        p.vel[i] = {kFlowSpeed, waves ? -kWaveSpeed : 0.0f, 0.0f, 0.0f};
+        p.vel[i] = {v0.x, v0.y, v0.z, 0.0f};
 
     SimulationConfig& config = scene.config;
     config.backend = tank.backend;
     config.sph = MakeSphParams(d, kExpectedMaxSpeed, domain);
     config.sph.periodicX = config.sph.periodicY = true;
+    config.sph.periodicZ = rotating;
     config.sph.gravity = {0, 0, 0};
     config.sph.gamma = 1.0f;
     config.sph.backgroundPressure = kBackgroundPressureFactor * config.sph.restDensity *
@@ -186,14 +205,22 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     config.sph.viscosity = kViscosity;
     config.sph.viscosityAlpha = 0.0f;
     config.sph.wallViscosity = kViscosity;
-    config.dissolution.rate = kDissolutionRate;
+    config.dissolution.rate = rotating ? kRotatingDissolutionRate : kDissolutionRate;
     config.sph.cflNumber *= tank.dtScale;
     config.sph.forceNumber *= tank.dtScale;
     config.sph.dtMax *= tank.dtScale;
     config.dissolution.soluteSpacing = ds;
     const Box everywhere{{domain.lo.x - 1, domain.lo.y - 1, domain.lo.z - 1},
                          {domain.hi.x + 1, domain.hi.y + 1, domain.hi.z + 1}};
-    config.forces.current = {true, everywhere, {kCurrentPush, 0, 0}, kFlowSpeed};
+    if (!rotating) config.forces.current = {true, everywhere, {kCurrentPush, 0, 0}, kFlowSpeed};
+    if (rotating) {
+        config.forces.waves.enabled = true;
+        config.forces.waves.region = everywhere;
+        config.forces.waves.direction = kTurnA;
+        config.forces.waves.quadrature = kTurnB;
+        config.forces.waves.amplitude = 2.0f * kPi * kFlowSpeed / kRotatingPeriod;
+        config.forces.waves.period = kRotatingPeriod;
+    }
     if (waves) {
         config.forces.waves.enabled = true;
         config.forces.waves.region = everywhere;
@@ -206,7 +233,7 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     SimulationConfig still = config;
     still.dissolution.enabled = false;
     Simulation spin(still, p);
-    spin.AdvanceTo(kWavePeriod);
+    spin.AdvanceTo(rotating ? kRotatingPeriod : kWavePeriod);
     scene.spinUpSteps = spin.stats().steps;
     p = spin.Snapshot();
     p.density.clear();
@@ -336,6 +363,8 @@ const DissolutionRun& SimulateShape(const ShapeCase& c) {
         tank.dtScale = c.dtScale;
         tank.backend = c.backend;
         tank.realization = c.realization;
+        tank.stirring = c.stirring;
+        if (c.stirring == Stirring::Rotating) tank.size.z = tank.size.x;  // a periodic cube
         RockSpec rock;
         rock.layerAt = [shape = c.shape](Vec3 u) { return InsideRockShape(shape, u) ? 0 : -1; };
         rock.activation = {0.0f};

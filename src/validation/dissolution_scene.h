@@ -22,9 +22,15 @@ enum class Stirring {
     CurrentAndWaves,
     /// A governed current along +x only: a river over its bed.
     Current,
+    /// Isotropic: the tank periodic on all three axes (no walls), the water driven by a
+    /// uniform acceleration turning at constant magnitude in the plane normal to (1, 1, 1), so
+    /// the flow past the rock turns through every direction of that plane once per period and
+    /// each of the six axis directions meets the rock alike (a cube's faces are equivalent).
+    Rotating,
 };
 
-/// The tank: periodic in x and y, floor and lid walls, completely filled with water. No gravity
+/// The tank: periodic in x and y, floor and lid walls (periodic in z too under Stirring::Rotating),
+/// completely filled with water. No gravity
 /// and no free surface (a fixed rock feels nothing of the hydrostatic pressure, and leaving it
 /// out lets the sound speed follow the flow speed alone); instead a background pressure of
 /// 0.1 rho0 c0^2 (10 kPa) with a linear equation of state keeps the water against the rock while
@@ -133,6 +139,7 @@ struct ShapeCase {
     float dtScale = 1.0f;
     Backend backend = Backend::Cpu;
     int realization = 0;  ///< TankSetup::realization
+    Stirring stirring = Stirring::CurrentAndWaves;
     auto operator<=>(const ShapeCase&) const = default;
 };
 
@@ -149,13 +156,18 @@ constexpr double kDissolvedFraction = 0.95;
 /// running them all does, share the run.
 const DissolutionRun& SimulateShape(const ShapeCase& c);
 
+/// The stirring of the `shapes` sweep, `calibrate` and `strata calibrate`: Eq. 6 is a statement
+/// about area, so the water must not favour some faces over others.
+constexpr Stirring kShapeSweepStirring = Stirring::Rotating;
+
 /// The activation energies (m^2/s) of the `shapes` sweep. A factor of 4, the range over which a
 /// user tunes a rock's hardness: in this stirred tank (flow 0.5 m/s past a 0.1 m rock, one flow
-/// past it every 0.2 s) the rock lasts from about one to eight flows past it.
+/// past it every 0.2 s) the rock lasts from about one to eight flows past it; in the rotating
+/// tank (Z = 0.2 m/s) the sphere's T95 runs from 0.30 to 1.17 s at L/d = 8.
 const std::vector<float>& SweepActivations();
 
-/// E0 (m^2/s) of the single-case checks (sampling, resolution, time step): a sweep value, so
-/// their sphere run at the default resolution is the sweep's.
+/// E0 (m^2/s) of the single-case checks (sampling, resolution, time step), all three in the
+/// current-and-slosh tank: one of the sweep's values.
 constexpr float kReferenceActivation = 0.1f;
 
 /// The scene's resolution: the option when given, else the scene's default from the registry.

@@ -104,7 +104,8 @@ Ensemble SimulateEnsemble(ShapeCase c, int count) {
 std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
                                                        const std::vector<float>& activations,
                                                        int resolution, Backend backend,
-                                                       int realizations) {
+                                                       int realizations, Stirring stirring,
+                                                       double fraction) {
     std::vector<DissolutionSample> samples;
     for (RockShape shape : shapes)
         for (float e0 : activations) {
@@ -113,7 +114,8 @@ std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockSha
             c.activation = e0;
             c.resolution = resolution;
             c.backend = backend;
-            const Estimate t = SimulateEnsemble(c, realizations).TimeToFraction(kDissolvedFraction);
+            c.stirring = stirring;
+            const Estimate t = SimulateEnsemble(c, realizations).TimeToFraction(fraction);
             samples.push_back({e0, UnitSurfaceArea(shape), t.mean, t.standardError});
         }
     return samples;

@@ -59,11 +59,12 @@ class Ensemble {
 Ensemble SimulateEnsemble(ShapeCase c, int count);
 
 /// Eq. 7 samples (E0, S, T) for every shape at every activation energy, T the mean over
-/// `realizations` runs of each (with its standard error).
+/// `realizations` runs of each (with its standard error) of the time to `fraction` dissolved.
 std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
                                                        const std::vector<float>& activations,
                                                        int resolution, Backend backend,
-                                                       int realizations = 1);
+                                                       int realizations, Stirring stirring,
+                                                       double fraction = kDissolvedFraction);
 
 /// The largest difference of two ensembles' mean dissolved fraction over the time both cover,
 /// where it happens, and the standard error of the difference there (for one run each: the

@@ -4,12 +4,12 @@
 // water at several activation energies; T(E0, S) against Eq. 7, T = exp(alpha E0) / (theta S),
 // and the ordering T_sphere > T_cube > T_spiky that Eq. 6 (T ~ 1/S) implies.
 //
-// What the `surface` model gives here (L/d = 8, one realization, measured): log T is close to
-// linear in E0 (R^2 = 0.988, alpha = 7.2 s^2/m^2), as collision theory's exp(E0 / e) says, but T
-// hardly follows S (beta = -0.12): the sphere is fastest at the highest E0 and the order of
-// Eq. 6 holds at 1 of 4 E0. The rate is exp(-E0 / e) with e the local water energy, and the
-// cube's and spiky cube's extra faces sit in sheltered corners of the flow where e is low,
-// which exp(-E0 / e) shuts off more the harder the rock.
+// Both run in the isotropic tank (Stirring::Rotating), so no face is favoured by the flow's
+// direction. What the `surface` model gives there (measured; README): log T is close to linear
+// in E0 (R^2 = 0.988 at L/d = 8, 0.979 at 16), as collision theory's exp(E0 / e) says, and the
+// sphere is the slowest at every E0, but the cube is the fastest, ahead of the spiky cube at
+// every E0 and resolution (8, 16, 24): the rate follows the water's local energy, highest at
+// the cube's edges and lowest in the grooves between the spikes.
 #include <cmath>
 #include <sstream>
 
@@ -20,6 +20,30 @@
 
 namespace strata {
 
+namespace {
+/// Early in a run the area law is geometry's: a face receding at a uniform speed w loses volume
+/// at w S(t), and S(t) is still S. Worked out for uniform recession, T_f S / f is the same for
+/// the sphere, the cube, the spiky cube and the plate within 2.5 % up to f = 0.2, while at 95 %
+/// T measures the inradius: the plate's T S is then 32 % below the sphere's and the cube's. So
+/// `shapes` also reports the fit at 20 % dissolved, where T ~ 1 / S must hold if the rate per
+/// unit area is the same on every face.
+constexpr double kEarlyFraction = 0.2;
+
+/// Whether a took longer than b beyond the standard error of the difference (with one
+/// realization there is none to compare with: strictly longer).
+bool Slower(const DissolutionSample& a, const DissolutionSample& b) {
+    const double se = std::hypot(a.timeStandardError, b.timeStandardError);
+    return a.time - b.time > (std::isfinite(se) ? se : 0.0);
+}
+
+/// Steps down the order T_sphere > T_cube > T_spiky (samples by shape, then E0) that hold.
+int OrderedSteps(const std::vector<DissolutionSample>& s, size_t n) {
+    int steps = 0;
+    for (size_t j = 0; j < n; ++j) steps += Slower(s[j], s[n + j]) + Slower(s[n + j], s[2 * n + j]);
+    return steps;
+}
+}  // namespace
+
 ValidationResult RunShapes(const ValidationOptions& options) {
     const int res = SceneResolution(options, "shapes");
     const int k = SceneRealizations(options, "shapes");
@@ -27,7 +51,7 @@ ValidationResult RunShapes(const ValidationOptions& options) {
                                            RockShape::SpikyCube};
     const std::vector<float>& e0 = SweepActivations();
     const std::vector<DissolutionSample> samples =
-        MeasureDissolutionTimes(shapes, e0, res, options.backend, k);
+        MeasureDissolutionTimes(shapes, e0, res, options.backend, k, kShapeSweepStirring);
     bool finished = true;
     for (const DissolutionSample& s : samples) finished = finished && std::isfinite(s.time);
 
@@ -43,7 +67,8 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     t << ", device " << DeviceDescription(options.backend) << "\n";
     t << "  shape     S(V=1)  particles\n";
     for (RockShape shape : shapes) {
-        const DissolutionRun& run = SimulateShape({shape, e0[0], res, 1, 1.0f, options.backend});
+        const DissolutionRun& run =
+            SimulateShape({shape, e0[0], res, 1, 1.0f, options.backend, 0, kShapeSweepStirring});
         t << "  " << RockShapeName(shape) << "  " << UnitSurfaceArea(shape) << "  "
           << run.RockCount() << "\n";
     }
@@ -56,14 +81,8 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     t << "  E0_m2/s  T_sphere  T_cube  T_spiky   Eq.7: T_sphere  T_cube  T_spiky\n";
     int ordered = 0;
     const size_t n = e0.size();
-    // "Beyond the standard error": each step down the order larger than the standard error of
-    // the difference (with one realization there is none to compare with: strict order only).
-    auto below = [](const DissolutionSample& a, const DissolutionSample& b) {
-        const double se = std::hypot(a.timeStandardError, b.timeStandardError);
-        return a.time - b.time > (std::isfinite(se) ? se : 0.0);
-    };
     for (size_t j = 0; j < n; ++j) {
-        ordered += below(samples[j], samples[n + j]) && below(samples[n + j], samples[2 * n + j]);
+        ordered += Slower(samples[j], samples[n + j]) && Slower(samples[n + j], samples[2 * n + j]);
         t << "  " << e0[j];
         for (int s = 0; s < 3; ++s) {
             const DissolutionSample& m = samples[s * n + j];
@@ -77,19 +96,32 @@ ValidationResult RunShapes(const ValidationOptions& options) {
       << " s^2/m^2, beta = " << fit.beta << " (Eq. 6: 1), theta = " << fit.theta
       << " 1/s; R^2 of log T = " << fit.r2 << "\n";
     t << "  T_sphere > T_cube > T_spiky, each step beyond its standard error, at " << ordered
-      << " of " << n << " E0 values\n";
+      << " of " << n << " E0 values (" << OrderedSteps(samples, n) << " of " << 2 * n
+      << " steps)\n";
+    const std::vector<DissolutionSample> early = MeasureDissolutionTimes(
+        shapes, e0, res, options.backend, k, kShapeSweepStirring, kEarlyFraction);
+    const DissolutionFit earlyFit = FitDissolutionTime(early);
+    t << "  at " << 100 * kEarlyFraction
+      << " % dissolved (the area-law regime): alpha = " << earlyFit.alpha
+      << " s^2/m^2, beta = " << earlyFit.beta << ", R^2 = " << earlyFit.r2 << "; order holds at "
+      << OrderedSteps(early, n) << " of " << 2 * n << " steps\n";
     t << "  sphere at E0 = " << e0[0] << ": "
-      << SimulateShape({shapes[0], e0[0], res, 1, 1.0f, options.backend}).Describe() << "\n";
+      << SimulateShape({shapes[0], e0[0], res, 1, 1.0f, options.backend, 0, kShapeSweepStirring})
+             .Describe()
+      << "\n";
     r.table = t.str();
     r.value = fit.r2;
-    r.figures = {{"beta", fit.beta}, {"ordered", double(ordered)}};
+    r.figures = {{"beta", fit.beta},
+                 {"ordered", double(ordered)},
+                 {"ordered_steps", double(OrderedSteps(samples, n))},
+                 {"beta_early", earlyFit.beta}};
     r.pass = fit.r2 >= 0.95 && ordered == int(n);
     if (!options.csvPath.empty()) {
         std::vector<std::vector<double>> rows;
         for (size_t s = 0; s < shapes.size(); ++s)
             for (float e : e0) {
-                const Ensemble runs =
-                    SimulateEnsemble({shapes[s], e, res, 1, 1.0f, options.backend}, k);
+                const Ensemble runs = SimulateEnsemble(
+                    {shapes[s], e, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
                 for (const std::vector<double>& row : runs.FractionSeries(101))
                     rows.push_back({double(s), e, row[0], row[1], row[2]});
             }
@@ -110,7 +142,7 @@ ValidationResult RunCalibrate(const ValidationOptions& options) {
     const int k = SceneRealizations(options, "calibrate");
     const std::vector<DissolutionSample> samples =
         MeasureDissolutionTimes({RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube},
-                                SweepActivations(), res, options.backend, k);
+                                SweepActivations(), res, options.backend, k, kShapeSweepStirring);
     ValidationResult r;
     r.name = "calibrate";
     r.metric = "rel_error";
@@ -125,8 +157,8 @@ ValidationResult RunCalibrate(const ValidationOptions& options) {
     const double target = std::exp(meanLog);
     const double surface = UnitSurfaceArea(RockShape::Plate);
     const float e0 = float(fit.Activation(target, surface));
-    const Ensemble plate =
-        SimulateEnsemble({RockShape::Plate, e0, res, 1, 1.0f, options.backend}, k);
+    const Ensemble plate = SimulateEnsemble(
+        {RockShape::Plate, e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
     const Estimate simulated = plate.TimeToFraction(kDissolvedFraction);
     const double err = std::fabs(simulated.mean - target) / target;
 

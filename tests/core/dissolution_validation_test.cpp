@@ -52,25 +52,28 @@ TEST(DissolutionShapes, EqualVolumeAndTheirSurfaces) {
 }
 
 // The scenes below share their runs through SimulateShape's memory of finished cases: the
-// sweep of `shapes` is the fit of `calibrate`, and its sphere run at kReferenceActivation is the
-// baseline of `sampling`, `resolution` and `timestep`. `sampling`, `resolution` and `timestep`
+// sweep of `shapes` (in the rotating tank) is the fit of `calibrate`, and the sphere run at
+// kReferenceActivation in the current-and-slosh tank is the baseline of `sampling`,
+// `resolution` and `timestep`. `sampling`, `resolution` and `timestep`
 // compare means over realizations of the chaotic tank (4 at CI size).
-// Measured at CI size (surface model, L/d = 8): shapes R^2 = 0.988 (target 0.95: met) but the
-// shape order holds at 1 of 4 E0 and the fitted beta is -0.12 (Eq. 6: 1); calibrate's held-out
-// plate 66 % (target 15 %); sampling 9.4 % +- 0.7 % (target 3.4 %); resolution 8 against 4
+// Measured at CI size (surface model, L/d = 8; shapes and calibrate in the isotropic rotating
+// tank): shapes R^2 = 0.988 (target 0.95: met) but the shape order holds at 0 of 4 E0 (T_sphere
+// > T_cube at every E0, T_cube > T_spiky at none: 4 of 8 steps) and the fitted beta is -0.003
+// (Eq. 6: 1); calibrate's held-out plate 60.5 % (target 15 %); sampling 9.4 % +- 0.7 %
+// (target 3.4 %); resolution 8 against 4
 // 9.3 % +- 0.9 % (target 10 %: met). The targets not met stay in the scenes (`strata validate`
 // prints FAIL); the tests named RegressionGuard hold the values measured, so a regression fails.
 TEST(DissolutionValidation, ShapesFitEq7AndOrderRegressionGuard) {
     const ValidationResult r = RunValidationAtCiSize("shapes");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_GE(r.value, 0.95) << r.table << r.Verdict();  // R^2: the target itself
-    EXPECT_GE(r.Figure("ordered"), 1.0) << r.table << r.Verdict();
+    EXPECT_GE(r.Figure("ordered_steps"), 4.0) << r.table << r.Verdict();
 }
 
 TEST(DissolutionValidation, CalibrationHeldOutPlateRegressionGuard) {
     const ValidationResult r = RunValidationAtCiSize("calibrate");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
-    EXPECT_LE(r.value, 0.70) << r.table << r.Verdict();
+    EXPECT_LE(r.value, 0.65) << r.table << r.Verdict();
 }
 
 TEST(DissolutionValidation, SoluteSamplingIndependenceRegressionGuard) {

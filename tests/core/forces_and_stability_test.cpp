@@ -35,6 +35,26 @@ TEST(DrivingForces, WavesOscillateWithTheirPeriodAndAmplitude) {
     EXPECT_NEAR(DrivingAcceleration({0, 0, 0}, {0, 0, 0}, 4.0f, f).y, 0.0f, 1e-4f);
 }
 
+// With a quadrature direction the acceleration keeps its magnitude and turns through the plane
+// of the two directions once per period: A (sin(2 pi t / T) d + cos(2 pi t / T) q).
+TEST(DrivingForces, WavesWithAQuadratureTurnAtConstantMagnitude) {
+    DrivingForces f;
+    f.waves.enabled = true;
+    f.waves.region = Box{{-10, -10, -10}, {10, 10, 10}};
+    f.waves.direction = {1, 0, 0};
+    f.waves.quadrature = {0, 0, 1};
+    f.waves.amplitude = 2.0f;
+    f.waves.period = 4.0f;
+    for (float t : {0.0f, 0.3f, 1.0f, 2.5f, 3.7f}) {
+        const Vec3 a = DrivingAcceleration({0, 0, 0}, {0, 0, 0}, t, f);
+        EXPECT_NEAR(std::sqrt(Norm2(a)), 2.0f, 1e-5f) << "t = " << t;
+        EXPECT_EQ(a.y, 0.0f);
+    }
+    EXPECT_NEAR(DrivingAcceleration({0, 0, 0}, {0, 0, 0}, 0.0f, f).z, 2.0f, 1e-5f);
+    EXPECT_NEAR(DrivingAcceleration({0, 0, 0}, {0, 0, 0}, 1.0f, f).x, 2.0f, 1e-5f);
+    EXPECT_NEAR(DrivingAcceleration({0, 0, 0}, {0, 0, 0}, 2.0f, f).z, -2.0f, 1e-4f);
+}
+
 TEST(DrivingForces, RiverRecyclesOutflowToInflowWithTheInflowVelocity) {
     Vec4 pos{9.95f, 0.5f, 0.5f, 0.0f}, vel{1.0f, 0.2f, 0, 0}, acc{0, 0, 0, 0};
     ParticleView p{};
@@ -55,6 +75,48 @@ TEST(DrivingForces, RiverRecyclesOutflowToInflowWithTheInflowVelocity) {
     EXPECT_FLOAT_EQ(vel.x, 0.8f);
     EXPECT_FLOAT_EQ(vel.y, 0.0f);
     EXPECT_EQ(clamped, 0);  // recycled, not clamped
+}
+
+/// Water filling a box periodic on all three axes, driven by the turning acceleration of
+/// `validate shapes` (Stirring::Rotating): with no solid to hold it, the whole body of water
+/// moves as one, v(t) = U (-cos(w t) a + sin(w t) b) from v(0) = -U a, and wraps across every
+/// face without a particle being clamped. The kick takes a(t) at the start of each step, which
+/// lags the velocity's phase by w dt / 2: dt is held at 1/1000 of a turn for a 0.3 % error.
+TEST(DrivingForces, TurningAccelerationTurnsAPeriodicBodyOfWater) {
+    // Excursion U / w = 0.08 m: every particle crosses the faces its lattice site is near.
+    const float d = 0.05f, speed = 0.5f, period = 1.0f, w = 6.28318531f / period;
+    const Box domain{{0, 0, 0}, {0.4f, 0.4f, 0.4f}};
+    const Vec3 a{0.70710678f, -0.70710678f, 0.0f}, b{0.40824829f, 0.40824829f, -0.81649658f};
+    HostParticles p;
+    AddLattice(p, domain, d, ParticleKind::Fluid);
+    for (Vec4& v : p.vel) v = {-speed * a.x, -speed * a.y, -speed * a.z, 0};
+    SimulationConfig c;
+    c.sph = MakeSphParams(d, speed, domain);
+    c.sph.periodicX = c.sph.periodicY = c.sph.periodicZ = true;
+    c.sph.gravity = {0, 0, 0};
+    c.sph.dtMax = 1e-3f;
+    c.dissolution.enabled = false;
+    c.forces.waves = {true, {{-1, -1, -1}, {1, 1, 1}}, a, b, w * speed, period};
+    Simulation sim(c, p);
+    sim.AdvanceTo(1.5);  // 1.5 turns: displaced by 2 U b / w, 0.065 m or more along each axis
+    EXPECT_EQ(sim.stats().clampedAtDomain, 0);
+    const HostParticles out = sim.Snapshot();
+    Vec3 mean{0, 0, 0};
+    int wrapped[3] = {0, 0, 0};  // particles now across the domain from where they started
+    for (size_t i = 0; i < out.size(); ++i) {
+        mean += (1.0f / float(out.size())) * Xyz(out.vel[i]);
+        EXPECT_TRUE(domain.Contains(Xyz(out.pos[i]))) << "particle " << i << " left the domain";
+        const Vec3 moved = Xyz(out.pos[i]) - Xyz(p.pos[i]);
+        wrapped[0] += std::fabs(moved.x) > 0.2f;
+        wrapped[1] += std::fabs(moved.y) > 0.2f;
+        wrapped[2] += std::fabs(moved.z) > 0.2f;
+    }
+    for (int axis = 0; axis < 3; ++axis) EXPECT_GT(wrapped[axis], 0) << "axis " << axis;
+    const float t = float(sim.time());
+    const Vec3 expected = (-speed * std::cos(w * t)) * a + (speed * std::sin(w * t)) * b;
+    EXPECT_NEAR(std::sqrt(Norm2(mean - expected)), 0.0f, 0.01f * speed)
+        << sim.stats().steps << " steps: mean velocity " << mean.x << " " << mean.y << " " << mean.z
+        << " at t = " << t;
 }
 
 /// Water thrown at a face of the domain that has no wall is held on the face, never lost, and

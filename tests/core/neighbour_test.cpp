@@ -10,9 +10,10 @@ namespace strata {
 namespace {
 
 std::vector<int> BruteForceCounts(const HostParticles& p, float h, const Box& domain,
-                                  bool periodicX, bool periodicY) {
+                                  bool periodicX, bool periodicY, bool periodicZ) {
     std::vector<int> counts(p.size(), 0);
-    const float lx = domain.hi.x - domain.lo.x, ly = domain.hi.y - domain.lo.y;
+    const float lx = domain.hi.x - domain.lo.x, ly = domain.hi.y - domain.lo.y,
+                lz = domain.hi.z - domain.lo.z;
     for (size_t i = 0; i < p.size(); ++i)
         for (size_t j = 0; j < p.size(); ++j) {
             if (i == j) continue;
@@ -20,12 +21,13 @@ std::vector<int> BruteForceCounts(const HostParticles& p, float h, const Box& do
                   dz = p.pos[i].z - p.pos[j].z;
             if (periodicX) dx -= lx * std::round(dx / lx);
             if (periodicY) dy -= ly * std::round(dy / ly);
+            if (periodicZ) dz -= lz * std::round(dz / lz);
             counts[i] += dx * dx + dy * dy + dz * dz < h * h;
         }
     return counts;
 }
 
-void CheckAgainstBruteForce(bool periodic) {
+void CheckAgainstBruteForce(bool periodic, bool periodicZ = false) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     const Box domain{{0, 0, 0}, {1.0f, 0.8f, 0.6f}};
@@ -36,10 +38,11 @@ void CheckAgainstBruteForce(bool periodic) {
     SimulationConfig config;
     config.sph = MakeSphParams(0.05f, 1.0f, domain);
     config.sph.periodicX = config.sph.periodicY = periodic;
+    config.sph.periodicZ = periodicZ;
     Simulation sim(config, p);
     const std::vector<int> fast = sim.NeighbourCounts();  // indexed by creation id
     const std::vector<int> brute =
-        BruteForceCounts(p, config.sph.supportRadius, domain, periodic, periodic);
+        BruteForceCounts(p, config.sph.supportRadius, domain, periodic, periodic, periodicZ);
     EXPECT_EQ(fast, brute);
     double mean = 0;
     for (int c : brute) mean += c;
@@ -48,6 +51,7 @@ void CheckAgainstBruteForce(bool periodic) {
 
 TEST(NeighbourGrid, MatchesBruteForce) { CheckAgainstBruteForce(false); }
 TEST(NeighbourGrid, MatchesBruteForcePeriodic) { CheckAgainstBruteForce(true); }
+TEST(NeighbourGrid, MatchesBruteForcePeriodicOnAllThreeAxes) { CheckAgainstBruteForce(true, true); }
 
 }  // namespace
 }  // namespace strata
