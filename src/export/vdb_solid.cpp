@@ -8,9 +8,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <mutex>
+#include <string_view>
 
 #include "src/common/atomic_file.h"
+#include "src/common/checksum.h"
 #include "src/common/error.h"
 
 namespace strata {
@@ -27,6 +31,39 @@ struct ParticleList {
         xyz = openvdb::Vec3R(points[n][0], points[n][1], points[n][2]);
     }
 };
+
+/// OpenVDB writes a random UUID into every file's header (io::Archive::writeHeader: after the
+/// 8-byte magic, the file and library versions and the grid-offsets flag, 36 characters), so
+/// two writes of the same grids differed in 36 bytes and no run's outputs could be compared
+/// bit for bit (a resumed run with the uninterrupted one, issue 18). The UUID is replaced by one
+/// made from a hash of everything after it, in the RFC 9562 version-8 (custom) layout: files
+/// still tell apart as their grids do, and the same grids give the same file.
+void UseContentUuid(const std::string& path) {
+    constexpr size_t kAt = 8 + 4 + 4 + 4 + 1, kLength = 36;
+    std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+    std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string_view uuid = std::string_view(bytes).substr(std::min(kAt, bytes.size()));
+    const bool layout = uuid.size() > kLength && uuid[8] == '-' && uuid[13] == '-' &&
+                        uuid[18] == '-' && uuid[23] == '-';
+    if (!layout) throw Error(path, "OpenVDB wrote a header of an unknown layout (no UUID at 21)");
+    const std::string_view rest = uuid.substr(kLength);
+    const uint64_t a = Fnv1a64(rest.data(), rest.size());
+    const uint64_t b = Fnv1a64(rest.data(), rest.size(), a);
+    const uint64_t hi = (a & ~0xF000ull) | 0x8000ull;                         // version 8
+    const uint64_t lo = (b & 0x3FFFFFFFFFFFFFFFull) | 0x8000000000000000ull;  // variant 10
+    char text[kLength + 1];
+    std::snprintf(text, sizeof text, "%08llx-%04llx-%04llx-%04llx-%012llx",
+                  static_cast<unsigned long long>(hi >> 32),
+                  static_cast<unsigned long long>((hi >> 16) & 0xFFFF),
+                  static_cast<unsigned long long>(hi & 0xFFFF),
+                  static_cast<unsigned long long>(lo >> 48),
+                  static_cast<unsigned long long>(lo & 0xFFFFFFFFFFFFull));
+    f.clear();
+    f.seekp(std::streamoff(kAt));
+    f.write(text, std::streamsize(kLength));
+    f.close();
+    if (!f) throw Error(path, "cannot write the OpenVDB header's UUID");
+}
 
 void InitializeOpenVdb() {
     static std::once_flag once;
@@ -137,6 +174,9 @@ void WriteSolidVdb(const std::string& path, const Points& solidPoints, double sp
         openvdb::io::File file(output.TempPath());
         file.write(grids);
         file.close();
+        UseContentUuid(output.TempPath());
+    } catch (const Error&) {
+        throw;
     } catch (const std::exception& e) {
         throw Error(path, std::string("cannot write OpenVDB file: ") + e.what());
     }
