@@ -36,6 +36,21 @@ struct BodyLoad {
     double torque[3] = {0.0, 0.0, 0.0};
 };
 
+/// Everything of an engine that later steps read, for checkpoints (src/checkpoint). The particle
+/// arrays are in the engine's own order, the cell order of the last sort: the next step's stable
+/// sort starts from it and every neighbour sum follows it, so a run restored in another order
+/// would part from the uninterrupted one in the last bits. The accelerations, the DFSPH factors
+/// and the cell ranges are recomputed by every PrepareStep and are not part of it.
+struct EngineState {
+    std::vector<Vec4> pos, vel;
+    std::vector<Vec2> rhoP, solidField;
+    std::vector<Vec2> kSum;  ///< DFSPH only (empty for WCSPH): the warm start of its solves
+    std::vector<float> energy, activation, dissolvedAt;
+    std::vector<int32_t> layer;
+    std::vector<uint32_t> id;
+    float lastDt = 0.0f;  ///< DFSPH: the step its next divergence solve corrects after
+};
+
 /// Backend-neutral interface; EngineImpl<Exec> implements it for the CPU and for CUDA.
 class StepEngine {
   public:
@@ -49,6 +64,12 @@ class StepEngine {
     /// kick, the density solve, the drift).
     virtual StepOutcome FinishStep(float dt, float time) = 0;
     virtual HostParticles Download() const = 0;
+    /// The state between two steps (EngineState). Throws strata::Error once rock was labelled
+    /// or bodies attached: their bonds and poses are not part of it.
+    virtual EngineState SaveState() const = 0;
+    /// Replaces the state of a fresh engine of the same scene with `state` (same particle count,
+    /// same solver); the next PrepareStep continues as the saved engine would have.
+    virtual void RestoreState(const EngineState& state) = 0;
     virtual int ActiveCount() const = 0;
     /// Rock volume still solid (m^3), an ordered sum: see SoluteVolumeAt.
     virtual double SoluteVolume() = 0;

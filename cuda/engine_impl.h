@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "../src/common/error.h"
 #include "body_coupling.h"
 #include "device_buffer.h"
 #include "dfsph_functions.h"
@@ -282,6 +283,52 @@ class EngineImpl final : public StepEngine {
             h.pressure[i] = fluid ? pOverRho2 * rhoP[i].x * rhoP[i].x : 0.0f;
         }
         return h;
+    }
+
+    EngineState SaveState() const override {
+        if (labelled_ || bodies_ > 0)
+            throw Error("checkpoint",
+                        "the engine's rock labels and rigid bodies cannot be saved yet");
+        EngineState s;
+        const size_t n = size_t(n_);
+        s.pos = cur_.pos.Download(n);
+        s.vel = cur_.vel.Download(n);
+        s.rhoP = cur_.rhoP.Download(n);
+        s.solidField = cur_.solidField.Download(n);
+        if (cur_.kSum.size() > 0) s.kSum = cur_.kSum.Download(n);
+        s.energy = cur_.energy.Download(n);
+        s.activation = cur_.activation.Download(n);
+        s.dissolvedAt = cur_.dissolvedAt.Download(n);
+        s.layer = cur_.layer.Download(n);
+        s.id = cur_.id.Download(n);
+        s.lastDt = lastDt_;
+        return s;
+    }
+
+    void RestoreState(const EngineState& s) override {
+        const size_t n = size_t(n_);
+        const bool sizes = s.pos.size() == n && s.vel.size() == n && s.rhoP.size() == n &&
+                           s.solidField.size() == n && s.energy.size() == n &&
+                           s.activation.size() == n && s.dissolvedAt.size() == n &&
+                           s.layer.size() == n && s.id.size() == n &&
+                           s.kSum.size() == cur_.kSum.size();
+        if (!sizes)
+            throw Error("checkpoint",
+                        "the saved state holds other particle arrays than this "
+                        "scene's " +
+                            std::to_string(n_) + " particles");
+        cur_.pos.Upload(s.pos);
+        cur_.vel.Upload(s.vel);
+        cur_.rhoP.Upload(s.rhoP);
+        cur_.solidField.Upload(s.solidField);
+        if (cur_.kSum.size() > 0) cur_.kSum.Upload(s.kSum);
+        cur_.energy.Upload(s.energy);
+        cur_.activation.Upload(s.activation);
+        cur_.dissolvedAt.Upload(s.dissolvedAt);
+        cur_.layer.Upload(s.layer);
+        cur_.id.Upload(s.id);
+        lastDt_ = s.lastDt;
+        sorted_ = false;  // the cell ranges index the constructor's order, not this one
     }
 
     int ActiveCount() const override { return active_; }

@@ -333,6 +333,25 @@ RockComponents Simulation::RockLabels() {
     return c;
 }
 
+SimulationState Simulation::SaveState() const {
+    if (bodyCount_ > 0) throw Error("checkpoint", "scenes with rigid bodies cannot be saved yet");
+    SimulationState s;
+    s.stats = stats_;
+    s.solidChanged = solidChanged_;
+    s.rockDissolvedSinceLabel = rockDissolvedSinceLabel_;
+    s.engine = engine_->SaveState();
+    return s;
+}
+
+void Simulation::RestoreState(const SimulationState& state) {
+    if (stats_.steps > 0 || bodyCount_ > 0)
+        throw Error("checkpoint", "a state is restored into a fresh simulation only");
+    engine_->RestoreState(state.engine);
+    stats_ = state.stats;
+    solidChanged_ = state.solidChanged;
+    rockDissolvedSinceLabel_ = state.rockDissolvedSinceLabel;
+}
+
 HostParticles Simulation::Snapshot() const {
     HostParticles h = engine_->Download();
     h.SortById();

@@ -32,6 +32,15 @@ struct TimeStepStats {
     long clampedAtDomain = 0;
 };
 
+/// A simulation between two steps, for checkpoints (src/checkpoint): everything a later step
+/// reads. The scene it belongs to (config, initial particles) is not part of it.
+struct SimulationState {
+    TimeStepStats stats;
+    bool solidChanged = true;
+    bool rockDissolvedSinceLabel = true;
+    EngineState engine;
+};
+
 class Simulation {
   public:
     /// Validates the scene (counts, memory, grid size) before allocating anything.
@@ -43,6 +52,13 @@ class Simulation {
     /// Steps until `time`; `onStep` (may be empty) is called after each step and may return
     /// false to stop early.
     void AdvanceTo(double time, const std::function<bool(const Simulation&)>& onStep = {});
+
+    /// The state between steps. Throws strata::Error once rock was labelled or bodies attached
+    /// (not saved yet; `strata erode` labels only after its last step and attaches none).
+    SimulationState SaveState() const;
+    /// Continues from `state`, saved by a Simulation built from the same config and particles
+    /// (call before the first step): later steps give the bits the saved run would have.
+    void RestoreState(const SimulationState& state);
 
     const TimeStepStats& stats() const { return stats_; }
     double time() const { return stats_.time; }

@@ -4,13 +4,13 @@
 # leak, UB, timeout, out-of-memory); the input is kept as build-fuzz/findings/TARGET-*: replay it
 # with build-fuzz/tests/fuzz/fuzz_TARGET FILE, fix the bug, then keep the input in
 # tests/fuzz/regressions/TARGET/ (the regular build replays it).
-#   scripts/fuzz.sh [SECONDS] [TARGET...]    targets: preset override raw gdal (default: all)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]    targets: preset override raw checkpoint gdal (default: all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(preset override raw gdal)
+((${#targets[@]})) || targets=(preset override raw checkpoint gdal)
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

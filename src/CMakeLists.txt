@@ -7,5 +7,6 @@ add_subdirectory(validation)
 add_subdirectory(terrain)       # raw .r16/.r32 always; GDAL only in the full build
 add_subdirectory(hydro)         # still water, depression filling, D8 routing, rivers (no GDAL)
 add_subdirectory(params)        # parameter table, presets (embedded presets/*.toml)
+add_subdirectory(checkpoint)    # simulation state files for --checkpoint / --resume
 add_subdirectory(erode)         # the erode job as a library
 add_subdirectory(cli)

@@ -8,6 +8,7 @@ add_subdirectory(params)
 add_subdirectory(cli)
 add_subdirectory(hydro)
 add_subdirectory(rigid)
+add_subdirectory(checkpoint)    # checkpoint format and bit-identical resume of the core
 add_subdirectory(fuzz)          # replay of the fuzz corpus; libFuzzer targets with STRATA_FUZZ
 if(NOT STRATA_CORE_ONLY)
   add_subdirectory(terrain)

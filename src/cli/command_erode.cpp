@@ -5,6 +5,7 @@
 #include "src/cli/option_checks.h"
 #include "src/cli/progress_bar.h"
 #include "src/common/error.h"
+#include "src/common/interrupt.h"
 #include "src/erode/erode_run.h"
 
 namespace strata::cli {
@@ -17,9 +18,10 @@ void AddErodeCommand(CLI::App& app, GlobalOptions& global) {
     auto projwin = std::make_shared<std::vector<double>>();
     CLI::App* sub = app.add_subcommand(
         "erode", "Erode a heightfield (IN OUT), or a preset's built-in terrain (OUTDIR)");
-    sub->add_option("paths", *positional, "IN OUT (heightfield in, eroded heightmap out) or OUTDIR")
-        ->required()
-        ->expected(1, 2);
+    sub->add_option("paths", *positional,
+                    "IN OUT (heightfield in, eroded heightmap out) or OUTDIR (none with --resume: "
+                    "the checkpoint's own)")
+        ->expected(0, 2);
     sub->add_option("--preset", o->preset, "Preset name (strata presets list) or TOML file")
         ->capture_default_str();
     sub->add_option("--set", o->overrides, "Override a preset key: --set water.level=3.5")
@@ -36,18 +38,28 @@ void AddErodeCommand(CLI::App& app, GlobalOptions& global) {
     sub->add_option("--projwin", *projwin, "Georeferenced window: ulx uly lrx lry")->expected(4);
     sub->add_flag("--no-dissolution", o->noDissolution,
                   "Run the whole pipeline with dissolution off (output = input)");
+    sub->add_option("--checkpoint", o->checkpointDir,
+                    "Save the simulation here every sim.checkpoint_interval s of wall time and "
+                    "on SIGINT / SIGTERM");
+    sub->add_option("--resume", o->resumeDir,
+                    "Continue the run checkpointed here (bit-identical to an uninterrupted one)");
     sub->callback([o, positional, seed, srcwin, projwin, &global] {
         if (positional->size() == 2) {
             o->input = (*positional)[0];
             o->output = (*positional)[1];
-        } else {
+        } else if (positional->size() == 1) {
             o->output = (*positional)[0];
+        } else if (o->resumeDir.empty()) {
+            throw UsageError("OUT", "no output given (strata erode [IN] OUT, or --resume DIR)");
         }
         if (*seed >= 0) o->seed = uint32_t(*seed);
         if (srcwin->size() == 4)
             o->srcWin = {(*srcwin)[0], (*srcwin)[1], (*srcwin)[2], (*srcwin)[3]};
         if (projwin->size() == 4)
             o->projWin = {(*projwin)[0], (*projwin)[1], (*projwin)[2], (*projwin)[3]};
+        // SIGINT / SIGTERM stop the run between steps (a final checkpoint, exit 130 / 143).
+        const InterruptGuard interrupts;
+        o->interrupted = PendingInterrupt;
         ProgressBar bar(global.quiet);
         const ErodeSummary s = RunErode(
             *o, [&](const ProgressInfo& p) { return bar.Update(p); },

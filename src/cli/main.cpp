@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
         app.parse(args);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? strata::kExitOk : strata::kExitUsage;
+    } catch (const strata::Interrupted& e) {
+        std::cerr << "strata: " << e.what() << "\n";
+        return e.exitCode();
     } catch (const strata::UsageError& e) {
         std::cerr << "strata: " << e.what() << "\n";
         return strata::kExitUsage;

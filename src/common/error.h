@@ -27,4 +27,16 @@ class UsageError : public Error {
     using Error::Error;
 };
 
+/// A run stopped by a signal (SIGINT, SIGTERM) between two steps: exit code 128 + signal, the
+/// shell's convention (130, 143).
+class Interrupted : public Error {
+  public:
+    Interrupted(int signal, const std::string& what) : Error("", what), signal_(signal) {}
+    int signal() const { return signal_; }
+    int exitCode() const { return 128 + signal_; }
+
+  private:
+    int signal_;
+};
+
 }  // namespace strata

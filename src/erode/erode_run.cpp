@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "src/common/atomic_file.h"
 #include "src/common/error.h"
+#include "src/erode/erode_checkpoint.h"
 #include "src/erode/erode_io.h"
 #include "src/erode/erode_plan.h"
 #include "src/erode/lake.h"
@@ -28,6 +31,79 @@ std::string SafeName(std::string s) {
     for (char& c : s)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return s;
+}
+
+/// A checkpoint to resume, with its file's path for messages.
+struct ResumePoint : std::optional<Checkpoint> {
+    std::string file;
+};
+
+ResumePoint ReadResumePoint(const ErodeOptions& o) {
+    ResumePoint r;
+    if (o.resumeDir.empty()) return r;
+    r.file = CheckpointFile(o.resumeDir);
+    r.emplace(ReadCheckpoint(r.file));
+    return r;
+}
+
+/// The options of a resumed run: the given ones, or without paths the checkpoint's; its
+/// checkpoints go on into the folder it resumes from unless --checkpoint says otherwise.
+ErodeOptions ResumedOptions(const ErodeOptions& given, const ResumePoint& resume) {
+    ErodeOptions o = given.output.empty() ? OptionsOfCheckpoint(*resume, resume.file) : given;
+    o.resumeDir = given.resumeDir;
+    o.checkpointDir = given.checkpointDir.empty() ? given.resumeDir : given.checkpointDir;
+    o.interrupted = given.interrupted;
+    return o;
+}
+
+/// Refusals before anything runs: time-lapse frames (their writer's state is not saved) and a
+/// fresh run over an earlier run's checkpoint (it would be lost).
+void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume, bool frames) {
+    if (o.checkpointDir.empty()) return;
+    if (frames)
+        throw UsageError("--checkpoint",
+                         "time-lapse frames (sim.frame_interval > 0) cannot be checkpointed yet");
+    const std::string file = CheckpointFile(o.checkpointDir);
+    std::error_code ec;
+    if (!resume && fs::exists(file, ec))
+        throw UsageError("--checkpoint", file +
+                                             " holds the checkpoint of an earlier run: continue "
+                                             "it with --resume " +
+                                             o.checkpointDir + ", or remove it");
+}
+
+/// Temporary files of checkpoint writes that a kill interrupted (AtomicOutput's names).
+void RemoveStaleCheckpointTemps(const std::string& dir) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        if (it->path().filename().string().rfind("erode.tmp-", 0) == 0) fs::remove(it->path(), ec);
+}
+
+void RemoveCheckpoint(const std::string& dir) {
+    std::error_code ec;
+    fs::remove(CheckpointFile(dir), ec);
+    RemoveStaleCheckpointTemps(dir);
+}
+
+const char* SignalName(int signal) {
+    return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";
+}
+
+/// Stops the run between two steps: a final checkpoint when there is a checkpoint folder, then
+/// strata::Interrupted (no output has been written yet).
+[[noreturn]] void StopRun(int signal, const Simulation& sim, ErodeCheckpointer* checkpoints,
+                          const ErodeOptions& o) {
+    std::ostringstream m;
+    m << "interrupted by " << SignalName(signal) << " at step " << sim.stats().steps
+      << " (t = " << sim.time() << " s); nothing was written";
+    if (checkpoints) {
+        checkpoints->Write(sim);
+        m << " but the checkpoint " << checkpoints->file() << ": continue with strata erode "
+          << "--resume " << o.checkpointDir;
+    } else {
+        m << " (--checkpoint DIR keeps a run that is stopped)";
+    }
+    throw Interrupted(signal, m.str());
 }
 
 }  // namespace
@@ -88,8 +164,9 @@ Heightfield LoadErodeTerrain(const ErodeOptions& o, const SceneConfig& config, c
 
 SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& config,
                                 const std::function<void(const Simulation&)>& observe,
-                                const ProgressFn& progress) {
+                                const ProgressFn& progress, const SimulationState* resume) {
     Simulation sim(scene.sim, scene.particles);
+    if (resume) sim.RestoreState(*resume);
     const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
     sim.AdvanceTo(duration, [&](const Simulation& s) {
         if (observe) observe(s);
@@ -182,15 +259,21 @@ std::string ErodeSummary::Text() const {
     return s.str();
 }
 
-ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const MessageFn& message) {
+ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
+                      const MessageFn& message) {
     const auto wallStart = std::chrono::steady_clock::now();
     auto say = [&](const std::string& m) {
         if (message) message(m);
     };
     const ErodeIo& io = ThisBuildsIo();
+    // A resumed run reads its checkpoint first: without paths, its options are the checkpoint's.
+    const ResumePoint resume = ReadResumePoint(given);
+    const ErodeOptions o = resume ? ResumedOptions(given, resume) : given;
     ErodeSummary summary;
     SceneConfig config = ConfigureErode(o);
     const ErodePaths paths = LocateOutputs(o, io);
+    const bool frames = !paths.renderDir.empty() && config.sim.frameInterval > 0;
+    CheckCheckpointOptions(o, resume, frames);
     const Backend backend = ResolveBackend(o.device);
     summary.device = DeviceDescription(backend);
 
@@ -216,13 +299,41 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
             std::to_string(scene.lattice.spacing) + " m somewhere: it is sampled coarsely");
 
     const ErodeScene s{config, scene, terrain};
-    const bool frames = !paths.renderDir.empty() && config.sim.frameInterval > 0;
+    const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
+    const ErodeRunIdentity identity = IdentifyRun(o, config, terrain, scene, backend);
+    if (resume) {
+        CheckSameRun(*resume, identity, resume.file);
+        if (resume->state.engine.pos.size() != scene.particles.size())
+            throw Error(resume.file, "checkpoint of another run: it holds " +
+                                         std::to_string(resume->state.engine.pos.size()) +
+                                         " particles, the scene " +
+                                         std::to_string(scene.particles.size()));
+        std::ostringstream m;
+        m << "resuming " << resume.file << " at step " << resume->state.stats.steps
+          << ", t = " << resume->state.stats.time << " of " << duration << " s";
+        say(m.str());
+    }
+    std::optional<ErodeCheckpointer> checkpoints;
+    if (!o.checkpointDir.empty()) {
+        fs::create_directories(o.checkpointDir);
+        RemoveStaleCheckpointTemps(o.checkpointDir);
+        checkpoints.emplace(CheckpointFile(o.checkpointDir), config.sim.checkpointInterval,
+                            identity, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
+    }
+    const auto frameWriter = frames ? io.FrameWriter(paths.renderDir, s, summary.written) : nullptr;
     const SimulationOutcome run = SimulateErode(
-        scene, config, frames ? io.FrameWriter(paths.renderDir, s, summary.written) : nullptr,
-        progress);
+        scene, config,
+        [&](const Simulation& sim) {
+            if (frameWriter) frameWriter(sim);
+            // After the last step the outputs follow at once: no checkpoint, no stop.
+            if (sim.time() >= duration - 1e-9) return;
+            if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
+                StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr, o);
+            if (checkpoints && checkpoints->Due()) checkpoints->Write(sim);
+        },
+        progress, resume ? &resume->state : nullptr);
     summary.steps = run.stats;
 
-    const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
     if (progress) progress({"exporting", 0.0, summary.steps.time, duration, summary.steps.steps});
     ReconstructErode(summary, scene, run);
     summary.config = config;
@@ -231,9 +342,15 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     WriteFileAtomically(paths.stem + ".config.toml", WriteEffectiveConfig(config));
     summary.written.push_back(paths.stem + ".config.toml");
     summary.wallSeconds =
+        (resume ? WallSecondsOf(*resume) : 0.0) +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     WriteFileAtomically(paths.stem + ".summary.txt", summary.Text());
     summary.written.push_back(paths.stem + ".summary.txt");
+    // The run is complete: its checkpoint would only resume what is done.
+    if (checkpoints) RemoveCheckpoint(o.checkpointDir);
+    if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
+        throw Interrupted(signal, std::string(SignalName(signal)) +
+                                      " after the simulation: every output was written whole");
     return summary;
 }
 

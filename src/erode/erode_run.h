@@ -32,6 +32,15 @@ struct ErodeOptions {
     bool noDissolution = false;
     std::optional<std::array<int, 4>> srcWin;
     std::optional<std::array<double, 4>> projWin;
+    /// --checkpoint DIR: the simulation's state goes to DIR every sim.checkpoint_interval
+    /// seconds of wall time and when the run is stopped (`interrupted`).
+    std::string checkpointDir;
+    /// --resume DIR: continue the run whose checkpoint DIR holds (its checkpoints go on to DIR
+    /// unless checkpointDir says otherwise). Without `output`, the checkpoint's own options.
+    std::string resumeDir;
+    /// Polled between steps: a signal number (SIGINT, SIGTERM) stops the run after a final
+    /// checkpoint with strata::Interrupted; 0 goes on. Empty: never stops.
+    std::function<int()> interrupted;
 };
 
 struct ErodeSummary {
@@ -76,10 +85,13 @@ SceneConfig ConfigureErode(const ErodeOptions& o);
 ErodePaths LocateOutputs(const ErodeOptions& o, const ErodeIo& io);
 /// The input heightfield, or the preset's built-in terrain.
 Heightfield LoadErodeTerrain(const ErodeOptions& o, const SceneConfig& config, const ErodeIo& io);
-/// Runs the core for sim.duration (0 without dissolution); `observe` sees every step.
+/// Runs the core for sim.duration (0 without dissolution), from the scene's start or from
+/// `resume` (a checkpoint's state of this scene); `observe` sees every step and may throw to
+/// stop the run.
 SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& config,
                                 const std::function<void(const Simulation&)>& observe,
-                                const ProgressFn& progress);
+                                const ProgressFn& progress,
+                                const SimulationState* resume = nullptr);
 /// The eroded solid, its arch and detached pieces, into `summary`.
 void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene, const SimulationOutcome& run);
 /// Heightmap, terrain before (generated), masks, solid and renders, each added to `written`.

@@ -111,6 +111,10 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.sim.dtMax; }},
     {"sim.frame_interval", "s", "Time between time-lapse frames (0 = none)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.frameInterval; }},
+    {"sim.checkpoint_interval", "s",
+     "Wall-clock time between checkpoints of a run given --checkpoint DIR (0 = after every "
+     "step); changes no result, so a run may resume with another",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.checkpointInterval; }},
     {"sim.dissolution", "-", "Erode rock (false: water only)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.dissolution; }},
     {"sim.epsilon", "m/s", "Thermal term of the excitation (paper's Eq. 3)",

@@ -60,6 +60,7 @@ struct SimSettings {
     std::string solver = "wcsph";       ///< pressure solver: wcsph | dfsph
     double dtMax = 5e-3;                ///< largest time step (s)
     double frameInterval = 0.0;         ///< s between time-lapse frames (0 = none)
+    double checkpointInterval = 300.0;  ///< wall s between checkpoints (--checkpoint DIR)
     bool dissolution = true;
     double epsilon = 1e-5;                     ///< thermal term of Eq. 3 (m/s)
     std::string dissolutionModel = "surface";  ///< surface | paper

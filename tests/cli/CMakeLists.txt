@@ -1,7 +1,7 @@
 # Command-line tests: run the built strata executable, check exit codes and output.
 set(STRATA_CLI_TEST_SOURCES cli_test.cpp)
 if(NOT STRATA_CORE_ONLY)
-  list(APPEND STRATA_CLI_TEST_SOURCES info_test.cpp erode_cli_test.cpp)
+  list(APPEND STRATA_CLI_TEST_SOURCES info_test.cpp erode_cli_test.cpp checkpoint_cli_test.cpp)
 endif()
 add_executable(strata_cli_tests ${STRATA_CLI_TEST_SOURCES})
 target_include_directories(strata_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})

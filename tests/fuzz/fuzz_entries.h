@@ -18,6 +18,10 @@ void FuzzOverride(std::string_view data);
 /// A header (raw_fuzz.cpp) with the format, size and read settings, then the raw file's bytes.
 void FuzzRaw(std::string_view data);
 
+/// Byte 0, bit 0: recompute the trailing CRC-32 first; the rest is a checkpoint file
+/// (DecodeCheckpoint).
+void FuzzCheckpoint(std::string_view data);
+
 /// A header (gdal_fuzz.cpp) with the read options and extension, then the raster file's bytes,
 /// read through /vsimem/ by ReadHeightfield. Only in the full build (GDAL).
 void FuzzGdal(std::string_view data);

@@ -61,6 +61,11 @@ TEST(FuzzReplay, RawCorpusAndRegressions) {
     Replay("regressions", "raw", FuzzRaw);
 }
 
+TEST(FuzzReplay, CheckpointCorpusAndRegressions) {
+    Replay("corpus", "checkpoint", FuzzCheckpoint);
+    Replay("regressions", "checkpoint", FuzzCheckpoint);
+}
+
 #ifdef STRATA_FUZZ_GDAL
 TEST(FuzzReplay, GdalCorpusAndRegressions) {
     Replay("corpus", "gdal", FuzzGdal);

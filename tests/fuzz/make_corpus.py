@@ -8,6 +8,7 @@ import shutil
 import struct
 import subprocess
 import tempfile
+import zlib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
@@ -87,9 +88,45 @@ def gdal():
             pathlib.Path(geo).read_bytes())
 
 
+def checkpoints():
+    def text(s):
+        b = s.encode()
+        return struct.pack("<Q", len(b)) + b
+
+    def array(fmt, values):
+        return struct.pack("<Q", len(values)) + b"".join(struct.pack("<" + fmt, *v) for v in values)
+
+    def checkpoint(n, dfsph, ids=None, version="0.1.0"):
+        ids = ids if ids is not None else list(range(n))
+        payload = text(version) + struct.pack("<I", 2) + text("config") + text("[sim]\n") + \
+            text("wall_seconds") + text("1.5")
+        payload += struct.pack("<qdffffqqiqq", 7, 0.035, 0.005, 0.005, 0.005, 1.25, 0, 0, 0, 0, 3)
+        payload += struct.pack("<BBf", 1, 0, 0.005 if dfsph else 0.0)
+        kinds = [float(i % 4) for i in range(n)]
+        payload += array("ffff", [(0.1 * i, 0.2, 0.3, kinds[i]) for i in range(n)])
+        payload += array("ffff", [(0.0, -0.1, 0.0, 0.0)] * n)
+        payload += array("ff", [(1000.0, 0.01)] * n)
+        payload += array("ff", [(0.5, 2.0)] * n)
+        payload += array("ff", [(0.0, 0.0)] * (n if dfsph else 0))
+        payload += array("f", [(0.0,)] * n)
+        payload += array("f", [(0.05,)] * n)
+        payload += array("f", [(-1.0,)] * n)
+        payload += array("i", [(i % 2,) for i in range(n)])
+        payload += array("I", [(i,) for i in ids])
+        head = b"STRATACK" + struct.pack("<IIQ", 1, 0x01020304, len(payload)) + payload
+        return head + struct.pack("<I", zlib.crc32(head))
+
+    put("checkpoint", "wcsph", bytes([0]) + checkpoint(4, False))
+    put("checkpoint", "dfsph", bytes([0]) + checkpoint(3, True))
+    put("checkpoint", "resealed-duplicate-id", bytes([1]) + checkpoint(3, False, ids=[0, 2, 2]))
+    put("checkpoint", "other-version", bytes([0]) + checkpoint(2, False, version="0.0.1"))
+    put("checkpoint", "truncated", bytes([1]) + checkpoint(4, False)[:70])
+
+
 if __name__ == "__main__":
     shutil.rmtree(CORPUS, ignore_errors=True)
     presets()
     overrides()
     raw()
+    checkpoints()
     gdal()

@@ -1,0 +1,273 @@
+// Erode checkpoints: the run's identity (config, scene fingerprint, options), its comparison on
+// resume, and the interval writer.
+#include "src/erode/erode_checkpoint.h"
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "src/common/checksum.h"
+#include "src/common/error.h"
+#include "src/params/param_table.h"
+#include "src/params/preset_io.h"
+
+namespace strata {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Options as "key=value" lines; '\\' and a newline in a value are escaped.
+void Put(std::string& out, std::string_view key, std::string_view value) {
+    out.append(key);
+    out += '=';
+    for (const char c : value) {
+        if (c == '\\')
+            out += "\\\\";
+        else if (c == '\n')
+            out += "\\n";
+        else
+            out += c;
+    }
+    out += '\n';
+}
+
+std::string Unescape(std::string_view v) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) {
+        if (v[i] == '\\' && i + 1 < v.size()) {
+            s += v[i + 1] == 'n' ? '\n' : v[i + 1];
+            ++i;
+        } else {
+            s += v[i];
+        }
+    }
+    return s;
+}
+
+std::string EncodeOptions(const ErodeOptions& o) {
+    std::string s;
+    Put(s, "input", o.input);
+    Put(s, "output", o.output);
+    Put(s, "preset", o.preset);
+    for (const std::string& kv : o.overrides) Put(s, "set", kv);
+    Put(s, "of", o.format);
+    for (const std::string& co : o.creationOptions) Put(s, "co", co);
+    Put(s, "masks", o.masksDir);
+    Put(s, "vdb", o.vdbPath);
+    Put(s, "render", o.renderDir);
+    Put(s, "device", o.device);
+    if (o.seed) Put(s, "seed", std::to_string(*o.seed));
+    Put(s, "no_dissolution", o.noDissolution ? "1" : "0");
+    if (o.srcWin) {
+        const auto& w = *o.srcWin;
+        Put(s, "srcwin",
+            std::to_string(w[0]) + " " + std::to_string(w[1]) + " " + std::to_string(w[2]) + " " +
+                std::to_string(w[3]));
+    }
+    if (o.projWin) {
+        const auto& w = *o.projWin;
+        Put(s, "projwin",
+            FormatDouble(w[0]) + " " + FormatDouble(w[1]) + " " + FormatDouble(w[2]) + " " +
+                FormatDouble(w[3]));
+    }
+    Put(s, "checkpoint", o.checkpointDir);
+    return s;
+}
+
+/// `count` numbers separated by single spaces, parsed locale-independently.
+template <class T, size_t N>
+std::array<T, N> Numbers(std::string_view text, const std::string& file, std::string_view key) {
+    std::array<T, N> v{};
+    const char* p = text.data();
+    const char* end = text.data() + text.size();
+    for (size_t i = 0; i < N; ++i) {
+        const auto [next, ec] = std::from_chars(p, end, v[i]);
+        if (ec != std::errc() || (i + 1 < N && (next == end || *next != ' ')))
+            throw Error(file, "malformed options in the checkpoint: " + std::string(key));
+        p = next + (i + 1 < N ? 1 : 0);
+    }
+    if (p != end) throw Error(file, "malformed options in the checkpoint: " + std::string(key));
+    return v;
+}
+
+ErodeOptions DecodeOptions(const std::string& text, const std::string& file) {
+    ErodeOptions o;
+    o.overrides.clear();
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        const size_t eq = line.find('=');
+        if (eq == std::string::npos) throw Error(file, "malformed options in the checkpoint");
+        const std::string key = line.substr(0, eq);
+        const std::string v = Unescape(std::string_view(line).substr(eq + 1));
+        if (key == "input")
+            o.input = v;
+        else if (key == "output")
+            o.output = v;
+        else if (key == "preset")
+            o.preset = v;
+        else if (key == "set")
+            o.overrides.push_back(v);
+        else if (key == "of")
+            o.format = v;
+        else if (key == "co")
+            o.creationOptions.push_back(v);
+        else if (key == "masks")
+            o.masksDir = v;
+        else if (key == "vdb")
+            o.vdbPath = v;
+        else if (key == "render")
+            o.renderDir = v;
+        else if (key == "device")
+            o.device = v;
+        else if (key == "seed")
+            o.seed = Numbers<uint32_t, 1>(v, file, key)[0];
+        else if (key == "no_dissolution")
+            o.noDissolution = v == "1";
+        else if (key == "srcwin")
+            o.srcWin = Numbers<int, 4>(v, file, key);
+        else if (key == "projwin")
+            o.projWin = Numbers<double, 4>(v, file, key);
+        else if (key == "checkpoint")
+            o.checkpointDir = v;
+        else
+            throw Error(file, "unknown option '" + key + "' in the checkpoint");
+    }
+    if (o.output.empty()) throw Error(file, "the checkpoint records no output");
+    return o;
+}
+
+/// The effective configuration with what changes no result (the checkpoint interval) at its
+/// default.
+std::string ComparableConfig(SceneConfig config) {
+    config.sim.checkpointInterval = SimSettings{}.checkpointInterval;
+    return WriteEffectiveConfig(config);
+}
+
+template <class T>
+uint64_t HashVector(const std::vector<T>& v, uint64_t h) {
+    const uint64_t n = v.size();
+    h = Fnv1a64(&n, sizeof n, h);
+    return v.empty() ? h : Fnv1a64(v.data(), v.size() * sizeof(T), h);
+}
+
+std::string SceneHash(const Heightfield& terrain, const HostParticles& p) {
+    uint64_t h = kFnvStart;
+    const int64_t size[2] = {terrain.width, terrain.height};
+    h = Fnv1a64(size, sizeof size, h);
+    h = HashVector(terrain.z, h);
+    h = HashVector(terrain.valid, h);
+    h = HashVector(p.pos, h);
+    h = HashVector(p.vel, h);
+    h = HashVector(p.activation, h);
+    h = HashVector(p.energy, h);
+    h = HashVector(p.layer, h);
+    h = HashVector(p.dissolvedAt, h);
+    h = HashVector(p.id, h);
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    return hex;
+}
+
+/// The first line where `a` and `b` differ, without its comment.
+std::string FirstDifference(const std::string& a, const std::string& b) {
+    std::istringstream sa(a), sb(b);
+    std::string la, lb;
+    for (int line = 1;; ++line) {
+        const bool ha = bool(std::getline(sa, la)), hb = bool(std::getline(sb, lb));
+        if (!ha && !hb) return "";
+        if (ha && hb && la == lb) continue;
+        auto bare = [](std::string s) {
+            const size_t hash = s.find("  #");
+            if (hash != std::string::npos) s.resize(hash);
+            while (!s.empty() && s.back() == ' ') s.pop_back();
+            return s.empty() ? std::string("(nothing)") : s;
+        };
+        return "line " + std::to_string(line) +
+               " of the effective configuration: the checkpoint's " +
+               (ha ? "'" + bare(la) + "'" : "(end)") + ", this run's " +
+               (hb ? "'" + bare(lb) + "'" : "(end)");
+    }
+}
+
+}  // namespace
+
+std::string CheckpointFile(const std::string& dir) {
+    return (fs::path(dir) / "erode.checkpoint").string();
+}
+
+ErodeRunIdentity IdentifyRun(const ErodeOptions& o, const SceneConfig& config,
+                             const Heightfield& terrain, const BuiltScene& scene, Backend backend) {
+    ErodeRunIdentity id;
+    id.backend = BackendName(backend);
+    id.config = ComparableConfig(config);
+    id.sceneHash = SceneHash(terrain, scene.particles);
+    id.options = EncodeOptions(o);
+    std::error_code ec;
+    id.cwd = fs::current_path(ec).string();
+    return id;
+}
+
+void CheckSameRun(const Checkpoint& c, const ErodeRunIdentity& now, const std::string& file) {
+    const std::string refuse = "checkpoint of another run: ";
+    if (c.Meta("backend") != now.backend)
+        throw Error(file, refuse + "written on the " + c.Meta("backend") +
+                              " backend, this run is on " + now.backend +
+                              " (results are bit-identical on one device only; give --device " +
+                              c.Meta("backend") + ")");
+    if (c.Meta("config") != now.config)
+        throw Error(file, refuse + FirstDifference(c.Meta("config"), now.config));
+    if (c.Meta("scene") != now.sceneHash)
+        throw Error(file, refuse +
+                              "the same configuration built another terrain or other particles "
+                              "(another input file, or another strata build)");
+}
+
+ErodeOptions OptionsOfCheckpoint(const Checkpoint& c, const std::string& file) {
+    ErodeOptions o = DecodeOptions(c.Meta("options"), file);
+    const std::string cwd = c.Meta("cwd");
+    std::error_code ec;
+    bool relative = false;
+    for (const std::string* path : {&o.input, &o.output, &o.masksDir, &o.vdbPath, &o.renderDir})
+        relative = relative || (!path->empty() && fs::path(*path).is_relative());
+    if (relative && fs::current_path(ec).string() != cwd)
+        throw Error(file, "the run was started in " + cwd +
+                              " with relative paths: resume it from there, or give its paths");
+    return o;
+}
+
+ErodeCheckpointer::ErodeCheckpointer(std::string file, double interval, ErodeRunIdentity identity,
+                                     double wallBefore, Clock::time_point start)
+    : file_(std::move(file)),
+      interval_(interval),
+      identity_(std::move(identity)),
+      wallBefore_(wallBefore),
+      start_(start),
+      last_(Clock::now()) {}
+
+bool ErodeCheckpointer::Due() const {
+    return std::chrono::duration<double>(Clock::now() - last_).count() >= interval_;
+}
+
+void ErodeCheckpointer::Write(const Simulation& sim) {
+    Checkpoint c;
+    const double wall = wallBefore_ + std::chrono::duration<double>(Clock::now() - start_).count();
+    c.meta = {{"backend", identity_.backend}, {"config", identity_.config},
+              {"scene", identity_.sceneHash}, {"options", identity_.options},
+              {"cwd", identity_.cwd},         {"wall_seconds", FormatDouble(wall)}};
+    c.state = sim.SaveState();
+    WriteCheckpoint(file_, c);
+    last_ = Clock::now();
+    ++written_;
+}
+
+double WallSecondsOf(const Checkpoint& c) {
+    const std::string text = c.Meta("wall_seconds");
+    double wall = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), wall);
+    return ec == std::errc() && end == text.data() + text.size() && wall >= 0.0 ? wall : 0.0;
+}
+
+}  // namespace strata
