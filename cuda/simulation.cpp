@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -80,6 +81,15 @@ const char* DissolutionModelName(DissolutionModel model) { return ChoiceName(kMo
 
 size_t AvailableMemory(Backend backend) {
     if (backend == Backend::Cuda) return cuda_runtime::FreeMemory();
+    // MemAvailable counts the page cache the kernel gives back on demand; free pages alone
+    // (sysconf's _SC_AVPHYS_PAGES, the fallback) say a busy machine has a fraction of it.
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    size_t kib = 0;
+    while (meminfo >> key >> kib) {
+        if (key == "MemAvailable:") return kib * 1024;
+        meminfo.ignore(256, '\n');
+    }
     const long pages = sysconf(_SC_AVPHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
     return pages > 0 && pageSize > 0 ? size_t(pages) * size_t(pageSize) : 0;
 }

@@ -16,6 +16,7 @@ void AddErodeCommand(CLI::App& app, GlobalOptions& global) {
     auto seed = std::make_shared<int64_t>(-1);
     auto srcwin = std::make_shared<std::vector<int>>();
     auto projwin = std::make_shared<std::vector<double>>();
+    auto maxMemory = std::make_shared<std::string>();
     CLI::App* sub = app.add_subcommand(
         "erode", "Erode a heightfield (IN OUT), or a preset's built-in terrain (OUTDIR)");
     sub->add_option("paths", *positional,
@@ -38,12 +39,16 @@ void AddErodeCommand(CLI::App& app, GlobalOptions& global) {
     sub->add_option("--projwin", *projwin, "Georeferenced window: ulx uly lrx lry")->expected(4);
     sub->add_flag("--no-dissolution", o->noDissolution,
                   "Run the whole pipeline with dissolution off (output = input)");
+    sub->add_option("--max-memory", *maxMemory,
+                    "Host memory the run may use (512M, 4G; default: what the machine has "
+                    "available): a larger scene is refused before anything is allocated");
     sub->add_option("--checkpoint", o->checkpointDir,
                     "Save the simulation here every sim.checkpoint_interval s of wall time and "
                     "on SIGINT / SIGTERM");
     sub->add_option("--resume", o->resumeDir,
                     "Continue the run checkpointed here (bit-identical to an uninterrupted one)");
-    sub->callback([o, positional, seed, srcwin, projwin, &global] {
+    sub->callback([o, positional, seed, srcwin, projwin, maxMemory, &global] {
+        if (!maxMemory->empty()) o->maxMemory = ParseMemorySize(*maxMemory, "--max-memory");
         if (positional->size() == 2) {
             o->input = (*positional)[0];
             o->output = (*positional)[1];

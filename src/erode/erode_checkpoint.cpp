@@ -72,6 +72,7 @@ std::string EncodeOptions(const ErodeOptions& o) {
             FormatDouble(w[0]) + " " + FormatDouble(w[1]) + " " + FormatDouble(w[2]) + " " +
                 FormatDouble(w[3]));
     }
+    if (o.maxMemory > 0) Put(s, "max_memory", std::to_string(o.maxMemory));
     Put(s, "checkpoint", o.checkpointDir);
     return s;
 }
@@ -130,6 +131,8 @@ ErodeOptions DecodeOptions(const std::string& text, const std::string& file) {
             o.srcWin = Numbers<int, 4>(v, file, key);
         else if (key == "projwin")
             o.projWin = Numbers<double, 4>(v, file, key);
+        else if (key == "max_memory")
+            o.maxMemory = Numbers<size_t, 1>(v, file, key)[0];
         else if (key == "checkpoint")
             o.checkpointDir = v;
         else

@@ -54,9 +54,10 @@ std::string ErodePlan::Text() const {
     return s.str();
 }
 
-ErodePlan PlanErode(SceneConfig& config, const Heightfield& terrain, Backend backend) {
+ErodePlan PlanErode(SceneConfig& config, const Heightfield& terrain, Backend backend,
+                    size_t maxMemory) {
     ErodePlan plan;
-    plan.limits = LimitsFor(config, backend);
+    plan.limits = LimitsFor(config, backend, maxMemory);
     const TerrainProfile profile = ProfileTerrain(terrain, config.input.heightOffset);
     plan.choice = ChooseSpacing(config, profile, plan.limits);
     config.sim.spacing = plan.choice.spacing;

@@ -25,7 +25,9 @@ struct ErodePlan {
 };
 
 /// Plans the scene and fixes `config.sim.spacing` (and the rock spacing) to the choice. Throws
-/// strata::Error with the figures and the spacing that would fit when the scene cannot run.
-ErodePlan PlanErode(SceneConfig& config, const Heightfield& terrain, Backend backend);
+/// strata::Error with the figures and the spacing that would fit when the scene cannot run
+/// within the memory: `maxMemory` bytes of host memory (0: what the machine has available).
+ErodePlan PlanErode(SceneConfig& config, const Heightfield& terrain, Backend backend,
+                    size_t maxMemory = 0);
 
 }  // namespace strata

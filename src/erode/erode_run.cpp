@@ -285,13 +285,14 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
     }
     if (const std::string lake = ResolveLake(config, terrain); !lake.empty()) say(lake);
     UseAutoSpacingOnInput(config, o.preset, o.overrides, !paths.generated);
-    summary.plan = PlanErode(config, terrain, backend);
+    summary.plan = PlanErode(config, terrain, backend, o.maxMemory);
     say(summary.plan.Text());
     if (paths.generated) fs::create_directories(paths.outDir);
 
     if (progress) progress({"sampling", 0.0, 0.0, config.sim.duration, 0});
     const BuiltScene scene =
-        BuildScene(config, terrain, backend, 0, io.RasterTops(config, terrain));
+        BuildScene(config, terrain, backend, backend == Backend::Cpu ? o.maxMemory : 0,
+                   io.RasterTops(config, terrain));
     summary.counts = scene.counts;
     say(DescribeBuiltScene(scene, config, summary.device));
     for (const std::string& thin : scene.thinLayers)

@@ -32,6 +32,9 @@ struct ErodeOptions {
     bool noDissolution = false;
     std::optional<std::array<int, 4>> srcWin;
     std::optional<std::array<double, 4>> projWin;
+    /// --max-memory: host memory the run may use (bytes), checked by the plan and before the
+    /// particles are made; 0: what the machine has available (MemAvailable).
+    size_t maxMemory = 0;
     /// --checkpoint DIR: the simulation's state goes to DIR every sim.checkpoint_interval
     /// seconds of wall time and when the run is stopped (`interrupted`).
     std::string checkpointDir;

@@ -174,6 +174,20 @@ void WriteSolidVdb(const std::string& path, const Points& solidPoints, double sp
         openvdb::io::File file(output.TempPath());
         file.write(grids);
         file.close();
+        // io::File::write does not check its stream: a write that failed part-way (a full
+        // disk, a file-size limit) left a truncated file that went on to replace the last good
+        // one. Only a file that reads back whole is committed.
+        try {
+            openvdb::io::File check(output.TempPath());
+            check.open(false);
+            check.getGrids();
+            check.close();
+        } catch (const std::exception& e) {
+            throw Error(path,
+                        "the OpenVDB file written does not read back whole (a full disk "
+                        "or a file-size limit?): " +
+                            std::string(e.what()));
+        }
         UseContentUuid(output.TempPath());
     } catch (const Error&) {
         throw;

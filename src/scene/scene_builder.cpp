@@ -366,14 +366,15 @@ BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Bac
     if (have > 0 && scene.counts.bytes + scene.counts.Total() * 64 > have) {
         std::ostringstream m;
         m << "the scene needs " << scene.counts.Total() << " particles ("
-          << scene.counts.bytes / (1 << 20) << " MiB) but " << have / (1 << 20)
-          << " MiB are available on the " << BackendName(backend)
-          << " backend: coarsen sim.spacing or lower sim.erosion_depth";
+          << scene.counts.bytes / (1 << 20) << " MiB) but " << have / (1 << 20) << " MiB "
+          << (memoryLimit ? "are allowed (--max-memory)" : "are available") << " on the "
+          << BackendName(backend) << " backend: coarsen sim.spacing or lower sim.erosion_depth";
         throw Error("scene", m.str());
     }
     scene.lattice = L;
     Sample(config, c, scene.strata, &scene);
     scene.sim.backend = backend;
+    scene.sim.memoryLimitBytes = memoryLimit;
     return scene;
 }
 

@@ -93,7 +93,7 @@ double KeptVoxels(double lowest, int band, double ds, double below, double above
 std::string Mib(double bytes) {
     std::ostringstream s;
     s.setf(std::ios::fixed);
-    s.precision(0);
+    s.precision(bytes < 10.0 * double(1 << 20) ? 1 : 0);  // small scenes: 0.7 MiB, not 1
     s << bytes / double(1 << 20) << " MiB";
     return s.str();
 }
@@ -132,14 +132,15 @@ double ScenePlan::CpuSeconds(int threads) const {
     return ParticleSteps() * kCpuCoreSecondsPerParticleStep / std::max(threads, 1);
 }
 
-PlanLimits LimitsFor(const SceneConfig& config, Backend backend) {
+PlanLimits LimitsFor(const SceneConfig& config, Backend backend, size_t maxMemory) {
     PlanLimits l;
     l.backend = backend;
     l.maxParticles = config.sim.maxParticles > 0 ? size_t(config.sim.maxParticles)
                      : backend == Backend::Cpu   ? kCpuDefaultMaxParticles
                                                  : 0;
-    l.hostBytes = AvailableMemory(Backend::Cpu);
-    l.deviceBytes = AvailableMemory(backend);
+    l.hostBytes = maxMemory > 0 ? maxMemory : AvailableMemory(Backend::Cpu);
+    l.hostBytesGiven = maxMemory > 0;
+    l.deviceBytes = maxMemory > 0 && backend == Backend::Cpu ? maxMemory : AvailableMemory(backend);
     return l;
 }
 
@@ -153,7 +154,8 @@ std::string WhyNotFits(const ScenePlan& p, const PlanLimits& l) {
           << " available";
     else if (const size_t host = p.hostBytes + (l.backend == Backend::Cpu ? p.counts.bytes : 0);
              l.hostBytes > 0 && host > l.hostBytes)
-        m << Mib(double(host)) << " of host memory, " << Mib(double(l.hostBytes)) << " available";
+        m << Mib(double(host)) << " of host memory, " << Mib(double(l.hostBytes))
+          << (l.hostBytesGiven ? " allowed (--max-memory)" : " available");
     return m.str();
 }
 

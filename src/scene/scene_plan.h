@@ -43,13 +43,15 @@ struct ScenePlan {
 /// The memory and particle budget of a run.
 struct PlanLimits {
     Backend backend = Backend::Cpu;
-    size_t maxParticles = 0;  ///< 0 = memory alone limits
-    size_t hostBytes = 0;     ///< 0 = unknown, not checked
-    size_t deviceBytes = 0;   ///< the backend's memory (the host's for cpu); 0 = not checked
+    size_t maxParticles = 0;      ///< 0 = memory alone limits
+    size_t hostBytes = 0;         ///< 0 = unknown, not checked
+    bool hostBytesGiven = false;  ///< hostBytes is --max-memory, not what the machine has
+    size_t deviceBytes = 0;       ///< the backend's memory (the host's for cpu); 0 = not checked
 };
 
-/// sim.max_particles (or the backend's default) and the memory the backend has now.
-PlanLimits LimitsFor(const SceneConfig& config, Backend backend);
+/// sim.max_particles (or the backend's default) and the memory the backend has now; the host's
+/// (and for cpu the backend's) is `maxMemory` bytes instead where it is given (> 0).
+PlanLimits LimitsFor(const SceneConfig& config, Backend backend, size_t maxMemory = 0);
 
 /// Why `plan` does not fit `limits` ("" when it fits).
 std::string WhyNotFits(const ScenePlan& plan, const PlanLimits& limits);

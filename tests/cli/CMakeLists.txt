@@ -1,7 +1,8 @@
 # Command-line tests: run the built strata executable, check exit codes and output.
 set(STRATA_CLI_TEST_SOURCES cli_test.cpp)
 if(NOT STRATA_CORE_ONLY)
-  list(APPEND STRATA_CLI_TEST_SOURCES info_test.cpp erode_cli_test.cpp checkpoint_cli_test.cpp)
+  list(APPEND STRATA_CLI_TEST_SOURCES info_test.cpp erode_cli_test.cpp checkpoint_cli_test.cpp
+    resource_limits_test.cpp)
 endif()
 add_executable(strata_cli_tests ${STRATA_CLI_TEST_SOURCES})
 target_include_directories(strata_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -10,4 +11,6 @@ target_compile_definitions(strata_cli_tests PRIVATE
   STRATA_EXE="$<TARGET_FILE:strata>"
   STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains")
 add_dependencies(strata_cli_tests strata)
-gtest_discover_tests(strata_cli_tests)
+# Passive OpenMP waiting in the strata processes the tests start: on a loaded 2-core machine
+# spinning threads lose their slices (the 5-point kill test took 344 s instead of ~30).
+gtest_discover_tests(strata_cli_tests PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)

@@ -20,8 +20,6 @@
 
 #include "tests/cli/run_strata.h"
 
-extern char** environ;
-
 namespace strata::test {
 namespace {
 
@@ -39,30 +37,6 @@ fs::path Scratch(const std::string& name) {
     fs::remove_all(p);
     fs::create_directories(p);
     return p;
-}
-
-/// `strata ARGS` started in the background, its stdout and stderr into `log`.
-pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
-    std::vector<std::string> all = {STRATA_EXE};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&files, 1, 2);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, STRATA_EXE, &files, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&files);
-    return rc == 0 ? pid : -1;
-}
-
-/// The exit code, or 128 + the signal that ended it (the shell's convention).
-int Wait(pid_t pid) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 /// True once `pid` has exited (it is then reaped: `code` holds Wait's value).
@@ -136,7 +110,8 @@ Reference RunReference(const fs::path& base, const fs::path& out, const fs::path
     Reference r;
     const fs::path ck = base / "ck_reference";
     const auto start = Clock::now();
-    const pid_t pid = Spawn(Args(out, {"--checkpoint", ck.string()}), base / "reference.log");
+    const pid_t pid =
+        SpawnStrata(Args(out, {"--checkpoint", ck.string()}), (base / "reference.log").string());
     EXPECT_GT(pid, 0);
     int code = -1;
     while (!Exited(pid, code)) {
@@ -173,8 +148,8 @@ TEST(CliCheckpoint, KilledAtFiveRandomPointsAndResumedEqualsTheUninterruptedRun)
             const double at =
                 timing.firstCheckpoint + fraction * (timing.firstOutput - timing.firstCheckpoint);
             const auto start = Clock::now();
-            const pid_t pid =
-                Spawn(Args(out, {"--checkpoint", ck.string()}), base / ("killed.log"));
+            const pid_t pid = SpawnStrata(Args(out, {"--checkpoint", ck.string()}),
+                                          (base / "killed.log").string());
             ASSERT_GT(pid, 0);
             int code = -1;
             bool exited = false;
@@ -184,7 +159,7 @@ TEST(CliCheckpoint, KilledAtFiveRandomPointsAndResumedEqualsTheUninterruptedRun)
                 std::this_thread::sleep_for(std::chrono::milliseconds(1));
             if (exited) continue;
             kill(pid, SIGKILL);
-            EXPECT_EQ(Wait(pid), 128 + SIGKILL);
+            EXPECT_EQ(WaitStrata(pid), 128 + SIGKILL);
             killedInSimulation = !fs::exists(out / "heightmap.tif");
         }
         ASSERT_TRUE(killedInSimulation) << "kill " << i << " never fell inside the simulation";
@@ -217,12 +192,13 @@ TEST(CliCheckpoint, SigintKeepsACheckpointNoOutputAndResumesToTheSameOutputs) {
     // Outputs of an earlier run in place: an interrupted run must leave them as they were.
     fs::copy(ref, out, fs::copy_options::recursive);
     const auto before = Files(out);
-    const pid_t pid = Spawn(Args(out, {"--checkpoint", ck.string()}), base / "sigint.log");
+    const pid_t pid =
+        SpawnStrata(Args(out, {"--checkpoint", ck.string()}), (base / "sigint.log").string());
     ASSERT_GT(pid, 0);
     while (!fs::exists(ck / "erode.checkpoint"))
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     kill(pid, SIGINT);
-    EXPECT_EQ(Wait(pid), 130) << Read(base / "sigint.log");
+    EXPECT_EQ(WaitStrata(pid), 130) << Read(base / "sigint.log");
     const std::string log = Read(base / "sigint.log");
     EXPECT_TRUE(Contains(log, "interrupted by SIGINT")) << log;
     EXPECT_TRUE(Contains(log, "--resume " + ck.string())) << log;
@@ -239,12 +215,13 @@ TEST(CliCheckpoint, SigintKeepsACheckpointNoOutputAndResumesToTheSameOutputs) {
 TEST(CliCheckpoint, SigtermStopsWith143AndItsCheckpointRefusesAnotherRun) {
     const fs::path base = Scratch("sigterm");
     const fs::path out = base / "out", ck = base / "ck";
-    const pid_t pid = Spawn(Args(out, {"--checkpoint", ck.string()}), base / "sigterm.log");
+    const pid_t pid =
+        SpawnStrata(Args(out, {"--checkpoint", ck.string()}), (base / "sigterm.log").string());
     ASSERT_GT(pid, 0);
     while (!fs::exists(ck / "erode.checkpoint"))
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     kill(pid, SIGTERM);
-    EXPECT_EQ(Wait(pid), 143) << Read(base / "sigterm.log");
+    EXPECT_EQ(WaitStrata(pid), 143) << Read(base / "sigterm.log");
     EXPECT_TRUE(Files(out).empty()) << "an output or a temporary file was left";
     const std::string file = (ck / "erode.checkpoint").string();
 
