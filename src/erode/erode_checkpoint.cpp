@@ -266,6 +266,48 @@ void ErodeCheckpointer::Write(const Simulation& sim) {
     ++written_;
 }
 
+ResumePoint ReadResumePoint(const ErodeOptions& o) {
+    ResumePoint r;
+    if (o.resumeDir.empty()) return r;
+    r.file = CheckpointFile(o.resumeDir);
+    r.emplace(ReadCheckpoint(r.file));
+    return r;
+}
+
+ErodeOptions ResumedOptions(const ErodeOptions& given, const ResumePoint& resume) {
+    ErodeOptions o = given.output.empty() ? OptionsOfCheckpoint(*resume, resume.file) : given;
+    o.resumeDir = given.resumeDir;
+    o.checkpointDir = given.checkpointDir.empty() ? given.resumeDir : given.checkpointDir;
+    o.interrupted = given.interrupted;
+    return o;
+}
+
+void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume, bool frames) {
+    if (o.checkpointDir.empty()) return;
+    if (frames)
+        throw UsageError("--checkpoint",
+                         "time-lapse frames (sim.frame_interval > 0) cannot be checkpointed yet");
+    const std::string file = CheckpointFile(o.checkpointDir);
+    std::error_code ec;
+    if (!resume && fs::exists(file, ec))
+        throw UsageError("--checkpoint", file +
+                                             " holds the checkpoint of an earlier run: continue "
+                                             "it with --resume " +
+                                             o.checkpointDir + ", or remove it");
+}
+
+void RemoveStaleCheckpointTemps(const std::string& dir) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        if (it->path().filename().string().rfind("erode.tmp-", 0) == 0) fs::remove(it->path(), ec);
+}
+
+void RemoveCheckpoint(const std::string& dir) {
+    std::error_code ec;
+    fs::remove(CheckpointFile(dir), ec);
+    RemoveStaleCheckpointTemps(dir);
+}
+
 double WallSecondsOf(const Checkpoint& c) {
     const std::string text = c.Meta("wall_seconds");
     double wall = 0.0;

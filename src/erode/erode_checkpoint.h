@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include "src/checkpoint/checkpoint_file.h"
@@ -60,5 +61,27 @@ class ErodeCheckpointer {
 
 /// Wall seconds recorded in a checkpoint (what the resumed run had spent before it).
 double WallSecondsOf(const Checkpoint& checkpoint);
+
+/// A checkpoint to resume (empty without --resume), with its file's path for messages.
+struct ResumePoint : std::optional<Checkpoint> {
+    std::string file;
+};
+
+/// The checkpoint of --resume DIR, read and checked (ReadCheckpoint's refusals).
+ResumePoint ReadResumePoint(const ErodeOptions& o);
+
+/// The options of a resumed run: the given ones, or without paths the checkpoint's; its
+/// checkpoints go on into the folder it resumes from unless --checkpoint says otherwise.
+ErodeOptions ResumedOptions(const ErodeOptions& given, const ResumePoint& resume);
+
+/// Refusals before anything runs (UsageError): checkpoints with time-lapse frames (the frame
+/// writer's state is not saved) and a fresh run over an earlier run's checkpoint (it would be
+/// lost).
+void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume, bool frames);
+
+/// Removes the temporary files of checkpoint writes that a kill interrupted.
+void RemoveStaleCheckpointTemps(const std::string& dir);
+/// Removes the checkpoint of a finished run (and stale temporary files) from `dir`.
+void RemoveCheckpoint(const std::string& dir);
 
 }  // namespace strata

@@ -33,58 +33,6 @@ std::string SafeName(std::string s) {
     return s;
 }
 
-/// A checkpoint to resume, with its file's path for messages.
-struct ResumePoint : std::optional<Checkpoint> {
-    std::string file;
-};
-
-ResumePoint ReadResumePoint(const ErodeOptions& o) {
-    ResumePoint r;
-    if (o.resumeDir.empty()) return r;
-    r.file = CheckpointFile(o.resumeDir);
-    r.emplace(ReadCheckpoint(r.file));
-    return r;
-}
-
-/// The options of a resumed run: the given ones, or without paths the checkpoint's; its
-/// checkpoints go on into the folder it resumes from unless --checkpoint says otherwise.
-ErodeOptions ResumedOptions(const ErodeOptions& given, const ResumePoint& resume) {
-    ErodeOptions o = given.output.empty() ? OptionsOfCheckpoint(*resume, resume.file) : given;
-    o.resumeDir = given.resumeDir;
-    o.checkpointDir = given.checkpointDir.empty() ? given.resumeDir : given.checkpointDir;
-    o.interrupted = given.interrupted;
-    return o;
-}
-
-/// Refusals before anything runs: time-lapse frames (their writer's state is not saved) and a
-/// fresh run over an earlier run's checkpoint (it would be lost).
-void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume, bool frames) {
-    if (o.checkpointDir.empty()) return;
-    if (frames)
-        throw UsageError("--checkpoint",
-                         "time-lapse frames (sim.frame_interval > 0) cannot be checkpointed yet");
-    const std::string file = CheckpointFile(o.checkpointDir);
-    std::error_code ec;
-    if (!resume && fs::exists(file, ec))
-        throw UsageError("--checkpoint", file +
-                                             " holds the checkpoint of an earlier run: continue "
-                                             "it with --resume " +
-                                             o.checkpointDir + ", or remove it");
-}
-
-/// Temporary files of checkpoint writes that a kill interrupted (AtomicOutput's names).
-void RemoveStaleCheckpointTemps(const std::string& dir) {
-    std::error_code ec;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-        if (it->path().filename().string().rfind("erode.tmp-", 0) == 0) fs::remove(it->path(), ec);
-}
-
-void RemoveCheckpoint(const std::string& dir) {
-    std::error_code ec;
-    fs::remove(CheckpointFile(dir), ec);
-    RemoveStaleCheckpointTemps(dir);
-}
-
 const char* SignalName(int signal) {
     return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";
 }
