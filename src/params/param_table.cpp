@@ -113,7 +113,7 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.sim.frameInterval; }},
     {"sim.checkpoint_interval", "s",
      "Wall-clock time between checkpoints of a run given --checkpoint DIR (0 = after every "
-     "step); changes no result, so a run may resume with another",
+     "step); changes no simulated result, so a run may resume with another",
      [](SceneConfig& c) -> ParamRef { return &c.sim.checkpointInterval; }},
     {"sim.dissolution", "-", "Erode rock (false: water only)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.dissolution; }},

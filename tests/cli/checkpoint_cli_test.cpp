@@ -236,7 +236,6 @@ TEST(CliCheckpoint, SigtermStopsWith143AndItsCheckpointRefusesAnotherRun) {
                   " --resume " + ck.string());
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_TRUE(Contains(r.output, file + ": checkpoint of another run")) << r.output;
-    // The checkpoint interval changes no result: another one resumes.
     // A fresh run over a checkpoint would lose it.
     r = RunStrata(Join(Args(out, {"--checkpoint", ck.string()})));
     EXPECT_EQ(r.exitCode, 2) << r.output;
@@ -263,6 +262,12 @@ TEST(CliCheckpoint, SigtermStopsWith143AndItsCheckpointRefusesAnotherRun) {
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_TRUE(Contains(r.output, "truncated")) << r.output;
     EXPECT_TRUE(Files(out).empty()) << "a refused resume wrote something";
+
+    // The checkpoint interval changes no result: a resume with another one is this run.
+    r = RunStrata(Join(Args(out, {"--resume", ck.string(), "--set", "sim.checkpoint_interval=1"})));
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out / "heightmap.tif"));
+    EXPECT_FALSE(fs::exists(file)) << "the finished run removes its checkpoint";
 }
 
 TEST(CliCheckpoint, BadCheckpointOptionsAreUsageErrors) {
