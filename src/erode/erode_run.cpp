@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "src/common/atomic_file.h"
 #include "src/common/error.h"
+#include "src/erode/erode_checkpoint.h"
 #include "src/erode/erode_io.h"
 #include "src/erode/erode_plan.h"
 #include "src/erode/lake.h"
@@ -28,6 +31,27 @@ std::string SafeName(std::string s) {
     for (char& c : s)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return s;
+}
+
+const char* SignalName(int signal) {
+    return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";
+}
+
+/// Stops the run between two steps: a final checkpoint when there is a checkpoint folder, then
+/// strata::Interrupted (no output has been written yet).
+[[noreturn]] void StopRun(int signal, const Simulation& sim, ErodeCheckpointer* checkpoints,
+                          const ErodeOptions& o) {
+    std::ostringstream m;
+    m << "interrupted by " << SignalName(signal) << " at step " << sim.stats().steps
+      << " (t = " << sim.time() << " s); nothing was written";
+    if (checkpoints) {
+        checkpoints->Write(sim);
+        m << " but the checkpoint " << checkpoints->file() << ": continue with strata erode "
+          << "--resume " << o.checkpointDir;
+    } else {
+        m << " (--checkpoint DIR keeps a run that is stopped)";
+    }
+    throw Interrupted(signal, m.str());
 }
 
 }  // namespace
@@ -88,8 +112,9 @@ Heightfield LoadErodeTerrain(const ErodeOptions& o, const SceneConfig& config, c
 
 SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& config,
                                 const std::function<void(const Simulation&)>& observe,
-                                const ProgressFn& progress) {
+                                const ProgressFn& progress, const SimulationState* resume) {
     Simulation sim(scene.sim, scene.particles);
+    if (resume) sim.RestoreState(*resume);
     const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
     sim.AdvanceTo(duration, [&](const Simulation& s) {
         if (observe) observe(s);
@@ -182,15 +207,21 @@ std::string ErodeSummary::Text() const {
     return s.str();
 }
 
-ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const MessageFn& message) {
+ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
+                      const MessageFn& message) {
     const auto wallStart = std::chrono::steady_clock::now();
     auto say = [&](const std::string& m) {
         if (message) message(m);
     };
     const ErodeIo& io = ThisBuildsIo();
+    // A resumed run reads its checkpoint first: without paths, its options are the checkpoint's.
+    const ResumePoint resume = ReadResumePoint(given);
+    const ErodeOptions o = resume ? ResumedOptions(given, resume) : given;
     ErodeSummary summary;
     SceneConfig config = ConfigureErode(o);
     const ErodePaths paths = LocateOutputs(o, io);
+    const bool frames = !paths.renderDir.empty() && config.sim.frameInterval > 0;
+    CheckCheckpointOptions(o, resume, frames);
     const Backend backend = ResolveBackend(o.device);
     summary.device = DeviceDescription(backend);
 
@@ -202,13 +233,14 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     }
     if (const std::string lake = ResolveLake(config, terrain); !lake.empty()) say(lake);
     UseAutoSpacingOnInput(config, o.preset, o.overrides, !paths.generated);
-    summary.plan = PlanErode(config, terrain, backend);
+    summary.plan = PlanErode(config, terrain, backend, o.maxMemory);
     say(summary.plan.Text());
     if (paths.generated) fs::create_directories(paths.outDir);
 
     if (progress) progress({"sampling", 0.0, 0.0, config.sim.duration, 0});
     const BuiltScene scene =
-        BuildScene(config, terrain, backend, 0, io.RasterTops(config, terrain));
+        BuildScene(config, terrain, backend, backend == Backend::Cpu ? o.maxMemory : 0,
+                   io.RasterTops(config, terrain));
     summary.counts = scene.counts;
     say(DescribeBuiltScene(scene, config, summary.device));
     for (const std::string& thin : scene.thinLayers)
@@ -216,13 +248,41 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
             std::to_string(scene.lattice.spacing) + " m somewhere: it is sampled coarsely");
 
     const ErodeScene s{config, scene, terrain};
-    const bool frames = !paths.renderDir.empty() && config.sim.frameInterval > 0;
+    const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
+    const ErodeRunIdentity identity = IdentifyRun(o, config, terrain, scene, backend);
+    if (resume) {
+        CheckSameRun(*resume, identity, resume.file);
+        if (resume->state.engine.pos.size() != scene.particles.size())
+            throw Error(resume.file, "checkpoint of another run: it holds " +
+                                         std::to_string(resume->state.engine.pos.size()) +
+                                         " particles, the scene " +
+                                         std::to_string(scene.particles.size()));
+        std::ostringstream m;
+        m << "resuming " << resume.file << " at step " << resume->state.stats.steps
+          << ", t = " << resume->state.stats.time << " of " << duration << " s";
+        say(m.str());
+    }
+    std::optional<ErodeCheckpointer> checkpoints;
+    if (!o.checkpointDir.empty()) {
+        fs::create_directories(o.checkpointDir);
+        RemoveStaleCheckpointTemps(o.checkpointDir);
+        checkpoints.emplace(CheckpointFile(o.checkpointDir), config.sim.checkpointInterval,
+                            identity, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
+    }
+    const auto frameWriter = frames ? io.FrameWriter(paths.renderDir, s, summary.written) : nullptr;
     const SimulationOutcome run = SimulateErode(
-        scene, config, frames ? io.FrameWriter(paths.renderDir, s, summary.written) : nullptr,
-        progress);
+        scene, config,
+        [&](const Simulation& sim) {
+            if (frameWriter) frameWriter(sim);
+            // After the last step the outputs follow at once: no checkpoint, no stop.
+            if (sim.time() >= duration - 1e-9) return;
+            if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
+                StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr, o);
+            if (checkpoints && checkpoints->Due()) checkpoints->Write(sim);
+        },
+        progress, resume ? &resume->state : nullptr);
     summary.steps = run.stats;
 
-    const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
     if (progress) progress({"exporting", 0.0, summary.steps.time, duration, summary.steps.steps});
     ReconstructErode(summary, scene, run);
     summary.config = config;
@@ -231,9 +291,15 @@ ErodeSummary RunErode(const ErodeOptions& o, const ProgressFn& progress, const M
     WriteFileAtomically(paths.stem + ".config.toml", WriteEffectiveConfig(config));
     summary.written.push_back(paths.stem + ".config.toml");
     summary.wallSeconds =
+        (resume ? WallSecondsOf(*resume) : 0.0) +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     WriteFileAtomically(paths.stem + ".summary.txt", summary.Text());
     summary.written.push_back(paths.stem + ".summary.txt");
+    // The run is complete: its checkpoint would only resume what is done.
+    if (checkpoints) RemoveCheckpoint(o.checkpointDir);
+    if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
+        throw Interrupted(signal, std::string(SignalName(signal)) +
+                                      " after the simulation: every output was written whole");
     return summary;
 }
 

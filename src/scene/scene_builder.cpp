@@ -114,6 +114,8 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     if (!(config.sim.cfl > 0 && config.sim.cfl <= 1))
         throw UsageError("sim.cfl", "the CFL number must be in (0, 1]");
     if (!(config.sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
+    if (!(config.sim.checkpointInterval >= 0) || std::isinf(config.sim.checkpointInterval))
+        throw UsageError("sim.checkpoint_interval", "must be a finite number of seconds >= 0");
     ParsePressureSolver(config.sim.solver, "sim.solver");
     ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
     if (!(config.sim.viscosity >= 0)) throw UsageError("sim.viscosity", "must be >= 0");
@@ -364,14 +366,15 @@ BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Bac
     if (have > 0 && scene.counts.bytes + scene.counts.Total() * 64 > have) {
         std::ostringstream m;
         m << "the scene needs " << scene.counts.Total() << " particles ("
-          << scene.counts.bytes / (1 << 20) << " MiB) but " << have / (1 << 20)
-          << " MiB are available on the " << BackendName(backend)
-          << " backend: coarsen sim.spacing or lower sim.erosion_depth";
+          << scene.counts.bytes / (1 << 20) << " MiB) but " << have / (1 << 20) << " MiB "
+          << (memoryLimit ? "are allowed (--max-memory)" : "are available") << " on the "
+          << BackendName(backend) << " backend: coarsen sim.spacing or lower sim.erosion_depth";
         throw Error("scene", m.str());
     }
     scene.lattice = L;
     Sample(config, c, scene.strata, &scene);
     scene.sim.backend = backend;
+    scene.sim.memoryLimitBytes = memoryLimit;
     return scene;
 }
 
