@@ -303,22 +303,12 @@ void RunDamBreakPoint(const SweepOptions& o, RunResult& r) {
     r.simulatedSeconds = r.front.empty() ? 0.0 : r.front.back()[0] / timeScale;
     WriteFileAtomically((fs::path(r.runDir) / "validation.txt").string(),
                         vr.table + vr.Verdict() + "\n");
-    // Particle and step counts travel only in the validation's table: "dam-break: N fluid + M
-    // wall particles, L/d = R, S steps, dt A..B s, ...".
-    size_t fluid = 0, walls = 0;
-    int res = 0;
-    long steps = 0;
-    double dtMin = 0, dtMax = 0;
-    const int got = std::sscanf(vr.table.c_str(),
-                                "dam-break: %zu fluid + %zu wall particles, L/d = %d, %ld "
-                                "steps, dt %lf..%lf",
-                                &fluid, &walls, &res, &steps, &dtMin, &dtMax);
-    if (got >= 4) {
-        r.particles = fluid + walls;
-        r.steps = steps;
-        r.particleStepsPerSecond = double(r.particles) * double(steps) / r.wallSeconds;
-    }
-    if (got == 6) r.dtMin = dtMin, r.dtMax = dtMax;
+    // Counts and time steps come as the validation's figures (ValidationResult::figures).
+    r.particles = size_t(vr.Figure("particles"));
+    r.steps = long(vr.Figure("steps"));
+    r.particleStepsPerSecond = double(r.particles) * double(r.steps) / r.wallSeconds;
+    r.dtMin = vr.Figure("dt_min");
+    r.dtMax = vr.Figure("dt_max");
 }
 
 // --- Errors against the reference ---------------------------------------------------------

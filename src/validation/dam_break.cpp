@@ -149,7 +149,11 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
                  {"max_rel_error_without_offset", worstUnshifted},
                  {"peak_mach", mach},
                  {"front_mach", frontSpeed / c0},
-                 {"gate_offset", kGateOffset}};
+                 {"gate_offset", kGateOffset},
+                 {"particles", double(sim.fluidCount() + sim.solidCount())},
+                 {"steps", double(sim.stats().steps)},
+                 {"dt_min", sim.stats().dtMin},
+                 {"dt_max", sim.stats().dtMax}};
     if (!options.csvPath.empty()) WriteCsv(options.csvPath, "T,Z", series);
     return r;
 }
