@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # strata quick start on Debian 12 (as root): installs what is missing, builds, then
 #   demo: erodes the built-in coastal-arch preset into out/coastal-arch
-#   test: runs the whole test suite through ctest, then the preset, --set, raw and checkpoint
-#         fuzz targets for 15 s each (clang, ASan + UBSan: scripts/fuzz.sh). scripts/sanitize.sh
+#   test: runs the whole test suite through ctest, then the preset, --set, raw, checkpoint and
+#         GDAL fuzz targets for 15 s each (clang, ASan + UBSan: scripts/fuzz.sh). scripts/sanitize.sh
 #         (a CPU test subset under ASan + UBSan) is run by hand: its cold build (~8 min on 2
 #         cores) does not fit CI's budget.
 set -euo pipefail
@@ -15,8 +15,7 @@ case "$mode" in
   demo) exec build/strata erode --preset coastal-arch out/coastal-arch ;;
   test)
     ctest --test-dir build --output-on-failure --parallel "$(nproc)"
-    # fuzz_gdal is left out until its open finding is fixed (tests/fuzz/open-findings/).
-    exec bash scripts/fuzz.sh 15 preset override raw checkpoint
+    exec bash scripts/fuzz.sh 15 preset override raw checkpoint gdal
     ;;
   *) echo "usage: scripts/quickstart.sh demo|test" >&2; exit 2 ;;
 esac

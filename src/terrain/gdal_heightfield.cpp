@@ -12,6 +12,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <numbers>
@@ -274,6 +275,35 @@ CPLStringList CreationOptions(GDALDriver* driver, const std::vector<std::string>
 
 }  // namespace
 
+namespace {
+/// GDAL reads a raster block by block and allocates a whole block first, sized by the file's
+/// header; with INTERLEAVE=PIXEL a block holds every band's samples. A 430-byte fuzzed TIFF
+/// declared 65,529 pixel-interleaved bands in strips of 32,772 x 1 cells, and reading band 1
+/// allocated 4 GiB. Such a block cannot come from the file's own bytes: a block over 256 MiB
+/// that is also over 64x the whole file (DEMs deflate by 2-4x) is refused as malformed before
+/// anything is read.
+void CheckBlockSize(GDALDataset& ds, GDALRasterBand& band, const std::string& what,
+                    const std::string& path) {
+    int bx = 0, by = 0;
+    band.GetBlockSize(&bx, &by);
+    const char* interleave = ds.GetMetadataItem("INTERLEAVE", "IMAGE_STRUCTURE");
+    const bool pixel = interleave != nullptr && EQUAL(interleave, "PIXEL");
+    const double bytes = double(bx) * double(by) *
+                         GDALGetDataTypeSizeBytes(band.GetRasterDataType()) *
+                         (pixel ? ds.GetRasterCount() : 1);
+    VSIStatBufL stat{};
+    const double fileBytes = VSIStatExL(path.c_str(), &stat, VSI_STAT_SIZE_FLAG) == 0
+                                 ? double(stat.st_size)
+                                 : std::numeric_limits<double>::infinity();
+    if (bx > 0 && by > 0 && (bytes <= 256.0 * 1048576.0 || bytes <= 64.0 * fileBytes)) return;
+    throw Error(path, what + " is read in blocks of " + std::to_string(bx) + " x " +
+                          std::to_string(by) + " cells" +
+                          (pixel ? " x " + std::to_string(ds.GetRasterCount()) + " bands" : "") +
+                          " (" + FormatNumber(bytes / 1048576.0, 4) + " MiB each) from a file of " +
+                          FormatNumber(fileBytes, 4) + " bytes: a malformed file");
+}
+}  // namespace
+
 Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOptions& options) {
     const std::string ext = LowerExtension(path);
     if (ext == "r16" || ext == "r32") {
@@ -302,6 +332,8 @@ Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOption
                               std::to_string(ds->GetRasterCount()) + " band(s))");
     }
     GDALRasterBand* band = ds->GetRasterBand(options.band);
+    const std::string bandName = "band " + std::to_string(options.band);
+    CheckBlockSize(*ds, *band, bandName, path);
     const GDALDataType type = band->GetRasterDataType();
     const std::string typeName = GDALGetDataTypeName(type);
     if (GDALDataTypeIsComplex(type)) {

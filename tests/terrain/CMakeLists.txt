@@ -7,5 +7,6 @@ add_executable(strata_terrain_tests
 target_link_libraries(strata_terrain_tests PRIVATE strata_terrain strata_test_support
   GTest::gtest_main)
 target_compile_definitions(strata_terrain_tests PRIVATE
-  STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains")
+  STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains"
+  STRATA_GDAL_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions/gdal")
 gtest_discover_tests(strata_terrain_tests)

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <numbers>
 
@@ -371,6 +373,24 @@ TEST(ReadHeightfield, BadInputsAreErrorsNamingTheFileAndField) {
     options = {};
     options.absurdHeight = -1;
     ExpectReadError(kKagwene, options, "absurdHeight");
+}
+
+// fuzz_gdal's out-of-memory finding: a 430-byte TIFF declaring 65,529 pixel-interleaved bands
+// in strips of 32,772 x 1 cells, for which GDAL allocated a 4 GiB block to read band 1. The
+// kept fuzz input is an 11-byte harness header (flags, extension, band, metres per degree)
+// followed by the file.
+TEST(ReadHeightfield, BlocksNoFileOfThisSizeCouldHoldAreRefusedBeforeReading) {
+    std::string finding;
+    for (const auto& e : std::filesystem::directory_iterator(STRATA_GDAL_FUZZ_REGRESSIONS_DIR))
+        if (e.path().filename().string().rfind("gdal-oom-", 0) == 0) finding = e.path().string();
+    ASSERT_FALSE(finding.empty()) << "the kept fuzz input is missing";
+    std::ifstream in(finding, std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+    ASSERT_GT(bytes.size(), 11u);
+    TempDir dir;
+    const std::string path = dir.File("blocks.tif");
+    std::ofstream(path, std::ios::binary) << bytes.substr(11);
+    ExpectReadError(path, {}, "malformed");
 }
 
 TEST(DescribeHeightfield, NamesSizeCellSizeCrsGeotransformRangeAndNodata) {
