@@ -104,6 +104,19 @@ std::vector<std::string> WindowArguments(const HeightfieldReadOptions& options, 
         if (gt[2] != 0.0 || gt[4] != 0.0) {
             throw Error(path, "projWin needs a north-up geotransform (no rotation); use srcWin");
         }
+        // GDALTranslate sizes its MEM copy from the window in pixels before -epo compares it
+        // with the raster: a degenerate geotransform made a fuzzed window of 129 GB. A window
+        // must span no more pixels than the raster has (one of rounding aside).
+        const auto& w = *options.projWin;  // ulx, uly, lrx, lry
+        const double columns = std::fabs((w[2] - w[0]) / gt[1]);
+        const double rows = std::fabs((w[3] - w[1]) / gt[5]);
+        if (!(columns <= ds.GetRasterXSize() + 1.0) || !(rows <= ds.GetRasterYSize() + 1.0)) {
+            throw Error(path, "projWin spans " + FormatNumber(columns, 6) + " x " +
+                                  FormatNumber(rows, 6) + " pixels of a " +
+                                  std::to_string(ds.GetRasterXSize()) + " x " +
+                                  std::to_string(ds.GetRasterYSize()) +
+                                  " raster: it must lie inside the raster");
+        }
         args.push_back("-projwin");
         for (double v : *options.projWin) args.push_back(FormatNumber(v, 17));
     }
