@@ -12,31 +12,14 @@
 #include "src/common/checksum.h"
 #include "src/common/error.h"
 #include "src/scene/lattice.h"
+#include "tests/core/small_scene.h"
 
 namespace strata {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A small dam break against a dissolving block (determinism_test's scene): every pass runs.
-SimulationConfig SmallScene(Backend backend, PressureSolver solver, HostParticles& particles) {
-    const float d = 0.05f;
-    const Box domain{{0, 0, 0}, {2.0f, 0.4f, 1.0f}};
-    AddLattice(particles, Box{{0, 0, 0}, {0.6f, 0.4f, 0.8f}}, d, ParticleKind::Fluid);
-    AddLattice(particles, Box{{0.7f, 0.1f, 0}, {1.0f, 0.3f, 0.3f}}, d, ParticleKind::Solute, 0,
-               0.0005f);
-    WallFaces faces;
-    faces.yLo = faces.yHi = false;
-    AddBoxWalls(particles, domain, d, 2, faces);
-    SimulationConfig c;
-    c.backend = backend;
-    c.sph = MakeSphParams(d, 4.0f, domain);
-    c.sph.periodicY = true;
-    c.sph.solver = solver;
-    c.dissolution.soluteSpacing = d;
-    c.dissolution.rate = 1.0f;  // soft rock: particles dissolve within the run
-    return c;
-}
+using test::SmallScene;
 
 /// Runs `call`, expecting a strata::Error whose message contains `part`.
 template <class Call>

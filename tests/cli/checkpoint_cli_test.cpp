@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "tests/cli/run_strata.h"
+#include "tests/common/file_tree.h"
 
 namespace strata::test {
 namespace {
@@ -47,18 +48,8 @@ bool Exited(pid_t pid, int& code) {
     return true;
 }
 
-std::string Read(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
-
-/// Every file under `dir`, by relative path, with its bytes.
-std::map<std::string, std::string> Files(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = Read(e.path());
-    return files;
-}
+using test::FileTree;
+using test::ReadBytes;
 
 /// The run summary reports the wall time, the one figure no two runs share.
 std::string WithoutWallTime(const std::string& summary) {
@@ -67,7 +58,7 @@ std::string WithoutWallTime(const std::string& summary) {
 
 /// Every output of `a` and `b`, compared bit for bit (the summary's wall time aside).
 void ExpectSameOutputs(const fs::path& a, const fs::path& b, const std::string& what) {
-    const auto fa = Files(a), fb = Files(b);
+    const auto fa = FileTree(a), fb = FileTree(b);
     ASSERT_FALSE(fa.empty());
     std::vector<std::string> names, otherNames;
     for (const auto& [name, bytes] : fa) names.push_back(name);
@@ -120,7 +111,7 @@ Reference RunReference(const fs::path& base, const fs::path& out, const fs::path
         if (r.firstOutput == 0.0 && fs::exists(out / "heightmap.tif")) r.firstOutput = t;
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    EXPECT_EQ(code, 0) << Read(base / "reference.log");
+    EXPECT_EQ(code, 0) << ReadBytes(base / "reference.log");
     EXPECT_FALSE(fs::exists(ck / "erode.checkpoint")) << "a finished run keeps no checkpoint";
     fs::rename(out, keep);
     return r;
@@ -191,18 +182,18 @@ TEST(CliCheckpoint, SigintKeepsACheckpointNoOutputAndResumesToTheSameOutputs) {
     RunReference(base, out, ref);
     // Outputs of an earlier run in place: an interrupted run must leave them as they were.
     fs::copy(ref, out, fs::copy_options::recursive);
-    const auto before = Files(out);
+    const auto before = FileTree(out);
     const pid_t pid =
         SpawnStrata(Args(out, {"--checkpoint", ck.string()}), (base / "sigint.log").string());
     ASSERT_GT(pid, 0);
     while (!fs::exists(ck / "erode.checkpoint"))
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     kill(pid, SIGINT);
-    EXPECT_EQ(WaitStrata(pid), 130) << Read(base / "sigint.log");
-    const std::string log = Read(base / "sigint.log");
+    EXPECT_EQ(WaitStrata(pid), 130) << ReadBytes(base / "sigint.log");
+    const std::string log = ReadBytes(base / "sigint.log");
     EXPECT_TRUE(Contains(log, "interrupted by SIGINT")) << log;
     EXPECT_TRUE(Contains(log, "--resume " + ck.string())) << log;
-    EXPECT_TRUE(Files(out) == before) << "the interrupted run changed or added an output";
+    EXPECT_TRUE(FileTree(out) == before) << "the interrupted run changed or added an output";
     ASSERT_TRUE(fs::exists(ck / "erode.checkpoint"));
     EXPECT_EQ(std::distance(fs::directory_iterator(ck), fs::directory_iterator()), 1)
         << "a temporary file was left beside the checkpoint";
@@ -221,8 +212,8 @@ TEST(CliCheckpoint, SigtermStopsWith143AndItsCheckpointRefusesAnotherRun) {
     while (!fs::exists(ck / "erode.checkpoint"))
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     kill(pid, SIGTERM);
-    EXPECT_EQ(WaitStrata(pid), 143) << Read(base / "sigterm.log");
-    EXPECT_TRUE(Files(out).empty()) << "an output or a temporary file was left";
+    EXPECT_EQ(WaitStrata(pid), 143) << ReadBytes(base / "sigterm.log");
+    EXPECT_TRUE(FileTree(out).empty()) << "an output or a temporary file was left";
     const std::string file = (ck / "erode.checkpoint").string();
 
     // Another configuration: refused, naming the file and the first line that differs.
@@ -246,7 +237,7 @@ TEST(CliCheckpoint, SigtermStopsWith143AndItsCheckpointRefusesAnotherRun) {
     EXPECT_TRUE(Contains(r.output, "nowhere/erode.checkpoint: no checkpoint here")) << r.output;
 
     // Corrupt and truncated copies.
-    const std::string bytes = Read(file);
+    const std::string bytes = ReadBytes(file);
     const fs::path bad = base / "bad";
     fs::create_directories(bad);
     std::string flipped = bytes;
@@ -261,7 +252,7 @@ TEST(CliCheckpoint, SigtermStopsWith143AndItsCheckpointRefusesAnotherRun) {
     r = RunStrata(Join(Args(out, {"--resume", bad.string()})));
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_TRUE(Contains(r.output, "truncated")) << r.output;
-    EXPECT_TRUE(Files(out).empty()) << "a refused resume wrote something";
+    EXPECT_TRUE(FileTree(out).empty()) << "a refused resume wrote something";
 
     // The checkpoint interval changes no result: a resume with another one is this run.
     r = RunStrata(Join(Args(out, {"--resume", ck.string(), "--set", "sim.checkpoint_interval=1"})));

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "tests/cli/run_strata.h"
+#include "tests/common/file_tree.h"
 
 namespace strata::test {
 namespace {
@@ -28,17 +29,8 @@ bool Contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
 
-std::string Read(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
-
-std::map<std::string, std::string> Files(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = Read(e.path());
-    return files;
-}
+using test::FileTree;
+using test::ReadBytes;
 
 TEST(CliLimits, MaxMemoryBelowThePlanIsRefusedWithTheFiguresAndNothingWritten) {
     const fs::path out = Scratch("memory") / "out";
@@ -71,7 +63,7 @@ TEST(CliLimits, AWriteThatFailsPartWayNamesTheFileAndKeepsThePreviousOne) {
          {std::pair<rlim_t, std::string>{1024, "heightmap.tif"}, {32 * 1024, "solid.vdb"}}) {
         SCOPED_TRACE(name);
         std::ofstream(out / name, std::ios::binary | std::ios::trunc) << "the previous " << name;
-        const auto before = Files(out);
+        const auto before = FileTree(out);
         const std::string log = (base / "limited.log").string();
         const pid_t pid =
             SpawnStrata({"-q", "erode", "--preset", "coastal-arch", "--set", "sim.spacing=0.8",
@@ -79,10 +71,10 @@ TEST(CliLimits, AWriteThatFailsPartWayNamesTheFileAndKeepsThePreviousOne) {
                         log, limit);
         ASSERT_GT(pid, 0);
         const int code = WaitStrata(pid);
-        const std::string said = Read(log);
+        const std::string said = ReadBytes(log);
         EXPECT_EQ(code, 1) << said;
         EXPECT_TRUE(Contains(said, "strata: error: " + (out / name).string() + ": ")) << said;
-        const auto after = Files(out);
+        const auto after = FileTree(out);
         EXPECT_EQ(after.at(name), "the previous " + name) << "the failed write replaced it";
         for (const auto& [file, bytes] : after) {
             EXPECT_TRUE(before.count(file)) << file << ": a file the failed run left behind";

@@ -8,30 +8,12 @@
 
 #include "cuda/simulation.h"
 #include "src/scene/lattice.h"
+#include "tests/core/small_scene.h"
 
 namespace strata {
 namespace {
 
-/// A small dam break with a dissolving block: exercises every pass of the step.
-SimulationConfig SmallScene(Backend backend, PressureSolver solver, HostParticles& particles) {
-    const float d = 0.05f;
-    const Box domain{{0, 0, 0}, {2.0f, 0.4f, 1.0f}};
-    AddLattice(particles, Box{{0, 0, 0}, {0.6f, 0.4f, 0.8f}}, d, ParticleKind::Fluid);
-    AddLattice(particles, Box{{0.7f, 0.1f, 0}, {1.0f, 0.3f, 0.3f}}, d, ParticleKind::Solute, 0,
-               0.0005f);
-    WallFaces faces;
-    faces.yLo = faces.yHi = false;
-    AddBoxWalls(particles, domain, d, 2, faces);
-    SimulationConfig c;
-    c.backend = backend;
-    c.sph = MakeSphParams(d, 4.0f, domain);
-    c.sph.periodicY = true;
-    c.sph.solver = solver;
-    c.dissolution.soluteSpacing = d;
-    // Soft rock, fast: faces recede ~1 m/s once wetted, so particles dissolve within the run.
-    c.dissolution.rate = 1.0f;
-    return c;
-}
+using test::SmallScene;
 
 HostParticles RunSteps(Backend backend, int steps, PressureSolver solver) {
     HostParticles p;
