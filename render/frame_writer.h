@@ -3,6 +3,8 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "render/color_volume.h"
 #include "render/image.h"
@@ -20,6 +22,9 @@ class TimeLapseWriter {
     /// simulated time (<= 0: every Update call).
     TimeLapseWriter(std::string directory, RenderOptions options, double intervalSeconds);
 
+    /// Whether Update at `simSeconds` renders a frame (a caller may skip making the terrain).
+    bool Due(double simSeconds) const;
+
     /// Call after each simulation step: renders the next frame if `simSeconds` has reached
     /// the next multiple of the interval. Returns the path written, or nothing.
     std::optional<std::string> Update(double simSeconds, const Heightfield& terrain,
@@ -34,6 +39,15 @@ class TimeLapseWriter {
     /// The next frame number Update will write.
     int NextFrame() const { return nextFrame_; }
 
+    /// What the writer keeps between frames (the next frame's time and number, what the first
+    /// frame fixed), as text lines of exact numbers: a writer given it by RestoreState, in
+    /// another process too (a resumed run), writes the frames this one would have written.
+    std::string SaveState() const;
+    /// Goes on from SaveState's `state`; throws strata::Error(source) when it is not one.
+    /// Removes the temporary files of frames whose writing a kill interrupted (the frame is
+    /// written again), so the directory holds the frames alone.
+    void RestoreState(std::string_view state, const std::string& source);
+
     /// DIR/frame_%05d.png.
     static std::string FramePath(const std::string& directory, int frame);
 
@@ -43,9 +57,9 @@ class TimeLapseWriter {
     double interval_;
     double nextTime_ = 0.0;
     int nextFrame_ = 0;
-    std::optional<Bounds> frame_;
-    float skirtBase_ = 0.0f;
-    ColorFn ramp_;
+    std::optional<Bounds> frame_;            ///< the camera's box, from the first frame
+    float skirtBase_ = 0.0f;                 ///< from the first frame's height range
+    std::pair<float, float> heights_{0, 0};  ///< the default colour ramp's range (first frame)
 };
 
 }  // namespace strata::render

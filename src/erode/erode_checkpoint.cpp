@@ -242,11 +242,13 @@ ErodeOptions OptionsOfCheckpoint(const Checkpoint& c, const std::string& file) {
 }
 
 ErodeCheckpointer::ErodeCheckpointer(std::string file, double interval, ErodeRunIdentity identity,
-                                     double wallBefore, Clock::time_point start)
+                                     double wallBefore, Clock::time_point start,
+                                     const ErodeFrames* frames)
     : file_(std::move(file)),
       interval_(interval),
       identity_(std::move(identity)),
       wallBefore_(wallBefore),
+      frames_(frames),
       start_(start),
       last_(Clock::now()) {}
 
@@ -260,6 +262,7 @@ void ErodeCheckpointer::Write(const Simulation& sim) {
     c.meta = {{"backend", identity_.backend}, {"config", identity_.config},
               {"scene", identity_.sceneHash}, {"options", identity_.options},
               {"cwd", identity_.cwd},         {"wall_seconds", FormatDouble(wall)}};
+    if (frames_) c.meta.emplace_back("frames", frames_->State());
     c.state = sim.SaveState();
     WriteCheckpoint(file_, c);
     last_ = Clock::now();
@@ -282,11 +285,8 @@ ErodeOptions ResumedOptions(const ErodeOptions& given, const ResumePoint& resume
     return o;
 }
 
-void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume, bool frames) {
+void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume) {
     if (o.checkpointDir.empty()) return;
-    if (frames)
-        throw UsageError("--checkpoint",
-                         "time-lapse frames (sim.frame_interval > 0) cannot be checkpointed yet");
     const std::string file = CheckpointFile(o.checkpointDir);
     std::error_code ec;
     if (!resume && fs::exists(file, ec))
@@ -294,6 +294,15 @@ void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume, bo
                                              " holds the checkpoint of an earlier run: continue "
                                              "it with --resume " +
                                              o.checkpointDir + ", or remove it");
+}
+
+void ResumeFrames(ErodeFrames& frames, const ResumePoint& resume, const MessageFn& say) {
+    const std::string state = resume->Meta("frames");
+    if (!state.empty())
+        frames.Restore(state, resume.file);
+    else if (say)
+        say("the checkpoint's run wrote no time-lapse frames: this run's begin at t = " +
+            FormatDouble(resume->state.stats.time) + " s, numbered from 0");
 }
 
 void RemoveStaleCheckpointTemps(const std::string& dir) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "src/checkpoint/checkpoint_file.h"
+#include "src/erode/erode_io.h"
 #include "src/erode/erode_run.h"
 
 namespace strata {
@@ -43,8 +44,9 @@ class ErodeCheckpointer {
   public:
     using Clock = std::chrono::steady_clock;
     /// `wallBefore`: wall seconds the run spent before `start` (earlier runs it resumes).
+    /// `frames`: the run's time-lapse writer, whose state each checkpoint carries (or nullptr).
     ErodeCheckpointer(std::string file, double interval, ErodeRunIdentity identity,
-                      double wallBefore, Clock::time_point start);
+                      double wallBefore, Clock::time_point start, const ErodeFrames* frames);
     bool Due() const;
     void Write(const Simulation& sim);
     const std::string& file() const { return file_; }
@@ -55,6 +57,7 @@ class ErodeCheckpointer {
     double interval_;
     ErodeRunIdentity identity_;
     double wallBefore_;
+    const ErodeFrames* frames_;
     Clock::time_point start_, last_;
     int written_ = 0;
 };
@@ -74,10 +77,14 @@ ResumePoint ReadResumePoint(const ErodeOptions& o);
 /// checkpoints go on into the folder it resumes from unless --checkpoint says otherwise.
 ErodeOptions ResumedOptions(const ErodeOptions& given, const ResumePoint& resume);
 
-/// Refusals before anything runs (UsageError): checkpoints with time-lapse frames (the frame
-/// writer's state is not saved) and a fresh run over an earlier run's checkpoint (it would be
-/// lost).
-void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume, bool frames);
+/// The refusal before anything runs (UsageError) of a fresh run over an earlier run's
+/// checkpoint (it would be lost).
+void CheckCheckpointOptions(const ErodeOptions& o, const ResumePoint& resume);
+
+/// Hands `frames` the time-lapse state of the run `resume` continues. A checkpoint without one
+/// (its run wrote no frames: no --render, or a build without renders) leaves the writer fresh:
+/// its frames begin at the resumed time, numbered from 0, as `say` tells.
+void ResumeFrames(ErodeFrames& frames, const ResumePoint& resume, const MessageFn& say);
 
 /// Removes the temporary files of checkpoint writes that a kill interrupted.
 void RemoveStaleCheckpointTemps(const std::string& dir);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,21 @@ struct ErodeScene {
     const SceneConfig& config;
     const BuiltScene& scene;
     const Heightfield& terrain;  ///< the input (or generated) terrain
+};
+
+/// Time-lapse frames of a running simulation: one every sim.frame_interval of simulated time,
+/// each path added to the `written` list the writer was made with.
+class ErodeFrames {
+  public:
+    virtual ~ErodeFrames() = default;
+    /// After every step: renders the frame that is due, if one is.
+    virtual void Observe(const Simulation& sim) = 0;
+    /// What the writer keeps between frames, as the text a checkpoint carries.
+    virtual std::string State() const = 0;
+    /// Goes on from State()'s text of the run being resumed, whose earlier frames are added to
+    /// `written` (as paths in this writer's folder); throws strata::Error(source) for a text
+    /// that is no writer state.
+    virtual void Restore(const std::string& state, const std::string& source) = 0;
 };
 
 class ErodeIo {
@@ -47,9 +63,9 @@ class ErodeIo {
                               const ErodeScene& s, const ErodedSurface& eroded,
                               const Heightfield& after,
                               std::vector<std::string>& written) const = 0;
-    /// A per-step observer writing time-lapse frames into `dir` every sim.frame_interval.
-    virtual std::function<void(const Simulation&)> FrameWriter(
-        const std::string& dir, const ErodeScene& s, std::vector<std::string>& written) const = 0;
+    /// The time-lapse frames of the run, into `dir` (nullptr where the build renders none).
+    virtual std::unique_ptr<ErodeFrames> FrameWriter(const std::string& dir, const ErodeScene& s,
+                                                     std::vector<std::string>& written) const = 0;
 };
 
 /// The reader and writers of this build.

@@ -43,9 +43,9 @@ class CoreOnlyIo final : public ErodeIo {
                       std::vector<std::string>&) const override {
         throw UsageError(dir, "this strata was built without OSMesa (STRATA_CORE_ONLY)");
     }
-    std::function<void(const Simulation&)> FrameWriter(const std::string&, const ErodeScene&,
-                                                       std::vector<std::string>&) const override {
-        return {};
+    std::unique_ptr<ErodeFrames> FrameWriter(const std::string&, const ErodeScene&,
+                                             std::vector<std::string>&) const override {
+        return nullptr;
     }
 };
 

@@ -35,6 +35,48 @@ render::ColorFn StrataColour(const ErodeScene& s) {
     };
 }
 
+/// The eroded surface, strata-coloured, in DIR/frames/ every sim.frame_interval.
+class ErodeTimeLapse final : public ErodeFrames {
+  public:
+    ErodeTimeLapse(const std::string& dir, const ErodeScene& s, std::vector<std::string>& written)
+        : s_(s),
+          written_(written),
+          colour_(StrataColour(s)),
+          dir_((fs::path(dir) / "frames").string()),
+          frames_(dir_, View(s), s.config.sim.frameInterval) {}
+
+    void Observe(const Simulation& sim) override {
+        // The eroded surface costs a reconstruction: only for a frame that is due.
+        if (!frames_.Due(sim.time())) return;
+        const ErodedSurface now = ComputeErodedSurface(s_.scene, sim.Snapshot());
+        if (auto path = frames_.Update(sim.time(), ErodedHeightfield(s_.terrain, now), colour_))
+            written_.push_back(*path);
+    }
+    std::string State() const override { return frames_.SaveState(); }
+    void Restore(const std::string& state, const std::string& source) override {
+        frames_.RestoreState(state, source);
+        for (int frame = 0; frame < frames_.NextFrame(); ++frame)
+            written_.push_back(render::TimeLapseWriter::FramePath(dir_, frame));
+    }
+
+  private:
+    static render::RenderOptions View(const ErodeScene& s) {
+        render::RenderOptions view;
+        view.width = 640;
+        view.height = 480;
+        view.camera.azimuthDeg = 210.0;
+        view.camera.elevationDeg = 30.0;
+        view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
+        return view;
+    }
+
+    const ErodeScene& s_;
+    std::vector<std::string>& written_;
+    render::ColorFn colour_;
+    std::string dir_;  ///< before frames_, which is made from it
+    render::TimeLapseWriter frames_;
+};
+
 class FullIo final : public ErodeIo {
   public:
     bool WritesSolids() const override { return true; }
@@ -129,27 +171,9 @@ class FullIo final : public ErodeIo {
         WriteErodeRenders(dir, r, written);
     }
 
-    std::function<void(const Simulation&)> FrameWriter(
-        const std::string& dir, const ErodeScene& s,
-        std::vector<std::string>& written) const override {
-        render::RenderOptions view;
-        view.width = 640;
-        view.height = 480;
-        view.camera.azimuthDeg = 210.0;
-        view.camera.elevationDeg = 30.0;
-        view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
-        const double interval = s.config.sim.frameInterval;
-        auto frames = std::make_shared<render::TimeLapseWriter>((fs::path(dir) / "frames").string(),
-                                                                view, interval);
-        auto next = std::make_shared<double>(0.0);
-        const render::ColorFn colour = StrataColour(s);
-        return [frames, next, interval, colour, &s, &written](const Simulation& sim) {
-            if (sim.time() < *next) return;
-            *next += interval;
-            const ErodedSurface now = ComputeErodedSurface(s.scene, sim.Snapshot());
-            if (auto path = frames->Update(sim.time(), ErodedHeightfield(s.terrain, now), colour))
-                written.push_back(*path);
-        };
+    std::unique_ptr<ErodeFrames> FrameWriter(const std::string& dir, const ErodeScene& s,
+                                             std::vector<std::string>& written) const override {
+        return std::make_unique<ErodeTimeLapse>(dir, s, written);
     }
 };
 

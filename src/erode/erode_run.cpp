@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -38,16 +39,17 @@ const char* SignalName(int signal) {
 }
 
 /// Stops the run between two steps: a final checkpoint when there is a checkpoint folder, then
-/// strata::Interrupted (no output has been written yet).
+/// strata::Interrupted (nothing but time-lapse frames has been written yet).
 [[noreturn]] void StopRun(int signal, const Simulation& sim, ErodeCheckpointer* checkpoints,
-                          const ErodeOptions& o) {
+                          bool frames, const ErodeOptions& o) {
     std::ostringstream m;
     m << "interrupted by " << SignalName(signal) << " at step " << sim.stats().steps
-      << " (t = " << sim.time() << " s); nothing was written";
+      << " (t = " << sim.time() << " s); nothing was written"
+      << (frames ? " but time-lapse frames" : "");
     if (checkpoints) {
         checkpoints->Write(sim);
-        m << " but the checkpoint " << checkpoints->file() << ": continue with strata erode "
-          << "--resume " << o.checkpointDir;
+        m << (frames ? " and" : " but") << " the checkpoint " << checkpoints->file()
+          << ": continue with strata erode --resume " << o.checkpointDir;
     } else {
         m << " (--checkpoint DIR keeps a run that is stopped)";
     }
@@ -221,7 +223,7 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
     SceneConfig config = ConfigureErode(o);
     const ErodePaths paths = LocateOutputs(o, io);
     const bool frames = !paths.renderDir.empty() && config.sim.frameInterval > 0;
-    CheckCheckpointOptions(o, resume, frames);
+    CheckCheckpointOptions(o, resume);
     const Backend backend = ResolveBackend(o.device);
     summary.device = DeviceDescription(backend);
 
@@ -262,22 +264,25 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
           << ", t = " << resume->state.stats.time << " of " << duration << " s";
         say(m.str());
     }
+    const std::unique_ptr<ErodeFrames> frameWriter =
+        frames ? io.FrameWriter(paths.renderDir, s, summary.written) : nullptr;
+    if (frameWriter && resume) ResumeFrames(*frameWriter, resume, say);
     std::optional<ErodeCheckpointer> checkpoints;
     if (!o.checkpointDir.empty()) {
         fs::create_directories(o.checkpointDir);
         RemoveStaleCheckpointTemps(o.checkpointDir);
         checkpoints.emplace(CheckpointFile(o.checkpointDir), config.sim.checkpointInterval,
-                            identity, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
+                            identity, resume ? WallSecondsOf(*resume) : 0.0, wallStart,
+                            frameWriter.get());
     }
-    const auto frameWriter = frames ? io.FrameWriter(paths.renderDir, s, summary.written) : nullptr;
     const SimulationOutcome run = SimulateErode(
         scene, config,
         [&](const Simulation& sim) {
-            if (frameWriter) frameWriter(sim);
+            if (frameWriter) frameWriter->Observe(sim);
             // After the last step the outputs follow at once: no checkpoint, no stop.
             if (sim.time() >= duration - 1e-9) return;
             if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
-                StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr, o);
+                StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr, frames, o);
             if (checkpoints && checkpoints->Due()) checkpoints->Write(sim);
         },
         progress, resume ? &resume->state : nullptr);

@@ -1,7 +1,7 @@
 // `strata erode --checkpoint / --resume` from the command line (issue 18's targets): killed with
 // SIGKILL at 5 random points and resumed, every output equals the uninterrupted run's bit for
-// bit; SIGINT and SIGTERM stop with 130 / 143, a checkpoint and no output; checkpoints of
-// another run, corrupt ones and missing ones are refused by name.
+// bit, time-lapse frames too; SIGINT and SIGTERM stop with 130 / 143, a checkpoint and no
+// output; checkpoints of another run, corrupt ones and missing ones are refused by name.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -261,16 +261,61 @@ TEST(CliCheckpoint, SigtermStopsWith143AndItsCheckpointRefusesAnotherRun) {
     EXPECT_FALSE(fs::exists(file)) << "the finished run removes its checkpoint";
 }
 
+// Time-lapse frames: a third of the scene's time (2 s, 400 steps), a frame every 0.4 s (6).
+const std::vector<std::string> kFrames = {"--set", "sim.duration=2", "--set",
+                                          "sim.frame_interval=0.4"};
+
+std::vector<std::string> FrameArgs(const fs::path& out, std::vector<std::string> extra) {
+    extra.insert(extra.end(), kFrames.begin(), kFrames.end());
+    return Args(out, extra);
+}
+
+TEST(CliCheckpoint, KilledOrStoppedWithFramesAndResumedWritesTheUninterruptedRunsFrames) {
+    const fs::path base = Scratch("frames");
+    const fs::path out = base / "out", ref = base / "reference", frames = out / "render/frames";
+    // The uninterrupted run, without checkpoints.
+    RunResult r = RunStrata(Join(FrameArgs(out, {})));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    fs::rename(out, ref);
+    ASSERT_TRUE(fs::exists(ref / "render/frames/frame_00005.png"));
+    ASSERT_FALSE(fs::exists(ref / "render/frames/frame_00006.png"));
+    for (const int signal : {SIGKILL, SIGINT}) {
+        const std::string what = signal == SIGKILL ? "SIGKILL" : "SIGINT";
+        const fs::path ck = base / ("ck_" + what);
+        fs::remove_all(out);
+        const pid_t pid =
+            SpawnStrata(FrameArgs(out, {"--checkpoint", ck.string()}), (base / "run.log").string());
+        ASSERT_GT(pid, 0);
+        // Stopped after frame 2 (t = 0.8 s) and a checkpoint.
+        int code = -1;
+        bool exited = false;
+        while (!(exited = Exited(pid, code)) &&
+               !(fs::exists(frames / "frame_00002.png") && fs::exists(ck / "erode.checkpoint")))
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        ASSERT_FALSE(exited) << what << ": the run ended first\n" << ReadBytes(base / "run.log");
+        kill(pid, signal);
+        EXPECT_EQ(WaitStrata(pid), signal == SIGKILL ? 128 + SIGKILL : 130) << what;
+        if (signal == SIGINT) {
+            EXPECT_TRUE(Contains(ReadBytes(base / "run.log"),
+                                 "nothing was written but time-lapse frames and the checkpoint"))
+                << ReadBytes(base / "run.log");
+        }
+        ASSERT_FALSE(fs::exists(out / "heightmap.tif")) << what << " fell after the simulation";
+        for (const char* frame : {"frame_00000.png", "frame_00001.png", "frame_00002.png"})
+            EXPECT_TRUE(ReadBytes(frames / frame) == ReadBytes(ref / "render/frames" / frame))
+                << what << ": " << frame << " before the resume";
+        r = RunStrata(Join(FrameArgs(out, {"--resume", ck.string()})));
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        ExpectSameOutputs(ref, out, "frames, resumed after " + what);
+    }
+}
+
 TEST(CliCheckpoint, BadCheckpointOptionsAreUsageErrors) {
     const fs::path base = Scratch("options");
     RunResult r = RunStrata(Join(Args(base / "out", {"--checkpoint", (base / "ck").string(),
                                                      "--set", "sim.checkpoint_interval=-1"})));
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_TRUE(Contains(r.output, "sim.checkpoint_interval")) << r.output;
-    r = RunStrata(Join(Args(
-        base / "out", {"--checkpoint", (base / "ck").string(), "--set", "sim.frame_interval=1"})));
-    EXPECT_EQ(r.exitCode, 2) << r.output;
-    EXPECT_TRUE(Contains(r.output, "time-lapse frames")) << r.output;
     r = RunStrata("erode --checkpoint " + (base / "ck").string());
     EXPECT_EQ(r.exitCode, 2) << r.output;
     EXPECT_TRUE(Contains(r.output, "no output given")) << r.output;
