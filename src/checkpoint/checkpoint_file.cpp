@@ -145,8 +145,6 @@ std::string FileError(const std::string& what) { return what + ": " + std::strer
 
 }  // namespace
 
-const char* StrataVersion() { return STRATA_VERSION; }
-
 std::string Checkpoint::Meta(std::string_view key) const {
     for (const auto& [k, v] : meta)
         if (k == key) return v;
@@ -219,9 +217,14 @@ Checkpoint DecodeCheckpoint(std::string_view bytes, const std::string& file) {
     Reader r(bytes.substr(kHeaderBytes, size_t(payloadBytes)), file);
     Checkpoint c;
     c.strataVersion = r.Text("the strata version");
+    // Another commit's solver may take other steps, so only the same stamp resumes. Builds of
+    // an unknown commit (no git: a source tarball) all carry "unknown": one resumes another's
+    // checkpoints of the same version, as the version alone was the stamp before commits, but
+    // never a known commit's, nor the other way round.
     if (c.strataVersion != StrataVersion())
         throw Error(file, "checkpoint written by strata " + c.strataVersion + ", this is strata " +
-                              StrataVersion() + ": a run resumes only with the strata it began");
+                              StrataVersion() +
+                              ": a run resumes only with the strata build it began with");
     const uint32_t metaCount = r.Value<uint32_t>("the run's description");
     for (uint32_t i = 0; i < metaCount; ++i) {
         std::string key = r.Text("the run's description");

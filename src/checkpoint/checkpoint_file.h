@@ -9,17 +9,16 @@
 #include <vector>
 
 #include "cuda/simulation.h"
+#include "src/common/version.h"
 
 namespace strata {
 
 /// Bumped whenever the layout below changes: a file of another format is refused, not guessed.
 constexpr uint32_t kCheckpointFormat = 1;
 
-/// The version of strata this build is (CMake's project version).
-const char* StrataVersion();
-
 struct Checkpoint {
-    std::string strataVersion = StrataVersion();  ///< who wrote it (refused by any other)
+    /// The build that wrote it (version and commit: refused by any other build).
+    std::string strataVersion = StrataVersion();
     /// What the run was, as named texts (the caller's keys: config, options, backend, ...).
     std::vector<std::pair<std::string, std::string>> meta;
     SimulationState state;
@@ -30,11 +29,12 @@ struct Checkpoint {
 
 /// The file's bytes. Layout (little-endian): "STRATACK", u32 format, u32 0x01020304 (byte
 /// order), u64 payload size, payload, u32 CRC-32 of everything before it. The payload: the
-/// strata version, the meta texts, the step statistics and flags, then the engine's arrays.
+/// strata version stamp, the meta texts, the step statistics and flags, then the engine's arrays.
 std::string EncodeCheckpoint(const Checkpoint& checkpoint);
 /// Parses and checks `bytes` read from `file`: anything but a whole, uncorrupted checkpoint of
-/// this format and this strata version (a short file, another format, a checksum mismatch,
-/// particle arrays that are not one consistent particle set) throws strata::Error(file, what).
+/// this format and this strata build (StrataVersion: version and commit; a short file, another
+/// format, a checksum mismatch, particle arrays that are not one consistent particle set)
+/// throws strata::Error(file, what).
 Checkpoint DecodeCheckpoint(std::string_view bytes, const std::string& file);
 
 /// Writes `checkpoint` to `path` atomically (temporary file, fsync, rename, fsync of the

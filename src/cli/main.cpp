@@ -5,6 +5,7 @@
 
 #include "src/cli/commands.h"
 #include "src/common/error.h"
+#include "src/common/version.h"
 
 namespace {
 /// GDAL's single-dash long options (-of, -co, -srcwin, -projwin) are spelled with two dashes
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
     CLI::App app{
         "strata: erosion of layered rock strata by SPH water (collision-energy dissolution)"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("strata ") + strata::StrataVersion(),
+                         "The version and the git commit of this build");
     strata::cli::GlobalOptions global;
     app.add_flag("-q,--quiet", global.quiet, "No progress output");
     app.fallthrough();  // -q also after the subcommand (strata erode -q ...), as GDAL's tools

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <numeric>
+#include <regex>
 
 #include "src/checkpoint/checkpoint_file.h"
 #include "src/common/checksum.h"
@@ -216,6 +217,40 @@ TEST(CheckpointFormat, AnotherFormatOrStrataVersionIsRefusedByName) {
                         "written by strata 0.0.9, this is strata " + std::string(StrataVersion()));
     ExpectErrorContains([&] { DecodeCheckpoint("STRATAXX" + bytes.substr(8), "x.ck"); },
                         "x.ck: not a strata checkpoint");
+}
+
+TEST(CheckpointFormat, TheStampNamesTheCommit) {
+    const std::string commit = StrataCommit();
+    EXPECT_TRUE(std::regex_match(commit, std::regex("unknown|[0-9a-f]{12,}(-dirty-[0-9a-f]{8})?")))
+        << commit;
+    const std::string stamp = StrataVersion();
+    EXPECT_EQ(stamp.substr(stamp.find(" (commit ")), " (commit " + commit + ")") << stamp;
+}
+
+/// This build's stamp with `commit` in place of its own.
+std::string StampOfCommit(const std::string& commit) {
+    const std::string stamp = StrataVersion(), open = " (commit ";
+    return stamp.substr(0, stamp.find(open)) + open + commit + ")";
+}
+
+TEST(CheckpointFormat, ACheckpointOfAnotherCommitIsRefusedNamingBothBuilds) {
+    const std::string commit = StrataCommit();
+    const std::string clean = commit.substr(0, commit.find("-dirty-"));
+    // Another commit; this commit clean and with other uncommitted changes; a build without git.
+    // Each is refused unless it is this build's own stamp.
+    for (const std::string& other :
+         {std::string("0123456789ab"), clean, clean + "-dirty-01234567", std::string("unknown")}) {
+        Checkpoint c = SmallCheckpoint();
+        c.strataVersion = StampOfCommit(other);
+        if (other == commit) continue;
+        ExpectErrorContains([&] { DecodeCheckpoint(EncodeCheckpoint(c), "c.ck"); },
+                            "c.ck: checkpoint written by strata " + c.strataVersion +
+                                ", this is strata " + StrataVersion() +
+                                ": a run resumes only with the strata build it began with");
+    }
+    Checkpoint same = SmallCheckpoint();
+    same.strataVersion = StampOfCommit(commit);
+    EXPECT_NO_THROW(DecodeCheckpoint(EncodeCheckpoint(same), "c.ck"));
 }
 
 TEST(CheckpointFormat, ParticleSetsThatAreNoneAreRefused) {

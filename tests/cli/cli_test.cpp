@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,13 @@ TEST(Cli, HelpExitsZero) {
     const RunResult r = RunStrata("--help");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(Contains(r.output, "presets")) << r.output;
+}
+
+TEST(Cli, VersionNamesTheCommitOfTheBuild) {
+    const RunResult r = RunStrata("--version");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(std::regex_match(r.output, std::regex("strata [0-9.]+ \\(commit [0-9a-z-]+\\)\n")))
+        << r.output;
 }
 
 TEST(Cli, NoSubcommandIsAUsageError) {

@@ -4,6 +4,7 @@
 // the regular build replays the seed corpus and every kept regression (fuzz_replay_test.cpp).
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace strata::fuzz {
@@ -18,9 +19,11 @@ void FuzzOverride(std::string_view data);
 /// A header (raw_fuzz.cpp) with the format, size and read settings, then the raw file's bytes.
 void FuzzRaw(std::string_view data);
 
-/// Byte 0, bit 0: recompute the trailing CRC-32 first; the rest is a checkpoint file
-/// (DecodeCheckpoint).
+/// Byte 0, bit 1: put this build's version stamp in place of the file's; bit 0: then recompute
+/// the trailing CRC-32; the rest is a checkpoint file (DecodeCheckpoint).
 void FuzzCheckpoint(std::string_view data);
+/// The checkpoint file FuzzCheckpoint decodes from `data` ("" for empty data).
+std::string FuzzedCheckpointFile(std::string_view data);
 
 /// A header (gdal_fuzz.cpp) with the read options and extension, then the raster file's bytes,
 /// read through /vsimem/ by ReadHeightfield. Only in the full build (GDAL).

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "src/checkpoint/checkpoint_file.h"
 #include "tests/fuzz/fuzz_entries.h"
 
 namespace strata::fuzz {
@@ -64,6 +65,15 @@ TEST(FuzzReplay, RawCorpusAndRegressions) {
 TEST(FuzzReplay, CheckpointCorpusAndRegressions) {
     Replay("corpus", "checkpoint", FuzzCheckpoint);
     Replay("regressions", "checkpoint", FuzzCheckpoint);
+}
+
+// Restamped for this build, the seeds of whole checkpoints decode: the fuzzer's mutations start
+// past the version check, whatever commit it was built from.
+TEST(FuzzReplay, CheckpointSeedsReachPastTheVersionCheck) {
+    for (const char* seed : {"wcsph", "dfsph"}) {
+        const fs::path file = fs::path(STRATA_FUZZ_DIR) / "corpus/checkpoint" / seed;
+        EXPECT_NO_THROW(DecodeCheckpoint(FuzzedCheckpointFile(Contents(file)), file.string()));
+    }
 }
 
 #ifdef STRATA_FUZZ_GDAL

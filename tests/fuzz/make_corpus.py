@@ -116,11 +116,12 @@ def checkpoints():
         head = b"STRATACK" + struct.pack("<IIQ", 1, 0x01020304, len(payload)) + payload
         return head + struct.pack("<I", zlib.crc32(head))
 
-    put("checkpoint", "wcsph", bytes([0]) + checkpoint(4, False))
-    put("checkpoint", "dfsph", bytes([0]) + checkpoint(3, True))
-    put("checkpoint", "resealed-duplicate-id", bytes([1]) + checkpoint(3, False, ids=[0, 2, 2]))
+    # Byte 0 (checkpoint_fuzz.cpp): 2 = restamp with the fuzzed build's stamp, 1 = reseal.
+    put("checkpoint", "wcsph", bytes([3]) + checkpoint(4, False))
+    put("checkpoint", "dfsph", bytes([3]) + checkpoint(3, True))
+    put("checkpoint", "resealed-duplicate-id", bytes([3]) + checkpoint(3, False, ids=[0, 2, 2]))
     put("checkpoint", "other-version", bytes([0]) + checkpoint(2, False, version="0.0.1"))
-    put("checkpoint", "truncated", bytes([1]) + checkpoint(4, False)[:70])
+    put("checkpoint", "truncated", bytes([3]) + checkpoint(4, False)[:70])
 
 
 if __name__ == "__main__":
