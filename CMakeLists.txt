@@ -14,24 +14,16 @@ endif()
 # and their tests with nothing but CMake, a C++ compiler, (optionally) the CUDA toolkit and
 # header-only libraries: GDAL, OpenVDB and OSMesa are left out (the GPU machine has none).
 option(STRATA_CORE_ONLY "Leave out GDAL, OpenVDB and OSMesa" OFF)
-option(STRATA_SANITIZE "Build with ASan + UBSan (CPU only)" OFF)
 # STRATA_FUZZ (clang only) builds the libFuzzer targets of tests/fuzz, with every library
 # instrumented for the fuzzer and ASan + UBSan (scripts/fuzz.sh; build only the fuzz_* targets).
 option(STRATA_FUZZ "Build the libFuzzer targets (clang) with ASan + UBSan" OFF)
 set(STRATA_CUDA "AUTO" CACHE STRING "Build the CUDA backend: AUTO (when nvcc is found), ON, OFF")
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
-# The sanitizer builds are CPU only (nvcc takes no -fsanitize). UBSan stops at its first finding
+# The sanitizer tree is CPU only (nvcc takes no -fsanitize). UBSan stops at its first finding
 # so that a test with undefined behaviour fails instead of printing and passing.
-if(STRATA_SANITIZE OR STRATA_FUZZ)
-  set(STRATA_CUDA OFF)
-endif()
-if(STRATA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
 if(STRATA_FUZZ)
+  set(STRATA_CUDA OFF)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "STRATA_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
   endif()

@@ -12,12 +12,8 @@ shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(preset override raw checkpoint gdal)
 
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DSTRATA_FUZZ=ON -DSTRATA_CUDA=OFF "${launcher[@]}" >build-fuzz.configure.log ||
-  { cat build-fuzz.configure.log; exit 1; }
-rm -f build-fuzz.configure.log
+source scripts/sanitizer_tree.sh
+configure_sanitizer_tree
 cmake --build build-fuzz --parallel "$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 # One target per core at a time: each gets a whole core for its SECONDS.

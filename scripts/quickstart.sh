@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # strata quick start on Debian 12 (as root): installs what is missing, builds, then
 #   demo: erodes the built-in coastal-arch preset into out/coastal-arch
-#   test: runs the whole test suite through ctest, then the preset, --set, raw, checkpoint and
-#         GDAL fuzz targets for 15 s each (clang, ASan + UBSan: scripts/fuzz.sh). scripts/sanitize.sh
-#         (a CPU test subset under ASan + UBSan) is run by hand: its cold build (~8 min on 2
-#         cores) does not fit CI's budget.
+#   test: runs the whole test suite through ctest, then the CPU unit-test subset under ASan +
+#         UBSan (scripts/sanitize.sh) and the preset, --set, raw, checkpoint and GDAL fuzz
+#         targets for 15 s each (scripts/fuzz.sh), both in one clang sanitizer tree.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-demo}
@@ -15,6 +14,7 @@ case "$mode" in
   demo) exec build/strata erode --preset coastal-arch out/coastal-arch ;;
   test)
     ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+    bash scripts/sanitize.sh
     exec bash scripts/fuzz.sh 15 preset override raw checkpoint gdal
     ;;
   *) echo "usage: scripts/quickstart.sh demo|test" >&2; exit 2 ;;
