@@ -2,6 +2,8 @@
 // (Sec. 3.2-3.3, `paper`) and strata's surface-rate form of it (`surface`, the default).
 #pragma once
 
+#include "sph_kernels.h"
+
 namespace strata {
 
 /// How a rock particle's excitation turns into dissolution.
@@ -39,6 +41,9 @@ struct DissolutionParams {
     float soluteSpacing = 0.1f;  ///< lattice spacing of the solute (V/N = spacing^3)
     float epsilon = 1e-5f;       ///< thermal term (m/s), paper's value
     float rate = 0.1f;           ///< `surface`: Z, the recession speed at E0 = 0 (m/s)
+    /// `surface`: the kernel over which the water's velocity at a face is averaged when it
+    /// reaches further than the SPH kernel (h = 0: the SPH kernel itself).
+    KernelConstants faceFilter{};
 };
 
 }  // namespace strata

@@ -84,8 +84,9 @@ void RunDrift(Exec& ex, int n, ParticleView p, StepConstants c, float dt, int* c
 }
 template <class Exec>
 void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, DissolutionParams d,
-                 float dt, float t, int* flag) {
-    ex.For(n, [=] STRATA_HD(int i) { DissolveAt(i, p, g, c, d, dt, t, flag); });
+                 float dt, float t, int* dissolvedCount) {
+    ex.For(n, [=] STRATA_HD(int i) { DissolveAt(i, p, g, c, d, dt, t); });
+    ex.For(n, [=] STRATA_HD(int i) { RemoveDissolvedAt(i, p, dissolvedCount); });
 }
 template <class Exec>
 void RunIntegrate(Exec& ex, int n, ParticleView p, StepConstants c, float dt, int* clamped) {

@@ -45,7 +45,7 @@ struct GridView {
 
 constexpr uint32_t kEmptyCell = 0xffffffffu;
 
-/// Brings a neighbour cell index c (one past either end at most) into [0, n) across a periodic
+/// Brings a neighbour cell index c (less than n past either end) into [0, n) across a periodic
 /// axis of length `extent`, setting the shift that takes its particles to this side's image;
 /// false when c lies outside a non-periodic axis.
 STRATA_HD inline bool WrapCell(int& c, int n, bool periodic, float extent, float& shift) {
@@ -98,6 +98,53 @@ STRATA_HD inline void ForEachNeighbourCandidate(const GridView& g, Vec3 x, F&& f
                     const uint32_t e = g.cellEnd[key];
                     for (uint32_t j = b; j < e; ++j) f(j, wrap);
                 }
+            }
+        }
+    }
+}
+
+/// The cell offsets [lo, hi] a loop of `reach` cells each way visits on an axis of n cells: on a
+/// periodic axis shorter than 2 reach + 1 cells, each of its n cells once (offsets -n/2 ..
+/// n - 1 - n/2), so that no particle is met twice through two images.
+STRATA_HD inline void ReachOnAxis(int reach, int n, bool periodic, int& lo, int& hi) {
+    lo = -reach;
+    hi = reach;
+    if (periodic && 2 * reach + 1 > n) {
+        lo = -(n / 2);
+        hi = lo + n - 1;
+    }
+}
+
+/// Calls f(j, shift) for every particle j in the cells within `reach` cells of x's (reach >= 1;
+/// a radius R needs reach = ceil(R / cell edge)), shift as in ForEachNeighbourCandidate. Used
+/// where a sum reaches beyond the kernel's 27 cells (the face-velocity filter).
+template <class F>
+STRATA_HD inline void ForEachCandidateWithin(const GridView& g, Vec3 x, int reach, F&& f) {
+    const GridSpec& s = g.spec;
+    int cx, cy, cz;
+    s.CellOf(x, cx, cy, cz);
+    int x0, x1, y0, y1, z0, z1;
+    ReachOnAxis(reach, s.nx, s.periodicX, x0, x1);
+    ReachOnAxis(reach, s.ny, s.periodicY, y0, y1);
+    ReachOnAxis(reach, s.nz, s.periodicZ, z0, z1);
+    for (int dz = z0; dz <= z1; ++dz) {
+        int z = cz + dz;
+        float shiftZ;
+        if (!WrapCell(z, s.nz, s.periodicZ, s.extent.z, shiftZ)) continue;
+        for (int dy = y0; dy <= y1; ++dy) {
+            int y = cy + dy;
+            float shiftY;
+            if (!WrapCell(y, s.ny, s.periodicY, s.extent.y, shiftY)) continue;
+            for (int dx = x0; dx <= x1; ++dx) {
+                int xc = cx + dx;
+                float shiftX;
+                if (!WrapCell(xc, s.nx, s.periodicX, s.extent.x, shiftX)) continue;
+                const uint32_t key = s.Key(xc, y, z);
+                const uint32_t b = g.cellStart[key];
+                if (b == kEmptyCell) continue;
+                const Vec3 shift{shiftX, shiftY, shiftZ};
+                const uint32_t e = g.cellEnd[key];
+                for (uint32_t j = b; j < e; ++j) f(j, shift);
             }
         }
     }

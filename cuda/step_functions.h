@@ -280,14 +280,22 @@ STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConsta
     DriftAt(i, p, c, dt, clamped);
 }
 
-/// Marks a rock particle as dissolved: it stops being rock (kind Dissolved, sorted out of the
-/// neighbour grid), so its volume is open space the water flows into from the next step on;
-/// its mass leaves the simulation (no sediment transport, as in the paper). Its position,
-/// layer and dissolvedAt stay in the arrays as the record masks and statistics are made from.
-STRATA_HD inline void Dissolve(int i, const ParticleView& p, float t, int* anyDissolved) {
-    p.pos[i].w = float(int(ParticleKind::Dissolved));
+/// A rock particle whose dissolution step finished it records the time (dissolvedAt, -1 while
+/// solid) and stays rock until RemoveDissolvedAt, a pass of its own: changing its kind here,
+/// while other threads read it as a neighbour candidate, would be a data race (found by
+/// ThreadSanitizer; harmless to the result only because those readers skip all but water).
+STRATA_HD inline void MarkDissolved(int i, const ParticleView& p, float t) {
     p.dissolvedAt[i] = t;
-    *anyDissolved = 1;  // every writer writes the same value
+}
+
+/// A particle marked dissolved stops being rock (kind Dissolved, sorted out of the neighbour
+/// grid), so its volume is open space the water flows into from the next step on; its mass
+/// leaves the simulation (no sediment transport, as in the paper). Its position, layer and
+/// dissolvedAt stay in the arrays as the record masks and statistics are made from.
+STRATA_HD inline void RemoveDissolvedAt(int i, const ParticleView& p, int* dissolvedCount) {
+    if (KindOf(p.pos[i]) != int(ParticleKind::Solute) || p.dissolvedAt[i] < 0.0f) return;
+    p.pos[i].w = float(int(ParticleKind::Dissolved));
+    AtomicIncrement(dissolvedCount);  // an integer count: the same in any thread order
 }
 
 /// `paper` (Eq. 3-4): a solute particle's excitation grows at
@@ -296,7 +304,7 @@ STRATA_HD inline void Dissolve(int i, const ParticleView& p, float t, int* anyDi
 /// and the particle leaves the solid once E >= E0 (v_s = 0: the rock is static).
 STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridView& g,
                                       const StepConstants& c, const DissolutionParams& d, float dt,
-                                      float t, int* anyDissolved) {
+                                      float t) {
     const Vec3 xs = Xyz(p.pos[i]);
     float sum = 0.0f;
     ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
@@ -313,7 +321,29 @@ STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridVi
     if (sum <= 0.0f) return;
     const float e = p.energy[i] + dt * 0.5f * p.solidField[i].x * sum;
     p.energy[i] = e;
-    if (e >= p.activation[i]) Dissolve(i, p, t + dt, anyDissolved);
+    if (e >= p.activation[i]) MarkDissolved(i, p, t + dt);
+}
+
+/// The water's velocity at x averaged over the face filter, a cubic kernel of radius R > h:
+///   u_f = sum_f V_f W_R(x - x_f) v_f / sum_f V_f W_R(x - x_f),
+/// its candidates from the cells within ceil(R / cell edge) of x's. Called only where the SPH
+/// kernel found water, so the sum over the wider kernel is never empty.
+STRATA_HD inline Vec3 FilteredFaceVelocity(Vec3 xs, const ParticleView& p, const GridView& g,
+                                           const StepConstants& c, const KernelConstants& filter) {
+    const Vec3 cell = g.spec.cellSize;
+    const float edge = fminf(cell.x, fminf(cell.y, cell.z));
+    float weight = 0.0f;
+    Vec3 flux{0.0f, 0.0f, 0.0f};
+    ForEachCandidateWithin(g, xs, int(ceilf(filter.h / edge)), [&](uint32_t j, Vec3 shift) {
+        const Vec4 xf4 = p.pos[j];
+        if (KindOf(xf4) != int(ParticleKind::Fluid)) return;
+        const float r2 = Norm2(xs - (Xyz(xf4) + shift));
+        if (r2 >= filter.h2) return;
+        const float w = (c.mass / p.rhoP[j].x) * CubicW(sqrtf(r2), filter);
+        weight += w;
+        flux += w * Xyz(p.vel[j]);
+    });
+    return (1.0f / weight) * flux;
 }
 
 /// `surface` (DissolutionModel::Surface): the dissolved fraction grows at
@@ -321,7 +351,10 @@ STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridVi
 ///   a_s = max(|grad phi_s|, 2 (1 - phi_s) / h) * min(1, 8 c_f / (1 - phi_s)),
 /// with u_f = sum_f V_f W v_f / c_f the filtered water velocity at the particle (the rock is
 /// static; filtering before squaring keeps the particles' zero-mean noise out of e) and
-/// c_f = sum_f V_f W the water's colour field there.
+/// c_f = sum_f V_f W the water's colour field there. With a face filter wider than the kernel
+/// (DissolutionParams::faceFilter) u_f is the water's mean velocity over that radius instead: e
+/// then measures the flow at a fixed distance from the rock, not the layer within 2 d of it
+/// whose speed changes with the fluid and solute lattices.
 /// - The area comes from the rock's own colour field phi: by the coarea formula the rock side
 ///   of a face holds half the integral of |grad phi| across it, so sum_s V_s 2 |grad phi_s| is
 ///   the rock's surface area (a lattice face: 1.02 / 1.00 / 1.00 of it at solute spacing d, d/2,
@@ -341,7 +374,7 @@ STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridVi
 ///   solute spacing d/2 and 10 % once the water stands off by 0.1 d; at an eighth 1 % and 3 %.
 STRATA_HD inline void DissolveSurfaceAt(int i, const ParticleView& p, const GridView& g,
                                         const StepConstants& c, const DissolutionParams& d,
-                                        float dt, float t, int* anyDissolved) {
+                                        float dt, float t) {
     const Vec3 xs = Xyz(p.pos[i]);
     float colour = 0.0f;
     Vec3 flux{0.0f, 0.0f, 0.0f};
@@ -360,14 +393,15 @@ STRATA_HD inline void DissolveSurfaceAt(int i, const ParticleView& p, const Grid
     const float floorArea = 2.0f * open * c.kernel.invH;
     const float wetting = 8.0f * colour / open < 1.0f ? 8.0f * colour / open : 1.0f;
     const float area = (phi.y > floorArea ? phi.y : floorArea) * wetting;
-    const Vec3 u = (1.0f / colour) * flux;
+    const Vec3 u = d.faceFilter.h > c.kernel.h ? FilteredFaceVelocity(xs, p, g, c, d.faceFilter)
+                                               : (1.0f / colour) * flux;
     const float e = 0.5f * (Norm2(u) + d.epsilon * d.epsilon);
     const float rate = 2.0f * area * d.rate * expf(-p.activation[i] / e);
     const float xi = p.energy[i] + dt * rate;
     p.energy[i] = xi;
     const float cell = d.soluteSpacing * d.soluteSpacing * d.soluteSpacing;
     p.rhoP[i].x = c.rho0 * cell * (xi < 1.0f ? 1.0f - xi : 0.0f);
-    if (xi >= 1.0f) Dissolve(i, p, t + dt, anyDissolved);
+    if (xi >= 1.0f) MarkDissolved(i, p, t + dt);
 }
 
 /// The volume of rock a solute particle still holds (m^3): all of it under `paper`, the
@@ -383,12 +417,12 @@ STRATA_HD inline double SoluteVolumeAt(int i, const ParticleView& p, const Disso
 /// One solute particle's dissolution step under the configured model.
 STRATA_HD inline void DissolveAt(int i, const ParticleView& p, const GridView& g,
                                  const StepConstants& c, const DissolutionParams& d, float dt,
-                                 float t, int* anyDissolved) {
+                                 float t) {
     if (KindOf(p.pos[i]) != int(ParticleKind::Solute)) return;
     if (d.model == DissolutionModel::Paper)
-        DissolvePaperAt(i, p, g, c, d, dt, t, anyDissolved);
+        DissolvePaperAt(i, p, g, c, d, dt, t);
     else
-        DissolveSurfaceAt(i, p, g, c, d, dt, t, anyDissolved);
+        DissolveSurfaceAt(i, p, g, c, d, dt, t);
 }
 
 }  // namespace strata

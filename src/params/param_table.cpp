@@ -126,6 +126,11 @@ constexpr SceneParam kSceneParams[] = {
     {"sim.dissolution_rate", "m/s",
      "surface model: Z, the speed a face recedes at under water far more energetic than E0",
      [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionRate; }},
+    {"sim.face_filter_radius", "m",
+     "surface model: radius over which the water's velocity at a face is averaged (0 = the SPH "
+     "kernel's, 2 sim.spacing); a fixed length measures the flow at the same distance from the "
+     "rock at every spacing",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.faceFilterRadius; }},
     {"input.band", "-", "Band of the input raster (1-based)",
      [](SceneConfig& c) -> ParamRef { return &c.input.band; }},
     {"input.vertical_min", "m", "Height of value 0 in PNG / integer rasters (min = max = 0: unset)",

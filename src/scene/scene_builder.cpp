@@ -121,6 +121,8 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     if (!(config.sim.viscosity >= 0)) throw UsageError("sim.viscosity", "must be >= 0");
     if (!(config.sim.artificialViscosity >= 0))
         throw UsageError("sim.artificial_viscosity", "must be >= 0");
+    if (!(config.sim.faceFilterRadius >= 0))
+        throw UsageError("sim.face_filter_radius", "must be >= 0 (0: the SPH kernel's radius)");
     if (!(config.sim.dissolutionRate > 0))
         throw UsageError("sim.dissolution_rate", "must be positive");
     const double sizeX = (terrain.width - 1) * terrain.cellSizeX;
@@ -287,6 +289,8 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
         sc.dissolution.model =
             ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
         sc.dissolution.rate = float(config.sim.dissolutionRate);
+        if (config.sim.faceFilterRadius > 0)
+            sc.dissolution.faceFilter = MakeKernelConstants(float(config.sim.faceFilterRadius));
         // Water at rest under its own weight from the first step (not at rho0 and p = 0, which
         // free-falls for ~2H/c0 and rings): the lattice's top face is the still surface.
         CompressToHydrostaticRest(*p, sc.sph, float(L.zLow + fz * df), float(L.spacing));

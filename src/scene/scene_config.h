@@ -65,6 +65,7 @@ struct SimSettings {
     double epsilon = 1e-5;                     ///< thermal term of Eq. 3 (m/s)
     std::string dissolutionModel = "surface";  ///< surface | paper
     double dissolutionRate = 0.3;              ///< surface model's Z (m/s)
+    double faceFilterRadius = 0.0;  ///< surface model: radius of the face-velocity filter (m)
 };
 
 struct InputSettings {

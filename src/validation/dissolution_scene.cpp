@@ -210,6 +210,8 @@ TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
     config.sph.forceNumber *= tank.dtScale;
     config.sph.dtMax *= tank.dtScale;
     config.dissolution.soluteSpacing = ds;
+    if (tank.faceFilter > 0.0f)
+        config.dissolution.faceFilter = MakeKernelConstants(tank.faceFilter * kRockLength);
     const Box everywhere{{domain.lo.x - 1, domain.lo.y - 1, domain.lo.z - 1},
                          {domain.hi.x + 1, domain.hi.y + 1, domain.hi.z + 1}};
     if (!rotating) config.forces.current = {true, everywhere, {kCurrentPush, 0, 0}, kFlowSpeed};

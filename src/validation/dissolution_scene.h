@@ -36,6 +36,14 @@ enum class Stirring {
 /// 0.1 rho0 c0^2 (10 kPa) with a linear equation of state keeps the water against the rock while
 /// it expands into the volume the rock leaves. At zero pressure the Tait clamp (no tension)
 /// would let the lee side and the hole of every dissolved particle stay empty.
+/// Why one rock length: with the kernel's own radius (h = 2 d) e samples the water within two
+/// spacings of the face, a layer whose speed changes with the solute lattice under it (the rock
+/// at d/2 holds the water off by a few percent of d less than at d): `sampling` then differs by
+/// 9 %. Averaged over a fixed radius, e no longer sees that layer: at R = 0.75 / 1 L the
+/// solute at d and d/2 differ by 3.4 / 2.2 % (target 3.4 %), d/2 and d/4 by 0.8 / 0.7 % (CUDA,
+/// H100, session 12; bench/gpu_face_filter_tanks.sh).
+constexpr float kTankFaceFilter = 1.0f;
+
 struct TankSetup {
     int resolution = 8;        ///< fluid particles across L
     int soluteRefinement = 1;  ///< solute lattice spacing = fluid spacing / this
@@ -46,6 +54,10 @@ struct TankSetup {
     /// 0: the water on its lattice; k > 0: every fluid particle moved by a seeded offset of at
     /// most kRealizationJitter spacings per axis, another realization of the same chaotic flow.
     int realization = 0;
+    /// Radius of the face-velocity filter (DissolutionParams::faceFilter) in units of L; 0: the
+    /// SPH kernel's. The default, one rock length, measures e in the flow around the rock as a
+    /// whole, at every fluid and solute spacing (issue 13; README "Convergence").
+    float faceFilter = kTankFaceFilter;
 };
 
 /// Start perturbation of a realization, in fluid spacings: far below any length the flow or

@@ -51,8 +51,9 @@ FlatFace MakeFlatFace(int refinement, float activation) {
 /// settled against the rock for 0.1 s (two sound crossings of the slab): on the lattice start,
 /// a finer solute's kernel sum meets the water's coarser one with a 3 % density excess at the
 /// face, which the water relaxes in its first few steps.
-double FirstStepRecession(int refinement, float activation) {
+double FirstStepRecession(int refinement, float activation, float faceFilter = 0.0f) {
     FlatFace f = MakeFlatFace(refinement, activation);
+    if (faceFilter > 0.0f) f.config.dissolution.faceFilter = MakeKernelConstants(faceFilter);
     SimulationConfig settle = f.config;
     settle.dissolution.enabled = false;
     Simulation relax(settle, f.particles);
@@ -79,6 +80,36 @@ TEST(SurfaceModel, RateFollowsTheArrheniusFactor) {
     const double e = 0.5 * kSpeed * kSpeed;
     const double soft = FirstStepRecession(1, 0.05f), hard = FirstStepRecession(1, 0.2f);
     EXPECT_NEAR(hard / soft, std::exp(-(0.2 - 0.05) / e), 1e-3);
+}
+
+TEST(SurfaceModel, FaceFilterMeasuresAUniformFlowAtAnySoluteSpacing) {
+    // A filter three kernels wide is normalised like the kernel: the same uniform flow, the
+    // same recession speed (its radius spans most of the 8 d periodic slab and its depth).
+    const float e0 = 0.1f;
+    const double expected = kRate * std::exp(-e0 / (0.5 * kSpeed * kSpeed));
+    for (int refinement : {1, 2, 4}) {
+        const double w = FirstStepRecession(refinement, e0, 6.0f * kSpacing);
+        EXPECT_NEAR(w / expected, 1.0, 0.03) << "solute spacing d/" << refinement;
+    }
+}
+
+TEST(SurfaceModel, FaceFilterReachesTheFasterWaterAwayFromTheFace) {
+    // Water sheared over the face, u = U z / H: the kernel sees the slow layer within 2 d of the
+    // rock, a filter of radius 6 d the faster water above it, so the face recedes faster.
+    auto recession = [](float faceFilter) {
+        FlatFace f = MakeFlatFace(1, 0.1f);
+        const float top = 5.0f * kSpacing;
+        for (size_t i = 0; i < f.particles.size(); ++i)
+            if (KindOf(f.particles.pos[i]) == int(ParticleKind::Fluid))
+                f.particles.vel[i] = {2.0f * kSpeed * f.particles.pos[i].z / top, 0, 0, 0};
+        if (faceFilter > 0.0f) f.config.dissolution.faceFilter = MakeKernelConstants(faceFilter);
+        Simulation sim(f.config, f.particles);
+        const double before = sim.SoluteVolume();
+        sim.Step();
+        return before - sim.SoluteVolume();
+    };
+    const double kernel = recession(0.0f), wide = recession(6.0f * kSpacing);
+    EXPECT_GT(wide, 1.5 * kernel) << "kernel " << kernel << " m^3, filter " << wide << " m^3";
 }
 
 TEST(SurfaceModel, ALoneGrainInWaterDissolves) {
