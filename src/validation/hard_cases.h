@@ -15,6 +15,8 @@
 
 namespace strata {
 
+struct SceneEstimate;
+
 /// What one snapshot says about the fluid.
 struct FluidStats {
     size_t fluid = 0;      ///< fluid particles
@@ -125,6 +127,10 @@ struct HardCaseReport {
     void Check(const std::string& what, double value, const std::string& target, bool pass) {
         checks.push_back({what, value, target, pass});
     }
+    /// The check every hard run must pass: finished, finite, nothing lost (RunRecord::Clean).
+    void CheckClean(const RunRecord& run, const std::string& what = "finished clean") {
+        Check(what, run.Clean(), "1 (no error, no NaN, nothing lost)", run.Clean());
+    }
     /// Table: header, runs, checks (each marked ok/FAIL), notes. The verdict's metric is the
     /// first check's; the target adds how many checks passed. Writes the runs to csvPath.
     ValidationResult ToResult(const ValidationOptions& options) const;
@@ -158,6 +164,10 @@ std::vector<LayerSpec> CoastalArchLayers(double shaleTop = 4.6);
 /// pressure by rho0 c0 v, a compression of (1 + gamma v / c0)^(1/gamma) - 1 (7.9 % at v = c0 /
 /// 10). No particle of a stable run is compressed beyond the hammer of its fastest flow.
 double WaterHammerCompression(const SphParams& sph, double speed);
+
+/// "F fluid + S erodible rock + H rock shell + B wall particles": a built scene's counts, as
+/// the headers of the hard cases built through BuildScene give them.
+std::string DescribeParticleCounts(const SceneEstimate& counts);
 
 /// Dissolved rock volume per layer (m^3): dissolved particles times the rock voxel volume.
 std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, double voxelVolume);

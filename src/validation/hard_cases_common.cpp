@@ -8,6 +8,7 @@
 
 #include "src/common/error.h"
 #include "src/common/format_number.h"
+#include "src/scene/scene_builder.h"
 #include "src/validation/hard_cases.h"
 
 namespace strata {
@@ -251,6 +252,13 @@ Heightfield MakeHeightfield(int width, int height, double cell,
 
 double WaterHammerCompression(const SphParams& sph, double speed) {
     return std::pow(1.0 + sph.gamma * speed / sph.soundSpeed, 1.0 / sph.gamma) - 1.0;
+}
+
+std::string DescribeParticleCounts(const SceneEstimate& counts) {
+    std::ostringstream s;
+    s << counts.fluid << " fluid + " << counts.solute << " erodible rock + " << counts.shell
+      << " rock shell + " << counts.boundary << " wall particles";
+    return s.str();
 }
 
 std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, double voxelVolume) {
