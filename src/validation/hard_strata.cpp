@@ -76,15 +76,18 @@ class FluidCells {
     std::vector<Vec3> fluid_;
     std::vector<std::vector<size_t>> cells_;
 };
-}  // namespace
 
-HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
-    const int res = options.resolution > 0 ? options.resolution : 20;
-    const double d = 1.0 / res;  // particles per metre
-    const double surface = 1.0, thinThickness = 0.4 * d;
+constexpr double kSurface = 1.0;   ///< m: the rock's flat top
+constexpr double kDuration = 1.0;  ///< s of still water
+
+/// The thin bed's thickness: 0.4 fluid spacings d.
+double ThinThickness(double d) { return 0.4 * d; }
+
+/// 0.5 m of still water over the four beds (instant, thin, adamant, bedrock) at spacing d.
+SceneConfig StrataConfig(double d, float cfl) {
     SceneConfig c;
     c.name = "hard-strata";
-    c.water.level = surface + 0.5;
+    c.water.level = kSurface + 0.5;
     c.water.splashHeight = 0.2;
     c.sim.spacing = d;
     c.sim.erosionDepth = 0.3;
@@ -93,7 +96,7 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
     // (2 m/s) and its landing throws jets at about 2.5x that (hard-impact measures the ratio).
     // With max_speed = 2 (the fall alone) the flow reaches Mach 0.3 and 23 % compression.
     c.sim.maxSpeed = 5.0;
-    if (options.cfl > 0.0f) c.sim.cfl = options.cfl;
+    if (cfl > 0.0f) c.sim.cfl = cfl;
     LayerSpec instant, thin, adamant, bedrock;
     instant.name = "instant";
     instant.activationEnergy = 0.0;
@@ -102,55 +105,68 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
     // A 3 degree dip: the thin bed crosses the rock lattice's rows, sampled where it holds a
     // voxel centre and missing where it falls between two.
     thin.topKind = LayerTopKind::Elevation;
-    thin.topElevation = surface - 0.1;
+    thin.topElevation = kSurface - 0.1;
     thin.dipDegrees = 3.0;
     thin.dipDirectionDegrees = 90.0;
-    thin.thickness = thinThickness;
+    thin.thickness = ThinThickness(d);
     adamant.name = "adamant";
     adamant.activationEnergy = std::numeric_limits<double>::infinity();
     bedrock.name = "bedrock";
     bedrock.erodible = false;
     bedrock.topKind = LayerTopKind::Elevation;
-    bedrock.topElevation = surface - 0.4;
+    bedrock.topElevation = kSurface - 0.4;
     c.layers = {instant, thin, adamant, bedrock};
+    return c;
+}
 
-    HardCaseReport rep;
-    rep.name = "hard-strata";
-    // E0 = 0 through the strata model: refused (it wants a positive energy) with the key named.
+/// E0 = 0 through the strata model: its error (it wants a positive energy), empty if accepted.
+std::string StrataModelRefusal(const std::vector<LayerSpec>& layers) {
     std::string refusal;
     try {
-        StrataModel model(c.layers, 1);
+        StrataModel model(layers, 1);
     } catch (const Error& e) {
         refusal = e.what();
     }
-    // The core takes E0 = 0 as given: the scene is sampled with a placeholder and the instant
-    // bed's erodible particles get E0 = 0 before the run.
-    c.layers[kInstant].activationEnergy = 1.0;
-    const Heightfield hf = MakeHeightfield(31, 21, 0.05, [&](double, double) { return surface; });
-    BuiltScene scene = BuildScene(c, hf, options.backend);
-    size_t perLayer[4] = {0, 0, 0, 0};
-    for (size_t i = 0; i < scene.particles.size(); ++i) {
-        if (KindOf(scene.particles.pos[i]) != int(ParticleKind::Solute)) continue;
-        const int layer = scene.particles.layer[i];
-        if (layer == kInstant && scene.particles.activation[i] != FLT_MAX)
-            scene.particles.activation[i] = 0.0f;
-        if (layer >= 0 && layer < 4) ++perLayer[layer];
-    }
-    const bool thinReported = std::find(scene.thinLayers.begin(), scene.thinLayers.end(), "thin") !=
-                              scene.thinLayers.end();
+    return refusal;
+}
 
-    // Step by step: the instant bed's particles a fluid particle touches in one snapshot are
-    // exactly those that dissolve in the next step (the core dissolves with the positions the
-    // step starts from, i.e. the previous snapshot's).
-    const float h = scene.sim.sph.supportRadius;
-    std::vector<int> touchedBefore;  // per particle: FluidCells::Touches at the last snapshot
+/// The built scene, its rock particles per bed, and whether the thin bed was reported.
+struct StrataScene {
+    BuiltScene scene;
+    size_t perLayer[4] = {0, 0, 0, 0};
+    bool thinReported = false;
+};
+
+/// The core takes E0 = 0 as given: the scene is sampled with a placeholder and the instant
+/// bed's erodible particles get E0 = 0 before the run.
+StrataScene BuildStrataScene(SceneConfig c, Backend backend) {
+    c.layers[kInstant].activationEnergy = 1.0;
+    const Heightfield hf = MakeHeightfield(31, 21, 0.05, [&](double, double) { return kSurface; });
+    StrataScene s;
+    s.scene = BuildScene(c, hf, backend);
+    HostParticles& p = s.scene.particles;
+    for (size_t i = 0; i < p.size(); ++i) {
+        if (KindOf(p.pos[i]) != int(ParticleKind::Solute)) continue;
+        const int layer = p.layer[i];
+        if (layer == kInstant && p.activation[i] != FLT_MAX) p.activation[i] = 0.0f;
+        if (layer >= 0 && layer < 4) ++s.perLayer[layer];
+    }
+    const std::vector<std::string>& thin = s.scene.thinLayers;
+    s.thinReported = std::find(thin.begin(), thin.end(), "thin") != thin.end();
+    return s;
+}
+
+/// The instant bed step by step: its particles a fluid particle touches in one snapshot are
+/// exactly those that dissolve in the next step (the core dissolves with the positions the
+/// step starts from, i.e. the previous snapshot's).
+struct InstantBedWatch {
+    float h = 0.0f;                  ///< the support radius
+    std::vector<int> touchedBefore;  ///< per particle: FluidCells::Touches at the last snapshot
     std::vector<int> kindBefore;
-    long dissolvedUntouched = 0, instantDissolved = 0, borderline = 0;
-    long instantTouchedSteps = 0;
-    MonitorOptions m;
-    m.sampleSteps = 1;
-    m.zRef = float(surface);
-    m.onSample = [&](const Simulation&, const HostParticles& snap, const FluidStats&) {
+    long dissolvedUntouched = 0, dissolved = 0, borderline = 0;
+    long touchedSteps = 0;  ///< snapshots in which a fluid particle touched the bed
+
+    void Sample(const HostParticles& snap) {
         const FluidCells cells(snap, h);
         std::vector<int> touched(snap.size(), 0), kind(snap.size(), 0);
         bool any = false;
@@ -163,78 +179,120 @@ HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
             }
             if (kindBefore.empty() || kindBefore[i] != int(ParticleKind::Solute)) continue;
             const bool gone = kind[i] == int(ParticleKind::Dissolved);
-            instantDissolved += gone;
+            dissolved += gone;
             if (touchedBefore[i] == -1) {
                 ++borderline;
             } else if (touchedBefore[i] == 0 && gone) {
                 ++dissolvedUntouched;
             }
         }
-        instantTouchedSteps += any;
+        touchedSteps += any;
         touchedBefore = std::move(touched);
         kindBefore = std::move(kind);
-    };
-    const double duration = 1.0;
-    rep.runs.push_back(RunMonitored("still water", scene.sim, scene.particles, duration, m));
-    const RunRecord& run = rep.runs.back();
-
-    // The infinitely hard bed: none dissolved, though the water reached it.
-    size_t adamantDissolved = 0, adamantWetted = 0, adamantErodible = 0, instantLeft = 0;
-    float adamantProgress = 0.0f;
-    const FluidCells lastCells(run.last, h);
-    for (size_t i = 0; i < run.last.size(); ++i) {
-        const int layer = run.last.layer[i];
-        if (layer == kAdamant && run.last.activation[i] != FLT_MAX) {
-            ++adamantErodible;
-            adamantDissolved += run.last.dissolvedAt[i] >= 0.0f;
-            adamantWetted += lastCells.Touches(Xyz(run.last.pos[i])) == 1;
-            adamantProgress = std::max(adamantProgress, run.last.energy[i]);
-        }
-        if (layer == kInstant && run.last.activation[i] == 0.0f)
-            instantLeft += KindOf(run.last.pos[i]) == int(ParticleKind::Solute);
     }
+};
 
+/// The beds at the end of the run.
+struct EndOfRun {
+    size_t adamantDissolved = 0, adamantWetted = 0, adamantErodible = 0, instantLeft = 0;
+    float adamantProgress = 0.0f;  ///< largest dissolved fraction in the adamant bed
+};
+
+/// The infinitely hard bed: none dissolved, though the water reached it.
+EndOfRun TallyEndOfRun(const HostParticles& last, float h) {
+    EndOfRun e;
+    const FluidCells lastCells(last, h);
+    for (size_t i = 0; i < last.size(); ++i) {
+        const int layer = last.layer[i];
+        if (layer == kAdamant && last.activation[i] != FLT_MAX) {
+            ++e.adamantErodible;
+            e.adamantDissolved += last.dissolvedAt[i] >= 0.0f;
+            e.adamantWetted += lastCells.Touches(Xyz(last.pos[i])) == 1;
+            e.adamantProgress = std::max(e.adamantProgress, last.energy[i]);
+        }
+        if (layer == kInstant && last.activation[i] == 0.0f)
+            e.instantLeft += KindOf(last.pos[i]) == int(ParticleKind::Solute);
+    }
+    return e;
+}
+
+std::string StrataHeader(const StrataScene& s, double d, Backend backend) {
     std::ostringstream t;
-    t << "hard-strata: " << scene.counts.fluid << " fluid + " << scene.counts.solute
-      << " erodible rock + " << scene.counts.shell << " rock shell + " << scene.counts.boundary
-      << " wall particles, spacing " << d << " m, 0.5 m of still water over four beds, " << duration
-      << " s, device " << DeviceDescription(options.backend) << "\n";
+    t << "hard-strata: " << DescribeParticleCounts(s.scene.counts) << ", spacing " << d
+      << " m, 0.5 m of still water over four beds, " << kDuration << " s, device "
+      << DeviceDescription(backend) << "\n";
     t << "  bed       E0_m2/s2  thickness_m      rock_particles\n";
-    t << "  instant   0         0.10-0.18        " << perLayer[kInstant] << "\n";
-    t << "  thin      0.05      " << thinThickness << " (0.4 d)  " << perLayer[kThin]
-      << (thinReported ? "  reported thinner than the spacing" : "  NOT reported") << "\n";
-    t << "  adamant   inf       to the bedrock   " << perLayer[kAdamant] << "\n";
-    t << "  bedrock   -         -                " << perLayer[kBedrock] << "\n";
-    rep.header = t.str();
-    rep.Check("thin bed reported", thinReported, "1 (in the scene's thin-layer warnings)",
-              thinReported);
+    t << "  instant   0         0.10-0.18        " << s.perLayer[kInstant] << "\n";
+    t << "  thin      0.05      " << ThinThickness(d) << " (0.4 d)  " << s.perLayer[kThin]
+      << (s.thinReported ? "  reported thinner than the spacing" : "  NOT reported") << "\n";
+    t << "  adamant   inf       to the bedrock   " << s.perLayer[kAdamant] << "\n";
+    t << "  bedrock   -         -                " << s.perLayer[kBedrock] << "\n";
+    return t.str();
+}
+
+void JudgeStrata(HardCaseReport& rep, const StrataScene& s, const std::string& refusal,
+                 const InstantBedWatch& w, const EndOfRun& e) {
+    const RunRecord& run = rep.runs.back();
+    rep.Check("thin bed reported", s.thinReported, "1 (in the scene's thin-layer warnings)",
+              s.thinReported);
     const bool named = refusal.find("activation_energy") != std::string::npos;
     rep.Check("E0 = 0 in the strata model refused naming the key", named,
               "1 (a clear error, not a silent run)", named);
-    rep.Check("finished clean", run.Clean(), "1 (no error, no NaN, nothing lost)", run.Clean());
-    rep.Check("E0 = 0: dissolved in still water", double(instantDissolved), "> 0 particles",
-              instantDissolved > 0);
-    rep.Check("E0 = 0: dissolved without contact", double(dissolvedUntouched), "0 particles",
-              dissolvedUntouched == 0);
-    rep.Check("E0 = inf: dissolved", double(adamantDissolved), "0, with the bed wetted",
-              adamantDissolved == 0 && adamantWetted > 0);
+    rep.CheckClean(run);
+    rep.Check("E0 = 0: dissolved in still water", double(w.dissolved), "> 0 particles",
+              w.dissolved > 0);
+    rep.Check("E0 = 0: dissolved without contact", double(w.dissolvedUntouched), "0 particles",
+              w.dissolvedUntouched == 0);
+    rep.Check("E0 = inf: dissolved", double(e.adamantDissolved), "0, with the bed wetted",
+              e.adamantDissolved == 0 && e.adamantWetted > 0);
     rep.Check("mean compression", run.worstMeanCompression, "<= 0.01 (WCSPH, M^2 at c0 = 10 v)",
               run.worstMeanCompression <= 0.01);
     // The column landing on the hard bed is an impact: its worst particle is bounded by the
     // water hammer of the fastest flow.
-    const double hammer = WaterHammerCompression(scene.sim.sph, run.maxSpeed);
+    const double hammer = WaterHammerCompression(s.scene.sim.sph, run.maxSpeed);
     rep.Check("worst particle compression", run.worstCompression,
               "<= water hammer at vmax = " + FormatNumber(hammer, 3),
               run.worstCompression <= hammer);
+}
+
+std::string StrataNotes(const StrataScene& s, const std::string& refusal, const RunRecord& run,
+                        const InstantBedWatch& w, const EndOfRun& e) {
     std::ostringstream n;
     n << "  strata model on E0 = 0: " << (refusal.empty() ? "accepted" : refusal) << "\n";
-    n << "  E0 = 0: " << instantDissolved << " of " << perLayer[kInstant] << " dissolved, "
-      << instantLeft << " left (never reached), in contact during " << instantTouchedSteps << " of "
-      << run.steps << " steps; " << borderline << " contacts within round-off of h not judged\n";
-    n << "  E0 = inf: " << adamantWetted << " of " << adamantErodible
+    n << "  E0 = 0: " << w.dissolved << " of " << s.perLayer[kInstant] << " dissolved, "
+      << e.instantLeft << " left (never reached), in contact during " << w.touchedSteps << " of "
+      << run.steps << " steps; " << w.borderline << " contacts within round-off of h not judged\n";
+    n << "  E0 = inf: " << e.adamantWetted << " of " << e.adamantErodible
       << " particles (the shell below excluded) wetted at the end (largest dissolved fraction "
-      << adamantProgress << "), none may dissolve\n";
-    rep.notes = n.str();
+      << e.adamantProgress << "), none may dissolve\n";
+    return n.str();
+}
+}  // namespace
+
+HardCaseReport MeasureHardStrata(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 20;
+    const double d = 1.0 / res;  // particles per metre
+    const SceneConfig c = StrataConfig(d, options.cfl);
+    HardCaseReport rep;
+    rep.name = "hard-strata";
+    const std::string refusal = StrataModelRefusal(c.layers);
+    const StrataScene s = BuildStrataScene(c, options.backend);
+
+    InstantBedWatch watch;
+    watch.h = s.scene.sim.sph.supportRadius;
+    MonitorOptions m;
+    m.sampleSteps = 1;
+    m.zRef = float(kSurface);
+    m.onSample = [&](const Simulation&, const HostParticles& snap, const FluidStats&) {
+        watch.Sample(snap);
+    };
+    rep.runs.push_back(RunMonitored("still water", s.scene.sim, s.scene.particles, kDuration, m));
+    const RunRecord& run = rep.runs.back();
+    const EndOfRun end = TallyEndOfRun(run.last, watch.h);
+
+    rep.header = StrataHeader(s, d, options.backend);
+    JudgeStrata(rep, s, refusal, watch, end);
+    rep.notes = StrataNotes(s, refusal, run, watch, end);
     return rep;
 }
 
