@@ -16,10 +16,12 @@ constexpr double kSeabed = 1.0, kCliffTop = 7.0, kCliffX = 7.0;  ///< m
 constexpr double kLevel = 3.5, kSplash = 1.5;                    ///< coastal-arch's water
 constexpr double kAmplitude = 3.0 * 2.5, kPeriod = 1.0;          ///< m/s^2, s
 constexpr double kDuration = 4.0;                                ///< s: four wave periods
-}  // namespace
+constexpr double kG = 9.81;                                      ///< m/s^2
 
-HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
-    const int res = options.resolution > 0 ? options.resolution : 12;
+/// The fastest a parcel falls: from the ceiling to the sea bed.
+double FallSpeed() { return std::sqrt(2.0 * kG * (kLevel + kSplash - kSeabed)); }
+
+SceneConfig WavesConfig(int res, float cfl) {
     const double depth = kLevel - kSeabed;  // the reference length: particles across the depth
     SceneConfig c;
     c.name = "hard-waves";
@@ -38,15 +40,75 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
     // The sound speed follows the fastest flow the scene can have (c0 = 10 max_speed): a parcel
     // falling from the ceiling to the sea bed. The preset's max_speed = 3 m/s is run too (what
     // a user turning only the waves up gets), reported beside it.
-    const double g = 9.81;
-    const double fall = std::sqrt(2.0 * g * (kLevel + kSplash - kSeabed));
-    c.sim.maxSpeed = fall;
-    if (options.cfl > 0.0f) c.sim.cfl = options.cfl;
+    c.sim.maxSpeed = FallSpeed();
+    if (cfl > 0.0f) c.sim.cfl = cfl;
     c.layers = CoastalArchLayers();
-    // A 10 x 3 m strip of sea bed ending in a vertical cliff (one 0.1 m cell of slope).
+    return c;
+}
+
+/// A 10 x 3 m strip of sea bed ending in a vertical cliff (one 0.1 m cell of slope).
+Heightfield CliffStrip() {
     const double cell = 0.1;
-    const Heightfield hf = MakeHeightfield(
-        101, 31, cell, [](double x, double) { return x < kCliffX ? kSeabed : kCliffTop; });
+    return MakeHeightfield(101, 31, cell,
+                           [](double x, double) { return x < kCliffX ? kSeabed : kCliffTop; });
+}
+
+std::string WavesHeader(const BuiltScene& scene, const SceneConfig& c, int res, Backend backend) {
+    const double c0 = scene.sim.sph.soundSpeed;
+    std::ostringstream t;
+    t << "hard-waves: " << DescribeParticleCounts(scene.counts) << ", spacing " << c.sim.spacing
+      << " m (" << res << " across the 2.5 m depth), waves " << kAmplitude << " m/s^2 every "
+      << kPeriod << " s at a vertical cliff, c0 = " << c0 << " m/s, " << kDuration << " s, device "
+      << DeviceDescription(backend) << "\n";
+    return t.str();
+}
+
+void JudgeWaves(HardCaseReport& rep) {
+    const RunRecord& run = rep.runs[0];
+    const RunRecord& presetRun = rep.runs[1];
+    // A parcel falls at most from the ceiling to the sea bed and the forcing adds at most
+    // A T / pi in a half period (the integral of A sin over it): any faster is not physics.
+    const double bound = FallSpeed() + kAmplitude * kPeriod / M_PI;
+    rep.Check("mean compression", run.worstMeanCompression, "<= 0.01 (WCSPH, M^2 at c0 = 10 v)",
+              run.worstMeanCompression <= 0.01);
+    rep.CheckClean(run);
+    rep.Check("max speed", run.maxSpeed,
+              "<= sqrt(2 g H) + A T / pi = " + FormatNumber(bound, 3) + " m/s",
+              run.maxSpeed <= bound);
+    rep.Check("worst particle compression", run.worstCompression, "<= 0.05",
+              run.worstCompression <= 0.05);
+    rep.Check("c0 = 30 m/s: finished clean", presetRun.Clean(), "1", presetRun.Clean());
+    rep.Check("c0 = 30 m/s: max speed", presetRun.maxSpeed, "<= " + FormatNumber(bound, 3) + " m/s",
+              presetRun.maxSpeed <= bound);
+}
+
+std::string WavesNotes(const BuiltScene& scene, const HardCaseReport& rep) {
+    const RunRecord& run = rep.runs[0];
+    const RunRecord& presetRun = rep.runs[1];
+    const double c0 = scene.sim.sph.soundSpeed;
+    const double voxel = std::pow(scene.lattice.spacing, 3);
+    std::ostringstream n;
+    const double staticAt30 = std::pow(1.0 + 7.0 * kG * (kLevel - kSeabed) / 900.0, 1.0 / 7) - 1;
+    n << "  c0 = 30 m/s (the preset's max_speed = 3): density reported, not required; its "
+         "hydrostatic compression at the 2.5 m sea bed alone is "
+      << staticAt30 << "\n";
+    n << "  max speed " << run.maxSpeed << " m/s = " << run.maxSpeed / c0
+      << " c0 (the sound speed assumes 0.1)\n";
+    for (const RunRecord* r : {&run, &presetRun}) {
+        const std::vector<double> gone = DissolvedPerLayer(r->last, scene.strata.count(), voxel);
+        n << "  " << r->label << ": dissolved (m^3)";
+        for (int i = 0; i < scene.strata.count(); ++i)
+            n << " " << scene.strata.layers()[size_t(i)].name << " " << gone[size_t(i)] << ";";
+        n << "\n";
+    }
+    return n.str();
+}
+}  // namespace
+
+HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 12;
+    const SceneConfig c = WavesConfig(res, options.cfl);
+    const Heightfield hf = CliffStrip();
     const BuiltScene scene = BuildScene(c, hf, options.backend);
     // Built again at max_speed 3 (c0 = 30 m/s), not the first scene's particles run at another
     // c0: the hydrostatic start is the Tait compression of its own c0, and water squeezed for
@@ -63,49 +125,9 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
     rep.runs.push_back(RunMonitored("waves", scene.sim, scene.particles, kDuration, m));
     rep.runs.push_back(
         RunMonitored("waves, c0 = 30 m/s", presetScene.sim, presetScene.particles, kDuration, m));
-    const RunRecord& run = rep.runs[0];
-    const RunRecord& presetRun = rep.runs[1];
-
-    // A parcel falls at most from the ceiling to the sea bed and the forcing adds at most
-    // A T / pi in a half period (the integral of A sin over it): any faster is not physics.
-    const double bound = fall + kAmplitude * kPeriod / M_PI;
-    const double c0 = scene.sim.sph.soundSpeed;
-    const double voxel = std::pow(scene.lattice.spacing, 3);
-
-    std::ostringstream t;
-    t << "hard-waves: " << scene.counts.fluid << " fluid + " << scene.counts.solute
-      << " erodible rock + " << scene.counts.shell << " rock shell + " << scene.counts.boundary
-      << " wall particles, spacing " << c.sim.spacing << " m (" << res
-      << " across the 2.5 m depth), waves " << kAmplitude << " m/s^2 every " << kPeriod
-      << " s at a vertical cliff, c0 = " << c0 << " m/s, " << kDuration << " s, device "
-      << DeviceDescription(options.backend) << "\n";
-    rep.header = t.str();
-    rep.Check("mean compression", run.worstMeanCompression, "<= 0.01 (WCSPH, M^2 at c0 = 10 v)",
-              run.worstMeanCompression <= 0.01);
-    rep.Check("finished clean", run.Clean(), "1 (no error, no NaN, nothing lost)", run.Clean());
-    rep.Check("max speed", run.maxSpeed,
-              "<= sqrt(2 g H) + A T / pi = " + FormatNumber(bound, 3) + " m/s",
-              run.maxSpeed <= bound);
-    rep.Check("worst particle compression", run.worstCompression, "<= 0.05",
-              run.worstCompression <= 0.05);
-    rep.Check("c0 = 30 m/s: finished clean", presetRun.Clean(), "1", presetRun.Clean());
-    rep.Check("c0 = 30 m/s: max speed", presetRun.maxSpeed, "<= " + FormatNumber(bound, 3) + " m/s",
-              presetRun.maxSpeed <= bound);
-    std::ostringstream n;
-    const double staticAt30 = std::pow(1.0 + 7.0 * g * (kLevel - kSeabed) / 900.0, 1.0 / 7) - 1;
-    n << "  c0 = 30 m/s (the preset's max_speed = 3): density reported, not required; its "
-         "hydrostatic compression at the 2.5 m sea bed alone is "
-      << staticAt30 << "\n";
-    n << "  max speed " << run.maxSpeed << " m/s = " << run.maxSpeed / c0
-      << " c0 (the sound speed assumes 0.1)\n";
-    for (const RunRecord* r : {&run, &presetRun}) {
-        const std::vector<double> gone = DissolvedPerLayer(r->last, scene.strata.count(), voxel);
-        n << "  " << r->label << ": dissolved (m^3)";
-        for (int i = 0; i < scene.strata.count(); ++i)
-            n << " " << scene.strata.layers()[size_t(i)].name << " " << gone[size_t(i)] << ";";
-        n << "\n";
-    }
-    rep.notes = n.str();
+    rep.header = WavesHeader(scene, c, res, options.backend);
+    JudgeWaves(rep);
+    rep.notes = WavesNotes(scene, rep);
     return rep;
 }
 
