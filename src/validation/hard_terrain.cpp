@@ -113,48 +113,55 @@ void Invalidate(Heightfield& hf, int col, int row) {
     hf.z[hf.Index(col, row)] = -9999.0f;  // the raster's nodata value, as a reader leaves it
     hf.masked.nodata += 1;
 }
-}  // namespace
 
-HardCaseReport MeasureHardTerrain(const ValidationOptions& options) {
-    const int res = options.resolution > 0 ? options.resolution : 12;
-    const SceneConfig c = Config(res, options.cfl);
-    std::vector<TerrainCase> cases;
-
+/// The beach with nodata holes: a 4 x 4-cell hole under the water, one cell on the beach and
+/// a strip along the far edge.
+Heightfield BeachWithHoles() {
     Heightfield holes = MakeHeightfield(kCols, kRows, kCell, Beach);
     holes.nodata = -9999.0;
     for (int col = Col(1.0); col < Col(1.4); ++col)  // a 4 x 4-cell hole under the water
         for (int row = Row(1.1); row < Row(0.7); ++row) Invalidate(holes, col, row);
     Invalidate(holes, Col(3.0), Row(0.5));  // one cell on the beach
     for (int row = 0; row < kRows; ++row) Invalidate(holes, kCols - 1, row);  // an edge strip
-    cases.push_back(RunTerrain("nodata holes", c, holes, options.backend));
+    return holes;
+}
 
-    Heightfield spike = MakeHeightfield(kCols, kRows, kCell, Beach);
-    spike.z[spike.Index(Col(1.5), Row(1.0))] = 20.0f;
-    cases.push_back(RunTerrain("spike 20 m up", c, spike, options.backend));
+/// The beach with one cell under the water at height z (a spike or a pit).
+Heightfield BeachWithCellAt(float z) {
+    Heightfield hf = MakeHeightfield(kCols, kRows, kCell, Beach);
+    hf.z[hf.Index(Col(1.5), Row(1.0))] = z;
+    return hf;
+}
 
-    Heightfield pit = MakeHeightfield(kCols, kRows, kCell, Beach);
-    pit.z[pit.Index(Col(1.5), Row(1.0))] = -5.0f;
-    cases.push_back(RunTerrain("pit 5 m down", c, pit, options.backend));
+/// Every terrain, in the order of the table: holes, spike, pit, flat, flat above water, all
+/// nodata (the checks name them by this index).
+std::vector<TerrainCase> RunTerrains(const SceneConfig& c, Backend backend) {
+    std::vector<TerrainCase> cases;
+    cases.push_back(RunTerrain("nodata holes", c, BeachWithHoles(), backend));
+    cases.push_back(RunTerrain("spike 20 m up", c, BeachWithCellAt(20.0f), backend));
+    cases.push_back(RunTerrain("pit 5 m down", c, BeachWithCellAt(-5.0f), backend));
 
     const Heightfield flat =
         MakeHeightfield(kCols, kRows, kCell, [](double, double) { return 0.8; });
-    cases.push_back(RunTerrain("flat", c, flat, options.backend));
+    cases.push_back(RunTerrain("flat", c, flat, backend));
 
     const Heightfield dry =
         MakeHeightfield(kCols, kRows, kCell, [](double, double) { return 1.5; });
-    cases.push_back(RunTerrain("flat above water", c, dry, options.backend));
+    cases.push_back(RunTerrain("flat above water", c, dry, backend));
 
     Heightfield none = MakeHeightfield(kCols, kRows, kCell, Beach);
     for (int row = 0; row < kRows; ++row)
         for (int col = 0; col < kCols; ++col) Invalidate(none, col, row);
-    cases.push_back(RunTerrain("all nodata", c, none, options.backend));
+    cases.push_back(RunTerrain("all nodata", c, none, backend));
+    return cases;
+}
 
-    HardCaseReport rep;
-    rep.name = "hard-terrain";
-    std::ostringstream t, n;
+std::string TerrainHeader(const SceneConfig& c, const std::vector<TerrainCase>& cases,
+                          Backend backend) {
+    std::ostringstream t;
     t << "hard-terrain: 4 x 2 m beach, " << kCell << " m cells, spacing " << c.sim.spacing
       << " m, waves " << kAmplitude << " m/s^2 every " << kPeriod << " s for " << kDuration
-      << " s, device " << DeviceDescription(options.backend) << "\n";
+      << " s, device " << DeviceDescription(backend) << "\n";
     t << "  terrain            fluid  rock   walls  nodata_cells  masked_columns  refused\n";
     for (const TerrainCase& k : cases) {
         std::string name = k.label;
@@ -162,13 +169,15 @@ HardCaseReport MeasureHardTerrain(const ValidationOptions& options) {
         t << "  " << name << "  " << k.counts.fluid << "  " << k.counts.solute + k.counts.shell
           << "  " << k.counts.boundary << "  " << k.maskedInput << "  " << k.maskedColumns << "  "
           << (k.built ? "-" : k.refusal) << "\n";
-        if (k.built) rep.runs.push_back(k.run);
     }
-    rep.header = t.str();
+    return t.str();
+}
+
+/// What every built terrain's run must do.
+void JudgeRuns(HardCaseReport& rep, const std::vector<TerrainCase>& cases) {
     for (const TerrainCase& k : cases) {
         if (!k.built) continue;
-        rep.Check(k.label + ": finished clean", k.run.Clean(), "1 (no error, no NaN, nothing lost)",
-                  k.run.Clean());
+        rep.CheckClean(k.run, k.label + ": finished clean");
         rep.Check(k.label + ": max speed", k.run.maxSpeed,
                   "<= sqrt(2 g H) + A T / pi = " + FormatNumber(k.speedBound, 3) + " m/s",
                   k.run.maxSpeed <= k.speedBound);
@@ -178,6 +187,10 @@ HardCaseReport MeasureHardTerrain(const ValidationOptions& options) {
                   "<= water hammer at vmax = " + FormatNumber(k.hammer, 3),
                   k.run.worstCompression <= k.hammer);
     }
+}
+
+/// The nodata holes (cases[0]) and the two impossible scenes (cases[4], cases[5]).
+void JudgeSpecialCases(HardCaseReport& rep, const std::vector<TerrainCase>& cases) {
     const TerrainCase& h = cases[0];
     rep.Check("nodata: masked lattice columns", double(h.maskedColumns),
               "> 0, with " + std::to_string(h.maskedInput) + " nodata cells reported",
@@ -198,11 +211,32 @@ HardCaseReport MeasureHardTerrain(const ValidationOptions& options) {
     const TerrainCase& z = cases[5];
     const bool noneRefused = !z.built && z.refusal.find("no valid heights") != std::string::npos;
     rep.Check("all nodata refused", noneRefused, "1", noneRefused);
+}
+
+std::string TerrainNotes(const std::vector<TerrainCase>& cases) {
+    const TerrainCase& h = cases[0];
+    std::ostringstream n;
     n << "  nodata columns are closed with non-erodible rock; " << h.fluidInMaskedAtEnd << " of "
       << h.counts.fluid << " fluid particles are in them after " << kDuration << " s\n";
     n << "  the pit deepens the lattice: " << cases[2].counts.boundary << " wall particles vs "
       << cases[1].counts.boundary << " with the spike instead\n";
-    rep.notes = n.str();
+    return n.str();
+}
+}  // namespace
+
+HardCaseReport MeasureHardTerrain(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 12;
+    const SceneConfig c = Config(res, options.cfl);
+    const std::vector<TerrainCase> cases = RunTerrains(c, options.backend);
+
+    HardCaseReport rep;
+    rep.name = "hard-terrain";
+    rep.header = TerrainHeader(c, cases, options.backend);
+    for (const TerrainCase& k : cases)
+        if (k.built) rep.runs.push_back(k.run);
+    JudgeRuns(rep, cases);
+    JudgeSpecialCases(rep, cases);
+    rep.notes = TerrainNotes(cases);
     return rep;
 }
 
