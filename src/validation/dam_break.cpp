@@ -51,34 +51,13 @@ double Interpolate(const std::vector<std::vector<double>>& series, double t) {
     }
     return series.empty() ? 0.0 : series.back()[1];
 }
-}  // namespace
 
-DamBreakScene MakeDamBreakScene(float L, int res, float tankLength, Backend backend) {
-    const float g = 9.81f, d = L / float(res);
-    const float thickness = 8.0f * d;  // quasi-2-D: periodic in y
-    const Box column{{0, 0, 0}, {L, thickness, 2.0f * L}};
-    const Box domain{{0, 0, 0}, {tankLength, thickness, 3.0f * L}};
-    DamBreakScene s;
-    s.config.backend = backend;
-    s.config.sph = MakeSphParams(d, std::sqrt(2.0f * g * 2.0f * L), domain);
-    s.config.sph.periodicY = true;
-    AddLattice(s.particles, column, d, ParticleKind::Fluid);
-    WallFaces faces;
-    faces.yLo = faces.yHi = false;
-    AddBoxWalls(s.particles, domain, d, 2, faces);
-    // At rest under its own weight (Tait), not at rho0 with p = 0 free-falling onto the floor.
-    CompressToHydrostaticRest(s.particles, s.config.sph, column.hi.z, d);
-    s.config.dissolution.enabled = false;
-    return s;
-}
+constexpr float kL = 0.5f;   ///< m: the column is L wide and 2L high
+constexpr float kG = 9.81f;  ///< m/s^2
 
-ValidationResult RunDamBreak(const ValidationOptions& options) {
-    const int res = options.resolution > 0 ? options.resolution : 40;
-    const float L = 0.5f, g = 9.81f;
-    const float d = L / float(res);
-    DamBreakScene scene = MakeDamBreakScene(L, res, 5.0f * L, options.backend);
-    const HostParticles& particles = scene.particles;
-    SimulationConfig& config = scene.config;
+/// The water's viscosity and the time step's settings.
+void SetDamBreakWater(SimulationConfig& config, const ValidationOptions& options) {
+    const float L = kL, g = kG;
     // nu = sqrt(g L) L / Re = 3.7e-4 m^2/s at L = 0.5 m. The artificial viscosity adds
     // alpha h c0 / 10 = 2.2e-3, 1.1e-3 and 7.4e-4 m^2/s at L/d = 20, 40 and 60: it dominates
     // the coarse runs and fades with the spacing.
@@ -88,9 +67,15 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
     config.sph.wallViscosity = config.sph.viscosity;
     if (options.cfl > 0.0f) config.sph.cflNumber = options.cfl;
     config.sph.solver = options.solver;
-    Simulation sim(config, particles);
+}
 
-    const double timeScale = std::sqrt(2.0 * g / L);  // T = t * timeScale
+/// T = t sqrt(2 g / L).
+double TimeScale() { return std::sqrt(2.0 * kG / kL); }
+
+/// Runs to T = 3, recording the surge front (T, Z = x / L) every 0.02 in T; d: the spacing.
+std::vector<std::vector<double>> TrackFront(Simulation& sim, float d) {
+    const float L = kL;
+    const double timeScale = TimeScale();  // T = t * timeScale
     const double tEnd = 3.0 / timeScale;
     std::vector<std::vector<double>> series;
     double nextSample = 0.0;
@@ -107,7 +92,23 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
     };
     sample(sim);
     sim.AdvanceTo(tEnd, sample);
+    return series;
+}
 
+/// The front's fastest dx/dt = sqrt(2 g L) dZ/dT over windows of 0.2 in T (m/s).
+double FrontSpeed(const std::vector<std::vector<double>>& series) {
+    const float L = kL, g = kG;
+    double frontSpeed = 0.0;
+    for (double a = 0.0; a + 0.2 <= 3.0; a += 0.02)
+        frontSpeed = std::max(frontSpeed, (Interpolate(series, a + 0.2) - Interpolate(series, a)) /
+                                              0.2 * std::sqrt(2.0 * g * L));
+    return frontSpeed;
+}
+
+/// The front against Martin & Moyce at their four times: the table, verdict and figures.
+ValidationResult JudgeDamBreak(const Simulation& sim, const SimulationConfig& config,
+                               const std::vector<std::vector<double>>& series, int res,
+                               const ValidationOptions& options) {
     ValidationResult r;
     r.name = "dam-break";
     std::ostringstream t;
@@ -116,13 +117,9 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
       << sim.stats().dtMin << ".." << sim.stats().dtMax << " s, "
       << PressureSolverName(config.sph.solver) << SolverIterations(sim.stats()) << ", device "
       << DeviceDescription(options.backend) << "\n";
-    // Mach numbers: of the fastest particle (a splash at the front's tip) and of the front,
-    // dx/dt = sqrt(2 g L) dZ/dT over windows of 0.2 in T.
+    // Mach numbers: of the fastest particle (a splash at the front's tip) and of the front.
     const double c0 = config.sph.soundSpeed, mach = sim.stats().maxSpeed / c0;
-    double frontSpeed = 0.0;
-    for (double a = 0.0; a + 0.2 <= 3.0; a += 0.02)
-        frontSpeed = std::max(frontSpeed, (Interpolate(series, a + 0.2) - Interpolate(series, a)) /
-                                              0.2 * std::sqrt(2.0 * g * L));
+    const double frontSpeed = FrontSpeed(series);
     t << "  c0 = " << c0 << " m/s; fastest particle " << sim.stats().maxSpeed << " m/s (Mach "
       << mach << "), front " << frontSpeed << " m/s (Mach " << frontSpeed / c0
       << "); gate offset t0 = " << kGateOffset << " (T units)\n";
@@ -156,6 +153,35 @@ ValidationResult RunDamBreak(const ValidationOptions& options) {
                  {"dt_max", sim.stats().dtMax}};
     if (!options.csvPath.empty()) WriteCsv(options.csvPath, "T,Z", series);
     return r;
+}
+}  // namespace
+
+DamBreakScene MakeDamBreakScene(float L, int res, float tankLength, Backend backend) {
+    const float g = 9.81f, d = L / float(res);
+    const float thickness = 8.0f * d;  // quasi-2-D: periodic in y
+    const Box column{{0, 0, 0}, {L, thickness, 2.0f * L}};
+    const Box domain{{0, 0, 0}, {tankLength, thickness, 3.0f * L}};
+    DamBreakScene s;
+    s.config.backend = backend;
+    s.config.sph = MakeSphParams(d, std::sqrt(2.0f * g * 2.0f * L), domain);
+    s.config.sph.periodicY = true;
+    AddLattice(s.particles, column, d, ParticleKind::Fluid);
+    WallFaces faces;
+    faces.yLo = faces.yHi = false;
+    AddBoxWalls(s.particles, domain, d, 2, faces);
+    // At rest under its own weight (Tait), not at rho0 with p = 0 free-falling onto the floor.
+    CompressToHydrostaticRest(s.particles, s.config.sph, column.hi.z, d);
+    s.config.dissolution.enabled = false;
+    return s;
+}
+
+ValidationResult RunDamBreak(const ValidationOptions& options) {
+    const int res = options.resolution > 0 ? options.resolution : 40;
+    DamBreakScene scene = MakeDamBreakScene(kL, res, 5.0f * kL, options.backend);
+    SetDamBreakWater(scene.config, options);
+    Simulation sim(scene.config, scene.particles);
+    const std::vector<std::vector<double>> series = TrackFront(sim, kL / float(res));
+    return JudgeDamBreak(sim, scene.config, series, res, options);
 }
 
 }  // namespace strata
