@@ -42,42 +42,35 @@ int OrderedSteps(const std::vector<DissolutionSample>& s, size_t n) {
     for (size_t j = 0; j < n; ++j) steps += Slower(s[j], s[n + j]) + Slower(s[n + j], s[2 * n + j]);
     return steps;
 }
-}  // namespace
 
-ValidationResult RunShapes(const ValidationOptions& options) {
-    const int res = SceneResolution(options, "shapes");
-    const int k = SceneRealizations(options, "shapes");
-    const std::vector<RockShape> shapes = {RockShape::Sphere, RockShape::Cube,
-                                           RockShape::SpikyCube};
-    const std::vector<float>& e0 = SweepActivations();
-    const std::vector<DissolutionSample> samples =
-        MeasureDissolutionTimes(shapes, e0, res, options.backend, k, kShapeSweepStirring);
-    bool finished = true;
-    for (const DissolutionSample& s : samples) finished = finished && std::isfinite(s.time);
+/// The sweep: its shapes, activation energies, resolution, realizations and device.
+struct Sweep {
+    std::vector<RockShape> shapes;
+    std::vector<float> e0;
+    int res = 0, k = 0;
+    Backend backend = Backend::Cpu;
+};
 
-    ValidationResult r;
-    r.name = "shapes";
-    r.metric = "r2";
-    r.target = ">=0.95 and T_sphere>T_cube>T_spiky (beyond the standard error) at every E0";
-    std::ostringstream t;
-    t.precision(4);
-    t << "shapes: equal-volume rocks (L = " << kRockLength << " m) in a stirred tank, L/d = " << res
-      << ", T = time to " << 100 * kDissolvedFraction << " % dissolved";
-    if (k > 1) t << " (mean +- standard error over " << k << " realizations)";
-    t << ", device " << DeviceDescription(options.backend) << "\n";
+/// The sweep's setting and its rocks, one line per shape (S and particle count).
+void WriteShapesHeader(std::ostream& t, const Sweep& sw) {
+    t << "shapes: equal-volume rocks (L = " << kRockLength
+      << " m) in a stirred tank, L/d = " << sw.res << ", T = time to " << 100 * kDissolvedFraction
+      << " % dissolved";
+    if (sw.k > 1) t << " (mean +- standard error over " << sw.k << " realizations)";
+    t << ", device " << DeviceDescription(sw.backend) << "\n";
     t << "  shape     S(V=1)  particles\n";
-    for (RockShape shape : shapes) {
+    for (RockShape shape : sw.shapes) {
         const DissolutionRun& run =
-            SimulateShape({shape, e0[0], res, 1, 1.0f, options.backend, 0, kShapeSweepStirring});
+            SimulateShape({shape, sw.e0[0], sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring});
         t << "  " << RockShapeName(shape) << "  " << UnitSurfaceArea(shape) << "  "
           << run.RockCount() << "\n";
     }
-    if (!finished) {
-        t << "  a rock did not reach " << 100 * kDissolvedFraction << " % within the run\n";
-        r.table = t.str();
-        return r;
-    }
-    const DissolutionFit fit = FitDissolutionTime(samples);
+}
+
+/// T per shape and E0, measured and from Eq. 7's fit; returns the E0 values at which the whole
+/// order T_sphere > T_cube > T_spiky holds.
+int WriteTimesTable(std::ostream& t, const std::vector<DissolutionSample>& samples,
+                    const DissolutionFit& fit, const std::vector<float>& e0) {
     t << "  E0_m2/s  T_sphere  T_cube  T_spiky   Eq.7: T_sphere  T_cube  T_spiky\n";
     int ordered = 0;
     const size_t n = e0.size();
@@ -92,6 +85,15 @@ ValidationResult RunShapes(const ValidationOptions& options) {
         for (int s = 0; s < 3; ++s) t << "  " << fit.Time(e0[j], samples[s * n + j].surface);
         t << "\n";
     }
+    return ordered;
+}
+
+/// The fit at kDissolvedFraction and how much of the order holds, then the same sweep's fit
+/// at kEarlyFraction (returned), where the area law should hold.
+DissolutionFit WriteFits(std::ostream& t, const Sweep& sw,
+                         const std::vector<DissolutionSample>& samples, const DissolutionFit& fit,
+                         int ordered) {
+    const size_t n = sw.e0.size();
     t << "  fit of log T = c + alpha E0 - beta log S: alpha = " << fit.alpha
       << " s^2/m^2, beta = " << fit.beta << " (Eq. 6: 1), theta = " << fit.theta
       << " 1/s; R^2 of log T = " << fit.r2 << "\n";
@@ -99,36 +101,71 @@ ValidationResult RunShapes(const ValidationOptions& options) {
       << " of " << n << " E0 values (" << OrderedSteps(samples, n) << " of " << 2 * n
       << " steps)\n";
     const std::vector<DissolutionSample> early = MeasureDissolutionTimes(
-        shapes, e0, res, options.backend, k, kShapeSweepStirring, kEarlyFraction);
+        sw.shapes, sw.e0, sw.res, sw.backend, sw.k, kShapeSweepStirring, kEarlyFraction);
     const DissolutionFit earlyFit = FitDissolutionTime(early);
     t << "  at " << 100 * kEarlyFraction
       << " % dissolved (the area-law regime): alpha = " << earlyFit.alpha
       << " s^2/m^2, beta = " << earlyFit.beta << ", R^2 = " << earlyFit.r2 << "; order holds at "
       << OrderedSteps(early, n) << " of " << 2 * n << " steps\n";
-    t << "  sphere at E0 = " << e0[0] << ": "
-      << SimulateShape({shapes[0], e0[0], res, 1, 1.0f, options.backend, 0, kShapeSweepStirring})
+    return earlyFit;
+}
+
+/// The dissolved-fraction series of every run, by shape and E0.
+void WriteShapesCsv(const std::string& path, const Sweep& sw) {
+    std::vector<std::vector<double>> rows;
+    for (size_t s = 0; s < sw.shapes.size(); ++s)
+        for (float e : sw.e0) {
+            const Ensemble runs = SimulateEnsemble(
+                {sw.shapes[s], e, sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring}, sw.k);
+            for (const std::vector<double>& row : runs.FractionSeries(101))
+                rows.push_back({double(s), e, row[0], row[1], row[2]});
+        }
+    WriteCsv(path, "shape(0=sphere;1=cube;2=spiky),E0,t,mean_dissolved_fraction,standard_error",
+             rows);
+}
+}  // namespace
+
+ValidationResult RunShapes(const ValidationOptions& options) {
+    Sweep sw;
+    sw.res = SceneResolution(options, "shapes");
+    sw.k = SceneRealizations(options, "shapes");
+    sw.shapes = {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube};
+    sw.e0 = SweepActivations();
+    sw.backend = options.backend;
+    const std::vector<DissolutionSample> samples =
+        MeasureDissolutionTimes(sw.shapes, sw.e0, sw.res, sw.backend, sw.k, kShapeSweepStirring);
+    bool finished = true;
+    for (const DissolutionSample& s : samples) finished = finished && std::isfinite(s.time);
+
+    ValidationResult r;
+    r.name = "shapes";
+    r.metric = "r2";
+    r.target = ">=0.95 and T_sphere>T_cube>T_spiky (beyond the standard error) at every E0";
+    std::ostringstream t;
+    t.precision(4);
+    WriteShapesHeader(t, sw);
+    if (!finished) {
+        t << "  a rock did not reach " << 100 * kDissolvedFraction << " % within the run\n";
+        r.table = t.str();
+        return r;
+    }
+    const DissolutionFit fit = FitDissolutionTime(samples);
+    const int ordered = WriteTimesTable(t, samples, fit, sw.e0);
+    const DissolutionFit earlyFit = WriteFits(t, sw, samples, fit, ordered);
+    t << "  sphere at E0 = " << sw.e0[0] << ": "
+      << SimulateShape(
+             {sw.shapes[0], sw.e0[0], sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring})
              .Describe()
       << "\n";
     r.table = t.str();
     r.value = fit.r2;
+    const size_t n = sw.e0.size();
     r.figures = {{"beta", fit.beta},
                  {"ordered", double(ordered)},
                  {"ordered_steps", double(OrderedSteps(samples, n))},
                  {"beta_early", earlyFit.beta}};
     r.pass = fit.r2 >= 0.95 && ordered == int(n);
-    if (!options.csvPath.empty()) {
-        std::vector<std::vector<double>> rows;
-        for (size_t s = 0; s < shapes.size(); ++s)
-            for (float e : e0) {
-                const Ensemble runs = SimulateEnsemble(
-                    {shapes[s], e, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
-                for (const std::vector<double>& row : runs.FractionSeries(101))
-                    rows.push_back({double(s), e, row[0], row[1], row[2]});
-            }
-        WriteCsv(options.csvPath,
-                 "shape(0=sphere;1=cube;2=spiky),E0,t,mean_dissolved_fraction,standard_error",
-                 rows);
-    }
+    if (!options.csvPath.empty()) WriteShapesCsv(options.csvPath, sw);
     return r;
 }
 
