@@ -85,6 +85,143 @@ void PerturbFluid(HostParticles& p, size_t first, size_t count, int realization,
 int Cells(float lengthL, int resolution, int minimum = 1) {
     return std::max(minimum, int(std::lround(lengthL * float(resolution))));
 }
+
+/// Where the tank's particles go: the spacings, the tank and the box holding the rock.
+struct TankGeometry {
+    float d = 0.0f;   ///< fluid spacing
+    float ds = 0.0f;  ///< solute spacing
+    Box domain;
+    Vec3 centre{};  ///< the rock's centre (m)
+    Box rockBox;
+};
+
+TankGeometry LayOutTank(const TankSetup& tank, const RockSpec& rock) {
+    TankGeometry g;
+    const int res = tank.resolution;
+    const float d = g.d = kRockLength / float(res);
+    g.ds = d / float(tank.soluteRefinement);
+    // Even cell counts put the centre on a lattice corner: symmetric shapes sample symmetrically.
+    g.domain =
+        Box{{0, 0, 0},
+            {2 * Cells(0.5f * tank.size.x, res, 2) * d, 2 * Cells(0.5f * tank.size.y, res, 2) * d,
+             2 * Cells(0.5f * tank.size.z, res) * d}};
+    const Vec3 centre = g.centre = {Cells(rock.centre.x, res) * d, Cells(rock.centre.y, res) * d,
+                                    Cells(rock.centre.z, res, 0) * d};
+    const float half = std::ceil(rock.radius * float(res)) * d;
+    g.rockBox = Box{{centre.x - half, centre.y - half, std::max(0.0f, centre.z - half)},
+                    {centre.x + half, centre.y + half, std::min(g.domain.hi.z, centre.z + half)}};
+    return g;
+}
+
+/// The rock's layer at x (m), or -1 outside the rock or the tank.
+int LayerAt(const TankGeometry& g, const RockSpec& rock, Vec3 x) {
+    if (!g.domain.Contains(x)) return -1;
+    return rock.layerAt((1.0f / kRockLength) * (x - g.centre));
+}
+
+/// The fluid takes the fluid-lattice cells whose centres lie outside the rock; the rock
+/// takes the others whole, at any solute spacing: a solute point belongs to the layer at the
+/// centre of the fluid cell holding it. Classifying each point of a finer solute lattice by
+/// itself would put 5 % more rock (L/d = 8, d/2) inside cells the water already fills, and
+/// those doubly covered particles, nearest the water, dissolve first.
+int CellLayerAt(const TankGeometry& g, const RockSpec& rock, Vec3 x) {
+    const float d = g.d;
+    const Box& domain = g.domain;
+    auto cell = [d](float lo, float v) { return lo + (std::floor((v - lo) / d) + 0.5f) * d; };
+    return LayerAt(g, rock,
+                   {cell(domain.lo.x, x.x), cell(domain.lo.y, x.y), cell(domain.lo.z, x.z)});
+}
+
+/// The rock (creation order first), the water around it moving at the start and the walls.
+void SampleTank(TankScene& scene, const TankGeometry& g, const TankSetup& tank,
+                const RockSpec& rock) {
+    const float d = g.d;
+    HostParticles& p = scene.particles;
+    AddLattice(p, g.rockBox, g.ds, ParticleKind::Solute, 0, 0.0f,
+               [&](Vec3 x) { return CellLayerAt(g, rock, x) >= 0; });
+    scene.rockCount = p.size();
+    if (scene.rockCount == 0) throw Error("dissolution scene", "the rock has no particles");
+    for (size_t i = 0; i < scene.rockCount; ++i) {
+        p.layer[i] = CellLayerAt(g, rock, Xyz(p.pos[i]));
+        p.activation[i] = rock.activation.at(size_t(p.layer[i]));
+    }
+    scene.fluidCount = AddLattice(p, g.domain, d, ParticleKind::Fluid, -1, 0.0f,
+                                  [&](Vec3 x) { return LayerAt(g, rock, x) < 0; });
+    if (tank.realization > 0)
+        PerturbFluid(p, scene.rockCount, scene.fluidCount, tank.realization,
+                     kRealizationJitter * d);
+    const bool rotating = tank.stirring == Stirring::Rotating;
+    if (!rotating) {
+        WallFaces faces;
+        faces.xLo = faces.xHi = faces.yLo = faces.yHi = false;
+        faces.zHi = true;  // the lid: the tank is completely filled
+        scene.boundaryCount = AddBoxWalls(p, g.domain, d, 2, faces);
+    }
+
+    const bool waves = tank.stirring == Stirring::CurrentAndWaves;
+    // v_y(0) = -U_w makes the wave's velocity -U_w cos(2 pi t / T): zero mean, no drift. Under
+    // rotation a(t) = A (sin(w t) a + cos(w t) b) integrates to U (-cos(w t) a + sin(w t) b)
+    // from v(0) = -U a, with U = A / w.
+    const Vec3 v0 =
+        rotating ? (-kFlowSpeed) * kTurnA : Vec3{kFlowSpeed, waves ? -kWaveSpeed : 0.0f, 0.0f};
+    for (size_t i = scene.rockCount; i < scene.rockCount + scene.fluidCount; ++i)
+        p.vel[i] = {v0.x, v0.y, v0.z, 0.0f};
+}
+
+/// The tank's water (see TankSetup) and the forces that stir it.
+void ConfigureTank(SimulationConfig& config, const TankGeometry& g, const TankSetup& tank) {
+    const Box& domain = g.domain;
+    const bool rotating = tank.stirring == Stirring::Rotating;
+    const bool waves = tank.stirring == Stirring::CurrentAndWaves;
+    config.backend = tank.backend;
+    config.sph = MakeSphParams(g.d, kExpectedMaxSpeed, domain);
+    config.sph.periodicX = config.sph.periodicY = true;
+    config.sph.periodicZ = rotating;
+    config.sph.gravity = {0, 0, 0};
+    config.sph.gamma = 1.0f;
+    config.sph.backgroundPressure = kBackgroundPressureFactor * config.sph.restDensity *
+                                    config.sph.soundSpeed * config.sph.soundSpeed;
+    config.sph.viscosity = kViscosity;
+    config.sph.viscosityAlpha = 0.0f;
+    config.sph.wallViscosity = kViscosity;
+    config.dissolution.rate = rotating ? kRotatingDissolutionRate : kDissolutionRate;
+    config.sph.cflNumber *= tank.dtScale;
+    config.sph.forceNumber *= tank.dtScale;
+    config.sph.dtMax *= tank.dtScale;
+    config.dissolution.soluteSpacing = g.ds;
+    const Box everywhere{{domain.lo.x - 1, domain.lo.y - 1, domain.lo.z - 1},
+                         {domain.hi.x + 1, domain.hi.y + 1, domain.hi.z + 1}};
+    if (!rotating) config.forces.current = {true, everywhere, {kCurrentPush, 0, 0}, kFlowSpeed};
+    if (rotating) {
+        config.forces.waves.enabled = true;
+        config.forces.waves.region = everywhere;
+        config.forces.waves.direction = kTurnA;
+        config.forces.waves.quadrature = kTurnB;
+        config.forces.waves.amplitude = 2.0f * kPi * kFlowSpeed / kRotatingPeriod;
+        config.forces.waves.period = kRotatingPeriod;
+    }
+    if (waves) {
+        config.forces.waves.enabled = true;
+        config.forces.waves.region = everywhere;
+        config.forces.waves.direction = {0, 1, 0};
+        config.forces.waves.amplitude = 2.0f * kPi * kWaveSpeed / kWavePeriod;
+        config.forces.waves.period = kWavePeriod;
+    }
+}
+
+/// Spin-up over one whole wave period, so the wave's phase runs on when time restarts at 0.
+void SpinUp(TankScene& scene, bool rotating) {
+    SimulationConfig& config = scene.config;
+    HostParticles& p = scene.particles;
+    SimulationConfig still = config;
+    still.dissolution.enabled = false;
+    Simulation spin(still, p);
+    spin.AdvanceTo(rotating ? kRotatingPeriod : kWavePeriod);
+    scene.spinUpSteps = spin.stats().steps;
+    p = spin.Snapshot();
+    p.density.clear();
+    config.dissolution.enabled = true;
+}
 }  // namespace
 
 double DissolutionRun::FractionAt(double t) const {
@@ -134,110 +271,11 @@ std::string DissolutionRun::Describe() const {
 }
 
 TankScene BuildTank(const TankSetup& tank, const RockSpec& rock) {
-    const int res = tank.resolution;
-    const float d = kRockLength / float(res);
-    const float ds = d / float(tank.soluteRefinement);
-    // Even cell counts put the centre on a lattice corner: symmetric shapes sample symmetrically.
-    const Box domain{
-        {0, 0, 0},
-        {2 * Cells(0.5f * tank.size.x, res, 2) * d, 2 * Cells(0.5f * tank.size.y, res, 2) * d,
-         2 * Cells(0.5f * tank.size.z, res) * d}};
-    const Vec3 centre{Cells(rock.centre.x, res) * d, Cells(rock.centre.y, res) * d,
-                      Cells(rock.centre.z, res, 0) * d};
-    const float half = std::ceil(rock.radius * float(res)) * d;
-    const Box rockBox{{centre.x - half, centre.y - half, std::max(0.0f, centre.z - half)},
-                      {centre.x + half, centre.y + half, std::min(domain.hi.z, centre.z + half)}};
-    auto layerAt = [&](Vec3 x) {
-        if (!domain.Contains(x)) return -1;
-        return rock.layerAt((1.0f / kRockLength) * (x - centre));
-    };
-    // The fluid takes the fluid-lattice cells whose centres lie outside the rock; the rock
-    // takes the others whole, at any solute spacing: a solute point belongs to the layer at the
-    // centre of the fluid cell holding it. Classifying each point of a finer solute lattice by
-    // itself would put 5 % more rock (L/d = 8, d/2) inside cells the water already fills, and
-    // those doubly covered particles, nearest the water, dissolve first.
-    auto cellLayerAt = [&](Vec3 x) {
-        auto cell = [d](float lo, float v) { return lo + (std::floor((v - lo) / d) + 0.5f) * d; };
-        return layerAt({cell(domain.lo.x, x.x), cell(domain.lo.y, x.y), cell(domain.lo.z, x.z)});
-    };
-
+    const TankGeometry g = LayOutTank(tank, rock);
     TankScene scene;
-    HostParticles& p = scene.particles;
-    AddLattice(p, rockBox, ds, ParticleKind::Solute, 0, 0.0f,
-               [&](Vec3 x) { return cellLayerAt(x) >= 0; });
-    scene.rockCount = p.size();
-    if (scene.rockCount == 0) throw Error("dissolution scene", "the rock has no particles");
-    for (size_t i = 0; i < scene.rockCount; ++i) {
-        p.layer[i] = cellLayerAt(Xyz(p.pos[i]));
-        p.activation[i] = rock.activation.at(size_t(p.layer[i]));
-    }
-    scene.fluidCount = AddLattice(p, domain, d, ParticleKind::Fluid, -1, 0.0f,
-                                  [&](Vec3 x) { return layerAt(x) < 0; });
-    if (tank.realization > 0)
-        PerturbFluid(p, scene.rockCount, scene.fluidCount, tank.realization,
-                     kRealizationJitter * d);
-    const bool rotating = tank.stirring == Stirring::Rotating;
-    if (!rotating) {
-        WallFaces faces;
-        faces.xLo = faces.xHi = faces.yLo = faces.yHi = false;
-        faces.zHi = true;  // the lid: the tank is completely filled
-        scene.boundaryCount = AddBoxWalls(p, domain, d, 2, faces);
-    }
-
-    const bool waves = tank.stirring == Stirring::CurrentAndWaves;
-    // v_y(0) = -U_w makes the wave's velocity -U_w cos(2 pi t / T): zero mean, no drift. Under
-    // rotation a(t) = A (sin(w t) a + cos(w t) b) integrates to U (-cos(w t) a + sin(w t) b)
-    // from v(0) = -U a, with U = A / w.
-    const Vec3 v0 =
-        rotating ? (-kFlowSpeed) * kTurnA : Vec3{kFlowSpeed, waves ? -kWaveSpeed : 0.0f, 0.0f};
-    for (size_t i = scene.rockCount; i < scene.rockCount + scene.fluidCount; ++i)
-        p.vel[i] = {v0.x, v0.y, v0.z, 0.0f};
-
-    SimulationConfig& config = scene.config;
-    config.backend = tank.backend;
-    config.sph = MakeSphParams(d, kExpectedMaxSpeed, domain);
-    config.sph.periodicX = config.sph.periodicY = true;
-    config.sph.periodicZ = rotating;
-    config.sph.gravity = {0, 0, 0};
-    config.sph.gamma = 1.0f;
-    config.sph.backgroundPressure = kBackgroundPressureFactor * config.sph.restDensity *
-                                    config.sph.soundSpeed * config.sph.soundSpeed;
-    config.sph.viscosity = kViscosity;
-    config.sph.viscosityAlpha = 0.0f;
-    config.sph.wallViscosity = kViscosity;
-    config.dissolution.rate = rotating ? kRotatingDissolutionRate : kDissolutionRate;
-    config.sph.cflNumber *= tank.dtScale;
-    config.sph.forceNumber *= tank.dtScale;
-    config.sph.dtMax *= tank.dtScale;
-    config.dissolution.soluteSpacing = ds;
-    const Box everywhere{{domain.lo.x - 1, domain.lo.y - 1, domain.lo.z - 1},
-                         {domain.hi.x + 1, domain.hi.y + 1, domain.hi.z + 1}};
-    if (!rotating) config.forces.current = {true, everywhere, {kCurrentPush, 0, 0}, kFlowSpeed};
-    if (rotating) {
-        config.forces.waves.enabled = true;
-        config.forces.waves.region = everywhere;
-        config.forces.waves.direction = kTurnA;
-        config.forces.waves.quadrature = kTurnB;
-        config.forces.waves.amplitude = 2.0f * kPi * kFlowSpeed / kRotatingPeriod;
-        config.forces.waves.period = kRotatingPeriod;
-    }
-    if (waves) {
-        config.forces.waves.enabled = true;
-        config.forces.waves.region = everywhere;
-        config.forces.waves.direction = {0, 1, 0};
-        config.forces.waves.amplitude = 2.0f * kPi * kWaveSpeed / kWavePeriod;
-        config.forces.waves.period = kWavePeriod;
-    }
-
-    // Spin-up over one whole wave period, so the wave's phase runs on when time restarts at 0.
-    SimulationConfig still = config;
-    still.dissolution.enabled = false;
-    Simulation spin(still, p);
-    spin.AdvanceTo(rotating ? kRotatingPeriod : kWavePeriod);
-    scene.spinUpSteps = spin.stats().steps;
-    p = spin.Snapshot();
-    p.density.clear();
-    config.dissolution.enabled = true;
+    SampleTank(scene, g, tank, rock);
+    ConfigureTank(scene.config, g, tank);
+    SpinUp(scene, tank.stirring == Stirring::Rotating);
     return scene;
 }
 
