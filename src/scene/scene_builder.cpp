@@ -192,14 +192,17 @@ Vec3 Direction(double degreesFromY) {
     return {float(std::sin(a)), float(std::cos(a)), 0.0f};
 }
 
-/// Walks the scene once; with `out` set it also makes the particles.
-SceneEstimate Sample(const SceneConfig& config, const Classified& c, const StrataModel& strata,
-                     BuiltScene* out) {
+/// Where one walk of the scene goes: the counts always, the particles (and the lattice voxel
+/// each stands for) only when `p` is set.
+struct SampleOutput {
+    SceneEstimate& e;
+    HostParticles* p = nullptr;
+    std::vector<int>* voxelOf = nullptr;
+};
+
+/// Rock: the lattice's voxels within reach of the water, erodible or a fixed shell below.
+void SampleRock(const Classified& c, const StrataModel& strata, SampleOutput& out) {
     const RockLattice& L = c.lattice;
-    SceneEstimate e;
-    HostParticles* p = out ? &out->particles : nullptr;
-    std::vector<int>* voxelOf = out ? &out->lattice.voxelOfParticle : nullptr;
-    // Rock.
     for (int k = 0; k < L.simTopK; ++k)
         for (int j = 0; j < L.ny; ++j)
             for (int i = 0; i < L.nx; ++i) {
@@ -213,49 +216,89 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
                 const bool active = erodible && dist <= c.erodeVoxels;
                 const bool shell = !active && dist <= (erodible ? c.erodeVoxels + 2 : 2);
                 if (!active && !shell) continue;
-                (active ? e.solute : e.shell) += 1;
-                if (!p) continue;
+                (active ? out.e.solute : out.e.shell) += 1;
+                if (!out.p) continue;
                 // Shell particles are fixed rock that never dissolves (kFixedRockActivation):
                 // they close the sampled band from below with the same volume weighting as the
                 // solute, and anchor the rock's components.
-                p->Add({float(L.X(i)), float(L.Y(j)), float(L.Z(k))}, ParticleKind::Solute, layer,
-                       active ? float(spec.activationEnergy) : kFixedRockActivation);
-                voxelOf->push_back(int(L.Voxel(i, j, k)));
+                out.p->Add({float(L.X(i)), float(L.Y(j)), float(L.Z(k))}, ParticleKind::Solute,
+                           layer, active ? float(spec.activationEnergy) : kFixedRockActivation);
+                out.voxelOf->push_back(int(L.Voxel(i, j, k)));
             }
-    // Water: the fluid lattice below the water level, clear of rock. A fluid particle stands
-    // for the cell of half a fluid spacing about it and a rock particle for half a solute
-    // spacing, so water keeps (df + ds) / 2 from rock centres and the two fill the space
-    // without overlap or gap at any solute spacing (one spacing when they are equal, as the
-    // walls are). A finer solute at a clearance of df left a void of (df - ds) / 2 between
-    // water and rock; a coarser one overlapped the water's cells.
-    const double df = config.sim.spacing;
-    const double clearance = 0.5 * (df + L.spacing);
+}
+
+/// The fluid lattice: spacing df, fx x fy cells over the rock lattice and fz from its floor
+/// up to the water level.
+struct FluidLattice {
+    double df = 0.0;
+    int fx = 0, fy = 0, fz = 0;
+};
+
+FluidLattice FluidLatticeOf(const SceneConfig& config, const RockLattice& L) {
+    FluidLattice f;
+    f.df = config.sim.spacing;
     const double sizeX = L.nx * L.spacing, sizeY = L.ny * L.spacing;
-    const int fx = int(std::floor(sizeX / df)), fy = int(std::floor(sizeY / df));
-    const int fz = std::max(0, int(std::floor((config.water.level - L.zLow) / df)));
-    for (int k = 0; k < fz; ++k)
-        for (int j = 0; j < fy; ++j)
-            for (int i = 0; i < fx; ++i) {
+    f.fx = int(std::floor(sizeX / f.df));
+    f.fy = int(std::floor(sizeY / f.df));
+    f.fz = std::max(0, int(std::floor((config.water.level - L.zLow) / f.df)));
+    return f;
+}
+
+/// Water: the fluid lattice below the water level, clear of rock. A fluid particle stands
+/// for the cell of half a fluid spacing about it and a rock particle for half a solute
+/// spacing, so water keeps (df + ds) / 2 from rock centres and the two fill the space
+/// without overlap or gap at any solute spacing (one spacing when they are equal, as the
+/// walls are). A finer solute at a clearance of df left a void of (df - ds) / 2 between
+/// water and rock; a coarser one overlapped the water's cells.
+void SampleWater(const RockLattice& L, const FluidLattice& f, SampleOutput& out) {
+    const double df = f.df;
+    const double clearance = 0.5 * (df + L.spacing);
+    for (int k = 0; k < f.fz; ++k)
+        for (int j = 0; j < f.fy; ++j)
+            for (int i = 0; i < f.fx; ++i) {
                 const Vec3 x{float((i + 0.5) * df), float((j + 0.5) * df),
                              float(L.zLow + (k + 0.5) * df)};
                 const int ci = std::min(int(x.x / L.spacing), L.nx - 1);
                 const int cj = std::min(int(x.y / L.spacing), L.ny - 1);
                 const float s = L.surface[L.Column(ci, cj)];
                 if (!L.wet[L.Column(ci, cj)] || x.z < s || !ClearOfRock(L, x, clearance)) continue;
-                e.fluid += 1;
-                if (!p) continue;
-                p->Add(x, ParticleKind::Fluid);
-                voxelOf->push_back(-1);
+                out.e.fluid += 1;
+                if (!out.p) continue;
+                out.p->Add(x, ParticleKind::Fluid);
+                out.voxelOf->push_back(-1);
             }
-    // Box walls, two fluid spacings thick, open at the top and along periodic axes.
+}
+
+/// The axes a periodic current runs along (forces.periodic, by the current's direction).
+struct PeriodicAxes {
+    bool x = false, y = false;
+};
+
+PeriodicAxes PeriodicAxesOf(const SceneConfig& config) {
     const Vec3 dir = Direction(config.forces.currentDirection);
-    const bool periodicX = config.forces.periodic && std::fabs(dir.x) > 0.5f;
-    const bool periodicY = config.forces.periodic && std::fabs(dir.y) > 0.5f;
-    const double ceiling = L.zLow + L.simTopK * L.spacing;
-    const Box domain{{0.0f, 0.0f, float(L.zLow)}, {float(fx * df), float(fy * df), float(ceiling)}};
+    PeriodicAxes a;
+    a.x = config.forces.periodic && std::fabs(dir.x) > 0.5f;
+    a.y = config.forces.periodic && std::fabs(dir.y) > 0.5f;
+    return a;
+}
+
+/// The simulated box's top: simTopK rock-lattice layers above the lattice floor.
+double Ceiling(const RockLattice& L) { return L.zLow + L.simTopK * L.spacing; }
+
+/// The simulated box: the fluid lattice's extent, from the lattice floor to the ceiling.
+Box SimulationDomain(const RockLattice& L, const FluidLattice& f) {
+    const double ceiling = Ceiling(L);
+    return Box{{0.0f, 0.0f, float(L.zLow)},
+               {float(f.fx * f.df), float(f.fy * f.df), float(ceiling)}};
+}
+
+/// Box walls, two fluid spacings thick, open at the top and along periodic axes.
+void SampleWalls(const Classified& c, double df, const Box& domain, PeriodicAxes periodic,
+                 SampleOutput& out) {
+    const RockLattice& L = c.lattice;
     WallFaces faces;
-    faces.xLo = faces.xHi = !periodicX;
-    faces.yLo = faces.yHi = !periodicY;
+    faces.xLo = faces.xHi = !periodic.x;
+    faces.yLo = faces.yHi = !periodic.y;
     HostParticles walls;
     AddBoxWalls(walls, domain, float(df), 2, faces);
     // Walls buried deeper under the terrain than water can ever reach (the erodible band, then
@@ -265,50 +308,77 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     for (size_t w = 0; w < walls.size(); ++w) {
         const Vec4 x = walls.pos[w];
         if (x.z < LowestSurfaceNear(L, x.x, x.y, 2.0 * df) - reach) continue;
-        e.boundary += 1;
-        if (!p) continue;
-        p->Add(Xyz(x), ParticleKind::Boundary);
-        voxelOf->push_back(-1);
+        out.e.boundary += 1;
+        if (!out.p) continue;
+        out.p->Add(Xyz(x), ParticleKind::Boundary);
+        out.voxelOf->push_back(-1);
     }
-    if (p) {
-        SimulationConfig& sc = out->sim;
-        sc.sph = MakeSphParams(float(df), float(config.sim.maxSpeed), domain);
-        sc.sph.viscosity = float(config.sim.viscosity);
-        sc.sph.viscosityAlpha = float(config.sim.artificialViscosity);
-        sc.sph.wallViscosity = float(config.sim.viscosity);
-        sc.sph.cflNumber = float(config.sim.cfl);
-        sc.sph.dtMax = float(config.sim.dtMax);
-        sc.sph.solver = ParsePressureSolver(config.sim.solver, "sim.solver");
-        sc.sph.periodicX = periodicX;
-        sc.sph.periodicY = periodicY;
-        sc.dissolution.enabled = config.sim.dissolution;
-        sc.dissolution.soluteSpacing = float(L.spacing);
-        sc.dissolution.epsilon = float(config.sim.epsilon);
-        sc.dissolution.model =
-            ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
-        sc.dissolution.rate = float(config.sim.dissolutionRate);
-        // Water at rest under its own weight from the first step (not at rho0 and p = 0, which
-        // free-falls for ~2H/c0 and rings): the lattice's top face is the still surface.
-        CompressToHydrostaticRest(*p, sc.sph, float(L.zLow + fz * df), float(L.spacing));
-        if (config.forces.waveAmplitude > 0) {
-            sc.forces.waves.enabled = true;
-            sc.forces.waves.region = domain;
-            sc.forces.waves.direction = Direction(config.forces.waveDirection);
-            sc.forces.waves.amplitude = float(config.forces.waveAmplitude);
-            sc.forces.waves.period = float(config.forces.wavePeriod);
-        }
-        if (config.forces.currentAcceleration > 0) {
-            sc.forces.current.enabled = true;
-            sc.forces.current.region = domain;
-            sc.forces.current.acceleration = float(config.forces.currentAcceleration) * dir;
-            sc.forces.current.targetSpeed = float(config.forces.currentSpeed);
-        }
+}
+
+/// The core's settings for the sampled particles `p`: SPH and dissolution from the preset,
+/// the water's hydrostatic start, and the preset's forces mapped onto the driving forces.
+void ConfigureEngine(SimulationConfig& sc, HostParticles& p, const SceneConfig& config,
+                     const RockLattice& L, const FluidLattice& f, const Box& domain,
+                     PeriodicAxes periodic) {
+    const double df = f.df;
+    sc.sph = MakeSphParams(float(df), float(config.sim.maxSpeed), domain);
+    sc.sph.viscosity = float(config.sim.viscosity);
+    sc.sph.viscosityAlpha = float(config.sim.artificialViscosity);
+    sc.sph.wallViscosity = float(config.sim.viscosity);
+    sc.sph.cflNumber = float(config.sim.cfl);
+    sc.sph.dtMax = float(config.sim.dtMax);
+    sc.sph.solver = ParsePressureSolver(config.sim.solver, "sim.solver");
+    sc.sph.periodicX = periodic.x;
+    sc.sph.periodicY = periodic.y;
+    sc.dissolution.enabled = config.sim.dissolution;
+    sc.dissolution.soluteSpacing = float(L.spacing);
+    sc.dissolution.epsilon = float(config.sim.epsilon);
+    sc.dissolution.model =
+        ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
+    sc.dissolution.rate = float(config.sim.dissolutionRate);
+    // Water at rest under its own weight from the first step (not at rho0 and p = 0, which
+    // free-falls for ~2H/c0 and rings): the lattice's top face is the still surface.
+    CompressToHydrostaticRest(p, sc.sph, float(L.zLow + f.fz * df), float(L.spacing));
+    if (config.forces.waveAmplitude > 0) {
+        sc.forces.waves.enabled = true;
+        sc.forces.waves.region = domain;
+        sc.forces.waves.direction = Direction(config.forces.waveDirection);
+        sc.forces.waves.amplitude = float(config.forces.waveAmplitude);
+        sc.forces.waves.period = float(config.forces.wavePeriod);
     }
-    const size_t cells = [&] {
-        const double h = 2.0 * df;
-        return size_t(std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) *
-                      std::ceil((ceiling - L.zLow) / h + 2));
-    }();
+    if (config.forces.currentAcceleration > 0) {
+        const Vec3 dir = Direction(config.forces.currentDirection);
+        sc.forces.current.enabled = true;
+        sc.forces.current.region = domain;
+        sc.forces.current.acceleration = float(config.forces.currentAcceleration) * dir;
+        sc.forces.current.targetSpeed = float(config.forces.currentSpeed);
+    }
+}
+
+/// The engine's neighbour-grid cells (of side 2 df) over the lattice, two more each way.
+size_t EngineCells(const RockLattice& L, double df) {
+    const double sizeX = L.nx * L.spacing, sizeY = L.ny * L.spacing;
+    const double ceiling = Ceiling(L);
+    const double h = 2.0 * df;
+    return size_t(std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) *
+                  std::ceil((ceiling - L.zLow) / h + 2));
+}
+
+/// Walks the scene once; with `out` set it also makes the particles.
+SceneEstimate Sample(const SceneConfig& config, const Classified& c, const StrataModel& strata,
+                     BuiltScene* out) {
+    const RockLattice& L = c.lattice;
+    SceneEstimate e;
+    SampleOutput o{e, out ? &out->particles : nullptr,
+                   out ? &out->lattice.voxelOfParticle : nullptr};
+    SampleRock(c, strata, o);
+    const FluidLattice f = FluidLatticeOf(config, L);
+    SampleWater(L, f, o);
+    const PeriodicAxes periodic = PeriodicAxesOf(config);
+    const Box domain = SimulationDomain(L, f);
+    SampleWalls(c, f.df, domain, periodic, o);
+    if (out) ConfigureEngine(out->sim, out->particles, config, L, f, domain, periodic);
+    const size_t cells = EngineCells(L, f.df);
     e.bytes = EngineBytes(e.Total(), cells, ParsePressureSolver(config.sim.solver, "sim.solver"));
     return e;
 }
