@@ -18,6 +18,7 @@
 #include <numbers>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include "src/common/atomic_file.h"
 #include "src/common/error.h"
@@ -315,6 +316,110 @@ void CheckBlockSize(GDALDataset& ds, GDALRasterBand& band, const std::string& wh
                           " (" + FormatNumber(bytes / 1048576.0, 4) + " MiB each) from a file of " +
                           FormatNumber(fileBytes, 4) + " bytes: a malformed file");
 }
+
+/// The band a read takes its heights from, with its sample type.
+struct SourceBand {
+    GDALRasterBand* band = nullptr;
+    GDALDataType type = GDT_Unknown;
+    std::string typeName;
+};
+
+/// options.band of `ds`, refused when the raster is empty, the band does not exist, its
+/// blocks could not come from the file or its samples are complex numbers.
+SourceBand OpenBand(GDALDataset& ds, const HeightfieldReadOptions& options,
+                    const std::string& path) {
+    const int rasterWidth = ds.GetRasterXSize(), rasterHeight = ds.GetRasterYSize();
+    if (rasterWidth <= 0 || rasterHeight <= 0) {
+        throw Error(path, "raster size " + std::to_string(rasterWidth) + " x " +
+                              std::to_string(rasterHeight) + " is empty");
+    }
+    if (options.band < 1 || options.band > ds.GetRasterCount()) {
+        throw Error(path, "band " + std::to_string(options.band) +
+                              " does not exist (the raster has " +
+                              std::to_string(ds.GetRasterCount()) + " band(s))");
+    }
+    SourceBand source;
+    source.band = ds.GetRasterBand(options.band);
+    const std::string bandName = "band " + std::to_string(options.band);
+    CheckBlockSize(ds, *source.band, bandName, path);
+    source.type = source.band->GetRasterDataType();
+    source.typeName = GDALGetDataTypeName(source.type);
+    if (GDALDataTypeIsComplex(source.type)) {
+        throw Error(path, "band " + std::to_string(options.band) + " holds complex numbers (" +
+                              source.typeName + "), not heights");
+    }
+    return source;
+}
+
+/// Vertical scaling (scale, offset): verticalRange for 8/16-bit samples (required for PNG),
+/// else the band's own scale/offset.
+std::pair<double, double> VerticalScale(GDALDataset& ds, const SourceBand& source,
+                                        const HeightfieldReadOptions& options,
+                                        const std::string& path) {
+    const GDALDataType type = source.type;
+    double scale = source.band->GetScale(), offset = source.band->GetOffset();
+    if (options.verticalRange) {
+        if (type != GDT_Byte && type != GDT_UInt16) {
+            throw Error(path, "verticalRange applies to 8/16-bit unsigned rasters; band " +
+                                  std::to_string(options.band) + " is " + source.typeName);
+        }
+        CheckHeightRange(*options.verticalRange, "verticalRange", path);
+        const double maxValue = type == GDT_Byte ? 255.0 : 65535.0;
+        scale = (options.verticalRange->second - options.verticalRange->first) / maxValue;
+        offset = options.verticalRange->first;
+    } else if (EQUAL(ds.GetDriverName(), "PNG")) {
+        throw Error(path,
+                    "verticalRange (min, max height in metres) is required: a PNG has no vertical "
+                    "units");
+    }
+    return {scale, offset};
+}
+
+/// hf's georeferencing (geotransform, CRS), size and metric cell size, from `ds`.
+void Georeference(Heightfield& hf, GDALDataset& ds, const HeightfieldReadOptions& options,
+                  const std::string& path) {
+    hf.geo.hasGeotransform = ds.GetGeoTransform(hf.geo.geotransform.data()) == CE_None;
+    if (!hf.geo.hasGeotransform) hf.geo.geotransform = GeoReference{}.geotransform;
+    const OGRSpatialReference* srs = ds.GetSpatialRef();
+    if (srs != nullptr) {
+        char* wkt = nullptr;
+        const char* wktOptions[] = {"FORMAT=WKT2_2019", nullptr};
+        if (srs->exportToWkt(&wkt, wktOptions) == OGRERR_NONE) hf.geo.crsWkt = wkt;
+        CPLFree(wkt);
+        hf.geo.geographic = srs->IsGeographic();
+    }
+
+    hf.width = ds.GetRasterXSize();
+    hf.height = ds.GetRasterYSize();
+    SetCellSize(hf, srs, options, path);
+}
+
+/// The band's samples as float32 into hf.z (hf sized already), its nodata mask into hf.valid
+/// and its nodata value into hf.nodata. bandNumber names the band in errors.
+void ReadSamples(Heightfield& hf, GDALRasterBand& band, int bandNumber,
+                 const GdalErrorCapture& errors, const std::string& path) {
+    hf.z.resize(hf.CellCount());
+    if (band.RasterIO(GF_Read, 0, 0, hf.width, hf.height, hf.z.data(), hf.width, hf.height,
+                      GDT_Float32, 0, 0, nullptr) != CE_None) {
+        throw Error(path,
+                    "cannot read band " + std::to_string(bandNumber) + ": " + errors.Message());
+    }
+    hf.valid.assign(hf.CellCount(), 1);
+    if (!(band.GetMaskFlags() & GMF_ALL_VALID)) {
+        if (band.GetMaskBand()->RasterIO(GF_Read, 0, 0, hf.width, hf.height, hf.valid.data(),
+                                         hf.width, hf.height, GDT_Byte, 0, 0, nullptr) != CE_None) {
+            throw Error(path, "cannot read the nodata mask of band " + std::to_string(bandNumber) +
+                                  ": " + errors.Message());
+        }
+        for (uint8_t& v : hf.valid) {
+            v = v != 0;
+            hf.masked.nodata += v == 0;
+        }
+    }
+    int hasNodata = 0;
+    const double nodata = band.GetNoDataValue(&hasNodata);
+    if (hasNodata) hf.nodata = nodata;
+}
 }  // namespace
 
 Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOptions& options) {
@@ -334,92 +439,22 @@ Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOption
     DatasetPtr ds(
         GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
     if (!ds) throw Error(path, "cannot read as a raster: " + errors.Message());
-    const int rasterWidth = ds->GetRasterXSize(), rasterHeight = ds->GetRasterYSize();
-    if (rasterWidth <= 0 || rasterHeight <= 0) {
-        throw Error(path, "raster size " + std::to_string(rasterWidth) + " x " +
-                              std::to_string(rasterHeight) + " is empty");
-    }
-    if (options.band < 1 || options.band > ds->GetRasterCount()) {
-        throw Error(path, "band " + std::to_string(options.band) +
-                              " does not exist (the raster has " +
-                              std::to_string(ds->GetRasterCount()) + " band(s))");
-    }
-    GDALRasterBand* band = ds->GetRasterBand(options.band);
-    const std::string bandName = "band " + std::to_string(options.band);
-    CheckBlockSize(*ds, *band, bandName, path);
-    const GDALDataType type = band->GetRasterDataType();
-    const std::string typeName = GDALGetDataTypeName(type);
-    if (GDALDataTypeIsComplex(type)) {
-        throw Error(path, "band " + std::to_string(options.band) + " holds complex numbers (" +
-                              typeName + "), not heights");
-    }
-
-    // Vertical scaling: verticalRange for 8/16-bit samples (required for PNG), else the band's
-    // own scale/offset.
-    double scale = band->GetScale(), offset = band->GetOffset();
-    if (options.verticalRange) {
-        if (type != GDT_Byte && type != GDT_UInt16) {
-            throw Error(path, "verticalRange applies to 8/16-bit unsigned rasters; band " +
-                                  std::to_string(options.band) + " is " + typeName);
-        }
-        CheckHeightRange(*options.verticalRange, "verticalRange", path);
-        const double maxValue = type == GDT_Byte ? 255.0 : 65535.0;
-        scale = (options.verticalRange->second - options.verticalRange->first) / maxValue;
-        offset = options.verticalRange->first;
-    } else if (EQUAL(ds->GetDriverName(), "PNG")) {
-        throw Error(path,
-                    "verticalRange (min, max height in metres) is required: a PNG has no vertical "
-                    "units");
-    }
+    SourceBand source = OpenBand(*ds, options, path);
+    const auto [scale, offset] = VerticalScale(*ds, source, options, path);
 
     // A window is cut out by GDALTranslate as a one-band MEM dataset, which is then read whole.
     const std::vector<std::string> windowArgs = WindowArguments(options, *ds, path);
     if (!windowArgs.empty()) {
         ds = TranslateWindow(*ds, options.band, windowArgs, options.srcWin ? "srcWin" : "projWin",
                              path);
-        band = ds->GetRasterBand(1);
+        source.band = ds->GetRasterBand(1);
     }
 
     Heightfield hf;
     hf.sourcePath = path;
-    hf.sourceDataType = typeName;
-    hf.geo.hasGeotransform = ds->GetGeoTransform(hf.geo.geotransform.data()) == CE_None;
-    if (!hf.geo.hasGeotransform) hf.geo.geotransform = GeoReference{}.geotransform;
-    const OGRSpatialReference* srs = ds->GetSpatialRef();
-    if (srs != nullptr) {
-        char* wkt = nullptr;
-        const char* wktOptions[] = {"FORMAT=WKT2_2019", nullptr};
-        if (srs->exportToWkt(&wkt, wktOptions) == OGRERR_NONE) hf.geo.crsWkt = wkt;
-        CPLFree(wkt);
-        hf.geo.geographic = srs->IsGeographic();
-    }
-
-    hf.width = ds->GetRasterXSize();
-    hf.height = ds->GetRasterYSize();
-    SetCellSize(hf, srs, options, path);
-
-    hf.z.resize(hf.CellCount());
-    if (band->RasterIO(GF_Read, 0, 0, hf.width, hf.height, hf.z.data(), hf.width, hf.height,
-                       GDT_Float32, 0, 0, nullptr) != CE_None) {
-        throw Error(path,
-                    "cannot read band " + std::to_string(options.band) + ": " + errors.Message());
-    }
-    hf.valid.assign(hf.CellCount(), 1);
-    if (!(band->GetMaskFlags() & GMF_ALL_VALID)) {
-        if (band->GetMaskBand()->RasterIO(GF_Read, 0, 0, hf.width, hf.height, hf.valid.data(),
-                                          hf.width, hf.height, GDT_Byte, 0, 0,
-                                          nullptr) != CE_None) {
-            throw Error(path, "cannot read the nodata mask of band " +
-                                  std::to_string(options.band) + ": " + errors.Message());
-        }
-        for (uint8_t& v : hf.valid) {
-            v = v != 0;
-            hf.masked.nodata += v == 0;
-        }
-    }
-    int hasNodata = 0;
-    const double nodata = band->GetNoDataValue(&hasNodata);
-    if (hasNodata) hf.nodata = nodata;
+    hf.sourceDataType = source.typeName;
+    Georeference(hf, *ds, options, path);
+    ReadSamples(hf, *source.band, options.band, errors, path);
     ConvertAndMaskHeights(hf, scale, offset, options.absurdHeight);
     return hf;
 }
