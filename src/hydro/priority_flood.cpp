@@ -15,26 +15,11 @@ namespace {
 /// Not yet reached by the flood (a valid cell); replaced by a direction when it is.
 constexpr uint8_t kUnflooded = 254;
 
-}  // namespace
-
-FilledSurface FillDepressions(const Heightfield& hf, const std::vector<uint8_t>* sinks) {
-    CheckHydrologyInput(hf, "depression filling");
-    const size_t n = hf.CellCount();
-    if (sinks && sinks->size() != n)
-        throw Error("depression filling", "the sink mask has " + std::to_string(sinks->size()) +
-                                              " cells, the heightfield " + std::to_string(n));
-    const Grid grid(hf);
-    FilledSurface out;
-    out.width = hf.width;
-    out.height = hf.height;
-    out.z = hf.z;
-    out.floodDirection.assign(n, kUnflooded);
+/// Outlets start the flood at their own height: every valid cell on the grid's edge, next to
+/// nodata, or marked a sink. Nodata cells are marked so.
+void SeedOutlets(const Heightfield& hf, const Grid& grid, const std::vector<uint8_t>* sinks,
+                 FilledSurface& out, RadixHeap& open) {
     std::vector<uint8_t>& flooded = out.floodDirection;
-
-    // The priority queue, lowest first. Monotone: it only ever receives cells higher than the
-    // level being flooded, so a radix heap serves.
-    RadixHeap open;
-    // Outlets start the flood at their own height.
     for (int row = 0; row < hf.height; ++row)
         for (int col = 0; col < hf.width; ++col) {
             const size_t i = hf.Index(col, row);
@@ -59,14 +44,19 @@ FilledSurface FillDepressions(const Heightfield& hf, const std::vector<uint8_t>*
             if (sink && !nextToLand) continue;
             open.Push(OrderedKey(out.z[i]), uint32_t(i));
         }
+}
 
-    // The pit queue (Barnes): cells flooded at the level of the cell that reached them, i.e.
-    // depressions and flats, first in first out so that flats drain along a breadth-first
-    // front. The slope stack (Zhou et al.): cells higher than the cell that reached them. Such
-    // a cell drains through that lower cell, so its filled height is its own and it can be
-    // processed at once, in any order, instead of waiting in the priority queue; it enters the
-    // priority queue only if it has an unflooded neighbour at most as high as itself, whose
-    // level the flood's order must decide. Both are emptied before the next priority pop.
+/// Floods from the seeded queue until every cell reachable from an outlet is flooded.
+///
+/// The pit queue (Barnes): cells flooded at the level of the cell that reached them, i.e.
+/// depressions and flats, first in first out so that flats drain along a breadth-first
+/// front. The slope stack (Zhou et al.): cells higher than the cell that reached them. Such
+/// a cell drains through that lower cell, so its filled height is its own and it can be
+/// processed at once, in any order, instead of waiting in the priority queue; it enters the
+/// priority queue only if it has an unflooded neighbour at most as high as itself, whose
+/// level the flood's order must decide. Both are emptied before the next priority pop.
+void Flood(const Heightfield& hf, const Grid& grid, FilledSurface& out, RadixHeap& open) {
+    std::vector<uint8_t>& flooded = out.floodDirection;
     std::vector<uint32_t> pit, slope;
     size_t pitHead = 0;
     while (true) {
@@ -106,6 +96,28 @@ FilledSurface FillDepressions(const Heightfield& hf, const std::vector<uint8_t>*
         }
         if (lowerUnflooded) open.Push(OrderedKey(zc), c);
     }
+}
+
+}  // namespace
+
+FilledSurface FillDepressions(const Heightfield& hf, const std::vector<uint8_t>* sinks) {
+    CheckHydrologyInput(hf, "depression filling");
+    const size_t n = hf.CellCount();
+    if (sinks && sinks->size() != n)
+        throw Error("depression filling", "the sink mask has " + std::to_string(sinks->size()) +
+                                              " cells, the heightfield " + std::to_string(n));
+    const Grid grid(hf);
+    FilledSurface out;
+    out.width = hf.width;
+    out.height = hf.height;
+    out.z = hf.z;
+    out.floodDirection.assign(n, kUnflooded);
+
+    // The priority queue, lowest first. Monotone: it only ever receives cells higher than the
+    // level being flooded, so a radix heap serves.
+    RadixHeap open;
+    SeedOutlets(hf, grid, sinks, out, open);
+    Flood(hf, grid, out, open);
     return out;
 }
 
