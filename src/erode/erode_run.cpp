@@ -54,6 +54,52 @@ const char* SignalName(int signal) {
     throw Interrupted(signal, m.str());
 }
 
+/// A checkpoint resumes only the run it came from, and only a scene of as many particles.
+void CheckResume(const ResumePoint& resume, const ErodeRunIdentity& identity,
+                 const BuiltScene& scene, double duration, const MessageFn& say) {
+    CheckSameRun(*resume, identity, resume.file);
+    if (resume->state.engine.pos.size() != scene.particles.size())
+        throw Error(resume.file, "checkpoint of another run: it holds " +
+                                     std::to_string(resume->state.engine.pos.size()) +
+                                     " particles, the scene " +
+                                     std::to_string(scene.particles.size()));
+    std::ostringstream m;
+    m << "resuming " << resume.file << " at step " << resume->state.stats.steps
+      << ", t = " << resume->state.stats.time << " of " << duration << " s";
+    say(m.str());
+}
+
+/// SimulateErode with the job's work between steps: time-lapse frames (`frameWriter`, may be
+/// empty), a checkpoint to o.checkpointDir whenever one is due, and a stop when o.interrupted
+/// reports a signal.
+SimulationOutcome SimulateWithCheckpoints(const ErodeOptions& o, const ErodeScene& s,
+                                          const ResumePoint& resume,
+                                          const ErodeRunIdentity& identity,
+                                          const std::function<void(const Simulation&)>& frameWriter,
+                                          std::chrono::steady_clock::time_point wallStart,
+                                          const ProgressFn& progress) {
+    const SceneConfig& config = s.config;
+    const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
+    std::optional<ErodeCheckpointer> checkpoints;
+    if (!o.checkpointDir.empty()) {
+        fs::create_directories(o.checkpointDir);
+        RemoveStaleCheckpointTemps(o.checkpointDir);
+        checkpoints.emplace(CheckpointFile(o.checkpointDir), config.sim.checkpointInterval,
+                            identity, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
+    }
+    return SimulateErode(
+        s.scene, config,
+        [&](const Simulation& sim) {
+            if (frameWriter) frameWriter(sim);
+            // After the last step the outputs follow at once: no checkpoint, no stop.
+            if (sim.time() >= duration - 1e-9) return;
+            if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
+                StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr, o);
+            if (checkpoints && checkpoints->Due()) checkpoints->Write(sim);
+        },
+        progress, resume ? &resume->state : nullptr);
+}
+
 }  // namespace
 
 void ApplyErodeOptions(SceneConfig& config, const ErodeOptions& o) {
@@ -168,6 +214,43 @@ void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths&
         io.WriteRenders(p.renderDir, p.vdbPath, s, e, eroded, summary.written);
 }
 
+void PlanErodeRun(ErodeSummary& summary, SceneConfig& config, const ErodeOptions& o, bool generated,
+                  const Heightfield& terrain, Backend backend, const MessageFn& say) {
+    if (!generated) {
+        summary.fit = FitToInput(
+            config, o.preset, [&](SceneConfig& c) { ApplyErodeOptions(c, o); }, terrain);
+        say(summary.fit.Text());
+    }
+    if (const std::string lake = ResolveLake(config, terrain); !lake.empty()) say(lake);
+    UseAutoSpacingOnInput(config, o.preset, o.overrides, !generated);
+    summary.plan = PlanErode(config, terrain, backend, o.maxMemory);
+    say(summary.plan.Text());
+}
+
+BuiltScene BuildErodeScene(const SceneConfig& config, const Heightfield& terrain, Backend backend,
+                           size_t maxMemory, const ErodeIo& io, const std::string& device,
+                           const ProgressFn& progress, const MessageFn& say) {
+    if (progress) progress({"sampling", 0.0, 0.0, config.sim.duration, 0});
+    BuiltScene scene = BuildScene(config, terrain, backend, backend == Backend::Cpu ? maxMemory : 0,
+                                  io.RasterTops(config, terrain));
+    say(DescribeBuiltScene(scene, config, device));
+    for (const std::string& thin : scene.thinLayers)
+        say("warning: layer '" + thin + "' is thinner than the rock spacing " +
+            std::to_string(scene.lattice.spacing) + " m somewhere: it is sampled coarsely");
+    return scene;
+}
+
+void WriteRunRecord(ErodeSummary& summary, const ErodePaths& paths, double wallBefore,
+                    std::chrono::steady_clock::time_point wallStart) {
+    WriteFileAtomically(paths.stem + ".config.toml", WriteEffectiveConfig(summary.config));
+    summary.written.push_back(paths.stem + ".config.toml");
+    summary.wallSeconds =
+        wallBefore +
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    WriteFileAtomically(paths.stem + ".summary.txt", summary.Text());
+    summary.written.push_back(paths.stem + ".summary.txt");
+}
+
 std::string ErodeSummary::Text() const {
     std::ostringstream s;
     s.setf(std::ios::fixed);
@@ -226,77 +309,29 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
     summary.device = DeviceDescription(backend);
 
     const Heightfield terrain = LoadErodeTerrain(o, config, io);
-    if (!paths.generated) {
-        summary.fit = FitToInput(
-            config, o.preset, [&](SceneConfig& c) { ApplyErodeOptions(c, o); }, terrain);
-        say(summary.fit.Text());
-    }
-    if (const std::string lake = ResolveLake(config, terrain); !lake.empty()) say(lake);
-    UseAutoSpacingOnInput(config, o.preset, o.overrides, !paths.generated);
-    summary.plan = PlanErode(config, terrain, backend, o.maxMemory);
-    say(summary.plan.Text());
+    PlanErodeRun(summary, config, o, paths.generated, terrain, backend, say);
     if (paths.generated) fs::create_directories(paths.outDir);
-
-    if (progress) progress({"sampling", 0.0, 0.0, config.sim.duration, 0});
     const BuiltScene scene =
-        BuildScene(config, terrain, backend, backend == Backend::Cpu ? o.maxMemory : 0,
-                   io.RasterTops(config, terrain));
+        BuildErodeScene(config, terrain, backend, o.maxMemory, io, summary.device, progress, say);
     summary.counts = scene.counts;
-    say(DescribeBuiltScene(scene, config, summary.device));
-    for (const std::string& thin : scene.thinLayers)
-        say("warning: layer '" + thin + "' is thinner than the rock spacing " +
-            std::to_string(scene.lattice.spacing) + " m somewhere: it is sampled coarsely");
 
     const ErodeScene s{config, scene, terrain};
     const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
     const ErodeRunIdentity identity = IdentifyRun(o, config, terrain, scene, backend);
-    if (resume) {
-        CheckSameRun(*resume, identity, resume.file);
-        if (resume->state.engine.pos.size() != scene.particles.size())
-            throw Error(resume.file, "checkpoint of another run: it holds " +
-                                         std::to_string(resume->state.engine.pos.size()) +
-                                         " particles, the scene " +
-                                         std::to_string(scene.particles.size()));
-        std::ostringstream m;
-        m << "resuming " << resume.file << " at step " << resume->state.stats.steps
-          << ", t = " << resume->state.stats.time << " of " << duration << " s";
-        say(m.str());
-    }
-    std::optional<ErodeCheckpointer> checkpoints;
-    if (!o.checkpointDir.empty()) {
-        fs::create_directories(o.checkpointDir);
-        RemoveStaleCheckpointTemps(o.checkpointDir);
-        checkpoints.emplace(CheckpointFile(o.checkpointDir), config.sim.checkpointInterval,
-                            identity, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
-    }
+    if (resume) CheckResume(resume, identity, scene, duration, say);
+    // Frames and checkpoints exclude each other (CheckCheckpointOptions).
     const auto frameWriter = frames ? io.FrameWriter(paths.renderDir, s, summary.written) : nullptr;
-    const SimulationOutcome run = SimulateErode(
-        scene, config,
-        [&](const Simulation& sim) {
-            if (frameWriter) frameWriter(sim);
-            // After the last step the outputs follow at once: no checkpoint, no stop.
-            if (sim.time() >= duration - 1e-9) return;
-            if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
-                StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr, o);
-            if (checkpoints && checkpoints->Due()) checkpoints->Write(sim);
-        },
-        progress, resume ? &resume->state : nullptr);
+    const SimulationOutcome run =
+        SimulateWithCheckpoints(o, s, resume, identity, frameWriter, wallStart, progress);
     summary.steps = run.stats;
 
     if (progress) progress({"exporting", 0.0, summary.steps.time, duration, summary.steps.steps});
     ReconstructErode(summary, scene, run);
     summary.config = config;
     ExportErode(summary, o, paths, s, io, say);
-
-    WriteFileAtomically(paths.stem + ".config.toml", WriteEffectiveConfig(config));
-    summary.written.push_back(paths.stem + ".config.toml");
-    summary.wallSeconds =
-        (resume ? WallSecondsOf(*resume) : 0.0) +
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    WriteFileAtomically(paths.stem + ".summary.txt", summary.Text());
-    summary.written.push_back(paths.stem + ".summary.txt");
+    WriteRunRecord(summary, paths, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
     // The run is complete: its checkpoint would only resume what is done.
-    if (checkpoints) RemoveCheckpoint(o.checkpointDir);
+    if (!o.checkpointDir.empty()) RemoveCheckpoint(o.checkpointDir);
     if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
         throw Interrupted(signal, std::string(SignalName(signal)) +
                                       " after the simulation: every output was written whole");

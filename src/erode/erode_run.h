@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -88,6 +89,15 @@ SceneConfig ConfigureErode(const ErodeOptions& o);
 ErodePaths LocateOutputs(const ErodeOptions& o, const ErodeIo& io);
 /// The input heightfield, or the preset's built-in terrain.
 Heightfield LoadErodeTerrain(const ErodeOptions& o, const SceneConfig& config, const ErodeIo& io);
+/// Fits the preset to an input terrain (not to a `generated` one), resolves water.fill = lake
+/// and plans the run, choosing the spacing: into `config` and `summary` (fit, plan), each said.
+void PlanErodeRun(ErodeSummary& summary, SceneConfig& config, const ErodeOptions& o, bool generated,
+                  const Heightfield& terrain, Backend backend, const MessageFn& say);
+/// Samples the scene (raster layer tops read through `io`), saying its counts on `device` and
+/// each layer thinner than the rock spacing.
+BuiltScene BuildErodeScene(const SceneConfig& config, const Heightfield& terrain, Backend backend,
+                           size_t maxMemory, const ErodeIo& io, const std::string& device,
+                           const ProgressFn& progress, const MessageFn& say);
 /// Runs the core for sim.duration (0 without dissolution), from the scene's start or from
 /// `resume` (a checkpoint's state of this scene); `observe` sees every step and may throw to
 /// stop the run.
@@ -100,6 +110,11 @@ void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene, const Simu
 /// Heightmap, terrain before (generated), masks, solid and renders, each added to `written`.
 void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& paths,
                  const ErodeScene& s, const ErodeIo& io, const MessageFn& say);
+/// The run's record beside its outputs: STEM.config.toml (summary.config) and
+/// STEM.summary.txt, whose wall time counts `wallBefore` seconds (the runs it resumes) and the
+/// time since `wallStart`.
+void WriteRunRecord(ErodeSummary& summary, const ErodePaths& paths, double wallBefore,
+                    std::chrono::steady_clock::time_point wallStart);
 /// "scene NAME: N fluid + ... wall particles, M MiB on DEVICE".
 std::string DescribeBuiltScene(const BuiltScene& scene, const SceneConfig& config,
                                const std::string& device);
