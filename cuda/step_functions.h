@@ -284,9 +284,7 @@ STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConsta
 /// solid) and stays rock until RemoveDissolvedAt, a pass of its own: changing its kind here,
 /// while other threads read it as a neighbour candidate, would be a data race (found by
 /// ThreadSanitizer; harmless to the result only because those readers skip all but water).
-STRATA_HD inline void MarkDissolved(int i, const ParticleView& p, float t) {
-    p.dissolvedAt[i] = t;
-}
+STRATA_HD inline void MarkDissolved(int i, const ParticleView& p, float t) { p.dissolvedAt[i] = t; }
 
 /// A particle marked dissolved stops being rock (kind Dissolved, sorted out of the neighbour
 /// grid), so its volume is open space the water flows into from the next step on; its mass

@@ -7,7 +7,6 @@
 #include <random>
 
 #include "cuda/neighbour_grid.h"
-
 #include "cuda/simulation.h"
 #include "src/scene/lattice.h"
 
@@ -102,7 +101,8 @@ void CheckWideLoop(float radius, bool periodic) {
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     const Box domain{{0, 0, 0}, {1.0f, 0.8f, 0.6f}};
     std::vector<Vec3> points;
-    for (int i = 0; i < 800; ++i) points.push_back({u(rng) * 0.999f, u(rng) * 0.799f, u(rng) * 0.599f});
+    for (int i = 0; i < 800; ++i)
+        points.push_back({u(rng) * 0.999f, u(rng) * 0.799f, u(rng) * 0.599f});
     const HostGrid g = MakeHostGrid(points, domain, 0.1f, periodic);
     const Vec3 cell = g.spec.cellSize;
     const int reach = int(std::ceil(radius / std::min({cell.x, cell.y, cell.z})));
