@@ -106,7 +106,8 @@ std::unique_ptr<StepEngine> MakeCpuEngine(const EngineConfig& config, const Host
 /// Throws strata::Error when the CUDA backend was not built.
 std::unique_ptr<StepEngine> MakeCudaEngine(const EngineConfig& config, const HostParticles& init);
 
-/// Bytes the engine allocates for n particles on a grid of `cells` cells.
-size_t EngineBytes(size_t particles, size_t cells, PressureSolver solver);
+/// Bytes the engine allocates for n particles on a grid of `cells` cells (with `faceFilter`, the
+/// per-cell water sums of a face filter wider than the kernel).
+size_t EngineBytes(size_t particles, size_t cells, PressureSolver solver, bool faceFilter);
 
 }  // namespace strata

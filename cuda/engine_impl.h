@@ -83,9 +83,14 @@ void RunDrift(Exec& ex, int n, ParticleView p, StepConstants c, float dt, int* c
     ex.For(n, [=] STRATA_HD(int i) { DriftAt(i, p, c, dt, clamped); });
 }
 template <class Exec>
+void RunCellFlow(Exec& ex, int cellCount, ParticleView p, GridView g, StepConstants c,
+                 CellFlowView cells) {
+    ex.For(cellCount, [=] STRATA_HD(int k) { CellFlowAt(k, p, g, c, cells); });
+}
+template <class Exec>
 void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, DissolutionParams d,
-                 float dt, float t, int* dissolvedCount) {
-    ex.For(n, [=] STRATA_HD(int i) { DissolveAt(i, p, g, c, d, dt, t); });
+                 CellFlowView cells, float dt, float t, int* dissolvedCount) {
+    ex.For(n, [=] STRATA_HD(int i) { DissolveAt(i, p, g, c, d, cells, dt, t); });
     ex.For(n, [=] STRATA_HD(int i) { RemoveDissolvedAt(i, p, dissolvedCount); });
 }
 template <class Exec>
@@ -184,6 +189,11 @@ class EngineImpl final : public StepEngine {
         cellStart_ = DeviceBuffer<uint32_t>(b, cfg_.grid.CellCount());
         cellEnd_ = DeviceBuffer<uint32_t>(b, cfg_.grid.CellCount());
         scalars_ = DeviceBuffer<int>(b, 3);
+        if (cfg_.dissolution.enabled && cfg_.dissolution.model == DissolutionModel::Surface &&
+            cfg_.dissolution.faceFilter.h > cfg_.constants.kernel.h) {  // the far cells' sums
+            cellFlow_ = DeviceBuffer<Vec4>(b, cfg_.grid.CellCount());
+            cellMoment_ = DeviceBuffer<Vec4>(b, cfg_.grid.CellCount());
+        }
         if (dfsph) {
             ex_.Fill(reinterpret_cast<uint32_t*>(cur_.kSum.data()), 0u, 2 * n);
             invDiagonal_ = DeviceBuffer<float>(b, n);
@@ -238,9 +248,13 @@ class EngineImpl final : public StepEngine {
         int* dissolvedFlag = scalars_.data() + 1;
         int* clamped = scalars_.data() + 2;
         ex_.Fill(reinterpret_cast<uint32_t*>(dissolvedFlag), 0u, 2);
-        if (cfg_.dissolution.enabled)
-            RunDissolve(ex_, active_, View(), Grid(), cfg_.constants, cfg_.dissolution, dt, time,
-                        dissolvedFlag);
+        if (cfg_.dissolution.enabled) {
+            const CellFlowView cells{cellFlow_.data(), cellMoment_.data()};
+            if (cellFlow_.size() > 0)
+                RunCellFlow(ex_, int(cfg_.grid.CellCount()), View(), Grid(), cfg_.constants, cells);
+            RunDissolve(ex_, active_, View(), Grid(), cfg_.constants, cfg_.dissolution, cells, dt,
+                        time, dissolvedFlag);
+        }
         if (cfg_.solver == PressureSolver::Dfsph) {
             RunKick(ex_, active_, View(), dt);
             const SolveReport s = Solve(dt, false);
@@ -502,6 +516,7 @@ class EngineImpl final : public StepEngine {
     DeviceBuffer<Vec4> acc_;
     DeviceBuffer<Vec2> stats_;
     DeviceBuffer<uint32_t> keys_, keysSorted_, order_, orderSorted_, cellStart_, cellEnd_;
+    DeviceBuffer<Vec4> cellFlow_, cellMoment_;  ///< face filter only: CellFlowAt's sums
     /// [0] active count, [1] "something dissolved" flag, [2] particles clamped at the domain
     DeviceBuffer<int> scalars_;
     // DFSPH only (empty for WCSPH): 1 / a_i, k_i of the current iteration, per-particle residual.

@@ -115,11 +115,12 @@ STRATA_HD inline void ReachOnAxis(int reach, int n, bool periodic, int& lo, int&
     }
 }
 
-/// Calls f(j, shift) for every particle j in the cells within `reach` cells of x's (reach >= 1;
-/// a radius R needs reach = ceil(R / cell edge)), shift as in ForEachNeighbourCandidate. Used
-/// where a sum reaches beyond the kernel's 27 cells (the face-velocity filter).
+/// Calls f(key, shift, dx, dy, dz) for every cell within `reach` cells of x's (reach >= 1; a
+/// radius R needs reach = ceil(R / cell edge)): its key, the shift that brings its particles
+/// to x's periodic image (as in ForEachNeighbourCandidate) and its offset in cells before
+/// wrapping. Used where a sum reaches beyond the kernel's 27 cells (the face-velocity filter).
 template <class F>
-STRATA_HD inline void ForEachCandidateWithin(const GridView& g, Vec3 x, int reach, F&& f) {
+STRATA_HD inline void ForEachCellWithin(const GridView& g, Vec3 x, int reach, F&& f) {
     const GridSpec& s = g.spec;
     int cx, cy, cz;
     s.CellOf(x, cx, cy, cz);
@@ -139,12 +140,7 @@ STRATA_HD inline void ForEachCandidateWithin(const GridView& g, Vec3 x, int reac
                 int xc = cx + dx;
                 float shiftX;
                 if (!WrapCell(xc, s.nx, s.periodicX, s.extent.x, shiftX)) continue;
-                const uint32_t key = s.Key(xc, y, z);
-                const uint32_t b = g.cellStart[key];
-                if (b == kEmptyCell) continue;
-                const Vec3 shift{shiftX, shiftY, shiftZ};
-                const uint32_t e = g.cellEnd[key];
-                for (uint32_t j = b; j < e; ++j) f(j, shift);
+                f(s.Key(xc, y, z), Vec3{shiftX, shiftY, shiftZ}, dx, dy, dz);
             }
         }
     }

@@ -284,9 +284,7 @@ STRATA_HD inline void IntegrateAt(int i, const ParticleView& p, const StepConsta
 /// solid) and stays rock until RemoveDissolvedAt, a pass of its own: changing its kind here,
 /// while other threads read it as a neighbour candidate, would be a data race (found by
 /// ThreadSanitizer; harmless to the result only because those readers skip all but water).
-STRATA_HD inline void MarkDissolved(int i, const ParticleView& p, float t) {
-    p.dissolvedAt[i] = t;
-}
+STRATA_HD inline void MarkDissolved(int i, const ParticleView& p, float t) { p.dissolvedAt[i] = t; }
 
 /// A particle marked dissolved stops being rock (kind Dissolved, sorted out of the neighbour
 /// grid), so its volume is open space the water flows into from the next step on; its mass
@@ -324,17 +322,44 @@ STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridVi
     if (e >= p.activation[i]) MarkDissolved(i, p, t + dt);
 }
 
+/// The water of each neighbour-grid cell, summed once per step for the face filter's far
+/// cells: flow = (sum V_f v_f, sum V_f), moment = (sum V_f x_f, 0) over the cell's fluid
+/// particles (both null without a face filter wider than the kernel).
+struct CellFlowView {
+    Vec4* flow;
+    Vec4* moment;
+};
+
+STRATA_HD inline void CellFlowAt(int key, const ParticleView& p, const GridView& g,
+                                 const StepConstants& c, const CellFlowView& cells) {
+    float volume = 0.0f;
+    Vec3 momentum{0.0f, 0.0f, 0.0f}, first{0.0f, 0.0f, 0.0f};
+    const uint32_t b = g.cellStart[key];
+    if (b != kEmptyCell)
+        for (uint32_t j = b; j < g.cellEnd[key]; ++j) {
+            if (KindOf(p.pos[j]) != int(ParticleKind::Fluid)) continue;
+            const float v = c.mass / p.rhoP[j].x;
+            volume += v;
+            momentum += v * Xyz(p.vel[j]);
+            first += v * Xyz(p.pos[j]);
+        }
+    cells.flow[key] = {momentum.x, momentum.y, momentum.z, volume};
+    cells.moment[key] = {first.x, first.y, first.z, 0.0f};
+}
+
 /// The water's velocity at x averaged over the face filter, a cubic kernel of radius R > h:
-///   u_f = sum_f V_f W_R(x - x_f) v_f / sum_f V_f W_R(x - x_f),
-/// its candidates from the cells within ceil(R / cell edge) of x's. Called only where the SPH
-/// kernel found water, so the sum over the wider kernel is never empty.
+///   u_f = sum_f V_f W_R(x - x_f) v_f / sum_f V_f W_R(x - x_f).
+/// The 27 cells around x sum their particles one by one; every further cell within R counts
+/// its water whole at its centroid (CellFlowAt), W_R varying little across a cell that far
+/// out: the cost is one read per cell, not per particle (the filter reaches ceil(R / h) cells
+/// each way: 729 cells at R = 4 h). Called only where the SPH kernel found water, so the sum
+/// is never empty.
 STRATA_HD inline Vec3 FilteredFaceVelocity(Vec3 xs, const ParticleView& p, const GridView& g,
-                                           const StepConstants& c, const KernelConstants& filter) {
-    const Vec3 cell = g.spec.cellSize;
-    const float edge = fminf(cell.x, fminf(cell.y, cell.z));
+                                           const StepConstants& c, const KernelConstants& filter,
+                                           const CellFlowView& cells) {
     float weight = 0.0f;
     Vec3 flux{0.0f, 0.0f, 0.0f};
-    ForEachCandidateWithin(g, xs, int(ceilf(filter.h / edge)), [&](uint32_t j, Vec3 shift) {
+    ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
         const Vec4 xf4 = p.pos[j];
         if (KindOf(xf4) != int(ParticleKind::Fluid)) return;
         const float r2 = Norm2(xs - (Xyz(xf4) + shift));
@@ -342,6 +367,21 @@ STRATA_HD inline Vec3 FilteredFaceVelocity(Vec3 xs, const ParticleView& p, const
         const float w = (c.mass / p.rhoP[j].x) * CubicW(sqrtf(r2), filter);
         weight += w;
         flux += w * Xyz(p.vel[j]);
+    });
+    const Vec3 cell = g.spec.cellSize;
+    const float edge = fminf(cell.x, fminf(cell.y, cell.z));
+    const int reach = int(ceilf(filter.h / edge));
+    ForEachCellWithin(g, xs, reach, [&](uint32_t key, Vec3 shift, int dx, int dy, int dz) {
+        if (dx >= -1 && dx <= 1 && dy >= -1 && dy <= 1 && dz >= -1 && dz <= 1) return;  // near
+        const Vec4 f = cells.flow[key];
+        if (f.w <= 0.0f) return;
+        const Vec4 m = cells.moment[key];
+        const Vec3 centroid = (1.0f / f.w) * Vec3{m.x, m.y, m.z} + shift;
+        const float r2 = Norm2(xs - centroid);
+        if (r2 >= filter.h2) return;
+        const float w = CubicW(sqrtf(r2), filter);
+        weight += w * f.w;
+        flux += w * Vec3{f.x, f.y, f.z};
     });
     return (1.0f / weight) * flux;
 }
@@ -374,7 +414,7 @@ STRATA_HD inline Vec3 FilteredFaceVelocity(Vec3 xs, const ParticleView& p, const
 ///   solute spacing d/2 and 10 % once the water stands off by 0.1 d; at an eighth 1 % and 3 %.
 STRATA_HD inline void DissolveSurfaceAt(int i, const ParticleView& p, const GridView& g,
                                         const StepConstants& c, const DissolutionParams& d,
-                                        float dt, float t) {
+                                        const CellFlowView& cells, float dt, float t) {
     const Vec3 xs = Xyz(p.pos[i]);
     float colour = 0.0f;
     Vec3 flux{0.0f, 0.0f, 0.0f};
@@ -393,8 +433,9 @@ STRATA_HD inline void DissolveSurfaceAt(int i, const ParticleView& p, const Grid
     const float floorArea = 2.0f * open * c.kernel.invH;
     const float wetting = 8.0f * colour / open < 1.0f ? 8.0f * colour / open : 1.0f;
     const float area = (phi.y > floorArea ? phi.y : floorArea) * wetting;
-    const Vec3 u = d.faceFilter.h > c.kernel.h ? FilteredFaceVelocity(xs, p, g, c, d.faceFilter)
-                                               : (1.0f / colour) * flux;
+    const Vec3 u = d.faceFilter.h > c.kernel.h
+                       ? FilteredFaceVelocity(xs, p, g, c, d.faceFilter, cells)
+                       : (1.0f / colour) * flux;
     const float e = 0.5f * (Norm2(u) + d.epsilon * d.epsilon);
     const float rate = 2.0f * area * d.rate * expf(-p.activation[i] / e);
     const float xi = p.energy[i] + dt * rate;
@@ -416,13 +457,13 @@ STRATA_HD inline double SoluteVolumeAt(int i, const ParticleView& p, const Disso
 
 /// One solute particle's dissolution step under the configured model.
 STRATA_HD inline void DissolveAt(int i, const ParticleView& p, const GridView& g,
-                                 const StepConstants& c, const DissolutionParams& d, float dt,
-                                 float t) {
+                                 const StepConstants& c, const DissolutionParams& d,
+                                 const CellFlowView& cells, float dt, float t) {
     if (KindOf(p.pos[i]) != int(ParticleKind::Solute)) return;
     if (d.model == DissolutionModel::Paper)
         DissolvePaperAt(i, p, g, c, d, dt, t);
     else
-        DissolveSurfaceAt(i, p, g, c, d, dt, t);
+        DissolveSurfaceAt(i, p, g, c, d, cells, dt, t);
 }
 
 }  // namespace strata

@@ -97,8 +97,8 @@ SimulationOutcome SimulateWithCheckpoints(const ErodeOptions& o, const ErodeScen
             // After the last step the outputs follow at once: no checkpoint, no stop.
             if (sim.time() >= duration - 1e-9) return;
             if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
-                StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr,
-                        frameWriter != nullptr, o);
+                StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr, frameWriter != nullptr,
+                        o);
             if (checkpoints && checkpoints->Due()) checkpoints->Write(sim);
         },
         progress, resume ? &resume->state : nullptr);

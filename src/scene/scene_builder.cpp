@@ -383,7 +383,8 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     SampleWalls(c, f.df, domain, periodic, o);
     if (out) ConfigureEngine(out->sim, out->particles, config, L, f, domain, periodic);
     const size_t cells = EngineCells(L, f.df);
-    e.bytes = EngineBytes(e.Total(), cells, ParsePressureSolver(config.sim.solver, "sim.solver"));
+    e.bytes = EngineBytes(e.Total(), cells, ParsePressureSolver(config.sim.solver, "sim.solver"),
+                          config.sim.faceFilterRadius > 2.0 * f.df);
     return e;
 }
 

@@ -274,7 +274,8 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     const double cells =
         std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) * std::ceil((slabTop - zLow) / h + 2);
     const PressureSolver solver = ParsePressureSolver(c.sim.solver, "sim.solver");
-    p.counts.bytes = EngineBytes(p.counts.Total(), size_t(cells), solver);
+    p.counts.bytes =
+        EngineBytes(p.counts.Total(), size_t(cells), solver, c.sim.faceFilterRadius > h);
     // Classify: heights, closure, still water, reach and the highest neighbour per column
     // (4 + 1 + 1 + 1 + 4 B), a distance byte per simulated voxel, and its queue: the open
     // voxels touching rock (~2 per column) and the kept rock (8 B each).

@@ -76,10 +76,13 @@ TEST(DissolutionValidation, CalibrationHeldOutPlateRegressionGuard) {
     EXPECT_LE(r.value, 0.65) << r.table << r.Verdict();
 }
 
-TEST(DissolutionValidation, SoluteSamplingIndependenceRegressionGuard) {
+// The target itself (the paper's 3.4 %): measured 2.0 % +- 0.2 % at CI size with the tank's
+// face filter of one rock length (9.4 % with the SPH kernel's).
+TEST(DissolutionValidation, SoluteSamplingIndependence) {
     const ValidationResult r = RunValidationAtCiSize("sampling");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
-    EXPECT_LE(r.value, 0.11) << r.table << r.Verdict();
+    EXPECT_LE(r.value, 0.034) << r.table << r.Verdict();
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
     EXPECT_GT(r.Figure("standard_error"), 0.0) << "an ensemble of one?";
 }
 

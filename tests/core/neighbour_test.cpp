@@ -7,7 +7,6 @@
 #include <random>
 
 #include "cuda/neighbour_grid.h"
-
 #include "cuda/simulation.h"
 #include "src/scene/lattice.h"
 
@@ -94,7 +93,7 @@ HostGrid MakeHostGrid(const std::vector<Vec3>& points, const Box& domain, float 
     return g;
 }
 
-/// The face filter's wide loop (ForEachCandidateWithin) finds every point within a radius of
+/// The face filter's cell walk (ForEachCellWithin) finds every point within a radius of
 /// several cells exactly once, at its nearest periodic image, also where the radius spans more
 /// than half a periodic axis (which would otherwise visit cells twice through two images).
 void CheckWideLoop(float radius, bool periodic) {
@@ -102,7 +101,8 @@ void CheckWideLoop(float radius, bool periodic) {
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     const Box domain{{0, 0, 0}, {1.0f, 0.8f, 0.6f}};
     std::vector<Vec3> points;
-    for (int i = 0; i < 800; ++i) points.push_back({u(rng) * 0.999f, u(rng) * 0.799f, u(rng) * 0.599f});
+    for (int i = 0; i < 800; ++i)
+        points.push_back({u(rng) * 0.999f, u(rng) * 0.799f, u(rng) * 0.599f});
     const HostGrid g = MakeHostGrid(points, domain, 0.1f, periodic);
     const Vec3 cell = g.spec.cellSize;
     const int reach = int(std::ceil(radius / std::min({cell.x, cell.y, cell.z})));
@@ -111,9 +111,12 @@ void CheckWideLoop(float radius, bool periodic) {
     for (const Vec3& x : g.sorted) {
         std::vector<int> visits(g.sorted.size(), 0);
         std::vector<float> r2Seen(g.sorted.size(), 0.0f);
-        ForEachCandidateWithin(g.View(), x, reach, [&](uint32_t j, Vec3 shift) {
-            ++visits[j];
-            r2Seen[j] = Norm2(x - (g.sorted[j] + shift));
+        ForEachCellWithin(g.View(), x, reach, [&](uint32_t key, Vec3 shift, int, int, int) {
+            if (g.start[key] == kEmptyCell) return;
+            for (uint32_t j = g.start[key]; j < g.end[key]; ++j) {
+                ++visits[j];
+                r2Seen[j] = Norm2(x - (g.sorted[j] + shift));
+            }
         });
         for (size_t j = 0; j < g.sorted.size(); ++j) {
             Vec3 r = x - g.sorted[j];
