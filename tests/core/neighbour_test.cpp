@@ -93,7 +93,7 @@ HostGrid MakeHostGrid(const std::vector<Vec3>& points, const Box& domain, float 
     return g;
 }
 
-/// The face filter's wide loop (ForEachCandidateWithin) finds every point within a radius of
+/// The face filter's cell walk (ForEachCellWithin) finds every point within a radius of
 /// several cells exactly once, at its nearest periodic image, also where the radius spans more
 /// than half a periodic axis (which would otherwise visit cells twice through two images).
 void CheckWideLoop(float radius, bool periodic) {
@@ -111,9 +111,12 @@ void CheckWideLoop(float radius, bool periodic) {
     for (const Vec3& x : g.sorted) {
         std::vector<int> visits(g.sorted.size(), 0);
         std::vector<float> r2Seen(g.sorted.size(), 0.0f);
-        ForEachCandidateWithin(g.View(), x, reach, [&](uint32_t j, Vec3 shift) {
-            ++visits[j];
-            r2Seen[j] = Norm2(x - (g.sorted[j] + shift));
+        ForEachCellWithin(g.View(), x, reach, [&](uint32_t key, Vec3 shift, int, int, int) {
+            if (g.start[key] == kEmptyCell) return;
+            for (uint32_t j = g.start[key]; j < g.end[key]; ++j) {
+                ++visits[j];
+                r2Seen[j] = Norm2(x - (g.sorted[j] + shift));
+            }
         });
         for (size_t j = 0; j < g.sorted.size(); ++j) {
             Vec3 r = x - g.sorted[j];
