@@ -56,27 +56,28 @@ TEST(DissolutionShapes, EqualVolumeAndTheirSurfaces) {
 // kReferenceActivation in the current-and-slosh tank is the baseline of `sampling`,
 // `resolution` and `timestep`. `sampling`, `resolution` and `timestep`
 // compare means over realizations of the chaotic tank (4 at CI size).
-// Measured at CI size (surface model, L/d = 8; shapes and calibrate in the isotropic rotating
-// tank): shapes R^2 = 0.988 (target 0.95: met) but the shape order holds at 0 of 4 E0 (T_sphere
-// > T_cube at every E0, T_cube > T_spiky at none: 4 of 8 steps) and the fitted beta is -0.003
-// (Eq. 6: 1); calibrate's held-out plate 60.5 % (target 15 %); sampling 9.4 % +- 0.7 %
-// (target 3.4 %); resolution 8 against 4
-// 9.3 % +- 0.9 % (target 10 %: met). The targets not met stay in the scenes (`strata validate`
-// prints FAIL); the tests named RegressionGuard hold the values measured, so a regression fails.
-TEST(DissolutionValidation, ShapesFitEq7AndOrderRegressionGuard) {
+// Measured at CI size (surface model, L/d = 8, the tanks' face filter of one rock length;
+// shapes and calibrate in the isotropic rotating tank): shapes R^2 = 0.999 and the order
+// T_sphere > T_cube > T_spiky at all 4 E0 (at E0 = 0.2 by 0.3 %: cube 0.949 s, spiky 0.946 s;
+// the filter summed particle by particle ties there, 7 of 8 steps), beta = 0.16 (Eq. 6: 1);
+// calibrate's held-out plate 58.6 % (target 15 %); sampling 1.9 % +- 0.2 % (target 3.4 %);
+// resolution 8 against 4 5.9 % +- 0.5 % (target 10 %); timestep 0.04 % +- 0.16 % (3 %). The
+// targets not met stay in the scenes (`strata validate` prints FAIL); the tests named
+// RegressionGuard hold the values measured, so a regression fails.
+TEST(DissolutionValidation, ShapesFitEq7AndOrder) {
     const ValidationResult r = RunValidationAtCiSize("shapes");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
-    EXPECT_GE(r.value, 0.95) << r.table << r.Verdict();  // R^2: the target itself
-    EXPECT_GE(r.Figure("ordered_steps"), 4.0) << r.table << r.Verdict();
+    EXPECT_GE(r.value, 0.95) << r.table << r.Verdict();  // R^2
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();       // and the order at every E0
 }
 
 TEST(DissolutionValidation, CalibrationHeldOutPlateRegressionGuard) {
     const ValidationResult r = RunValidationAtCiSize("calibrate");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
-    EXPECT_LE(r.value, 0.65) << r.table << r.Verdict();
+    EXPECT_LE(r.value, 0.60) << r.table << r.Verdict();
 }
 
-// The target itself (the paper's 3.4 %): measured 2.0 % +- 0.2 % at CI size with the tank's
+// The target itself (the paper's 3.4 %): measured 1.9 % +- 0.2 % at CI size with the tank's
 // face filter of one rock length (9.4 % with the SPH kernel's).
 TEST(DissolutionValidation, SoluteSamplingIndependence) {
     const ValidationResult r = RunValidationAtCiSize("sampling");
