@@ -46,4 +46,10 @@ struct DissolutionParams {
     KernelConstants faceFilter{};
 };
 
+/// Whether the surface model's face filter reaches beyond the SPH kernel of radius h: the
+/// engine then keeps per-cell water sums for its far cells (CellFlowAt).
+STRATA_HD inline bool FaceFilterBeyondKernel(const DissolutionParams& d, float h) {
+    return d.enabled && d.model == DissolutionModel::Surface && d.faceFilter.h > h;
+}
+
 }  // namespace strata

@@ -189,8 +189,7 @@ class EngineImpl final : public StepEngine {
         cellStart_ = DeviceBuffer<uint32_t>(b, cfg_.grid.CellCount());
         cellEnd_ = DeviceBuffer<uint32_t>(b, cfg_.grid.CellCount());
         scalars_ = DeviceBuffer<int>(b, 3);
-        if (cfg_.dissolution.enabled && cfg_.dissolution.model == DissolutionModel::Surface &&
-            cfg_.dissolution.faceFilter.h > cfg_.constants.kernel.h) {  // the far cells' sums
+        if (FaceFilterBeyondKernel(cfg_.dissolution, cfg_.constants.kernel.h)) {
             cellFlow_ = DeviceBuffer<Vec4>(b, cfg_.grid.CellCount());
             cellMoment_ = DeviceBuffer<Vec4>(b, cfg_.grid.CellCount());
         }

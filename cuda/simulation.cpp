@@ -170,10 +170,8 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
             throw Error("scene", "a particle position is not finite");
     }
     grid_ = MakeGrid(sph, particles);
-    const bool cellFlow = config_.dissolution.enabled &&
-                          config_.dissolution.model == DissolutionModel::Surface &&
-                          config_.dissolution.faceFilter.h > sph.supportRadius;
-    const size_t need = EngineBytes(particles.size(), grid_.CellCount(), sph.solver, cellFlow);
+    const size_t need = EngineBytes(particles.size(), grid_.CellCount(), sph.solver,
+                                    FaceFilterBeyondKernel(config_.dissolution, sph.supportRadius));
     const size_t have =
         config_.memoryLimitBytes ? config_.memoryLimitBytes : AvailableMemory(config_.backend);
     if (have > 0 && need > have)

@@ -347,27 +347,13 @@ STRATA_HD inline void CellFlowAt(int key, const ParticleView& p, const GridView&
     cells.moment[key] = {first.x, first.y, first.z, 0.0f};
 }
 
-/// The water's velocity at x averaged over the face filter, a cubic kernel of radius R > h:
-///   u_f = sum_f V_f W_R(x - x_f) v_f / sum_f V_f W_R(x - x_f).
-/// The 27 cells around x sum their particles one by one; every further cell within R counts
+/// The face filter's far cells: every cell beyond the 27 around x and within R of it counts
 /// its water whole at its centroid (CellFlowAt), W_R varying little across a cell that far
-/// out: the cost is one read per cell, not per particle (the filter reaches ceil(R / h) cells
-/// each way: 729 cells at R = 4 h). Called only where the SPH kernel found water, so the sum
-/// is never empty.
-STRATA_HD inline Vec3 FilteredFaceVelocity(Vec3 xs, const ParticleView& p, const GridView& g,
-                                           const StepConstants& c, const KernelConstants& filter,
-                                           const CellFlowView& cells) {
-    float weight = 0.0f;
-    Vec3 flux{0.0f, 0.0f, 0.0f};
-    ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
-        const Vec4 xf4 = p.pos[j];
-        if (KindOf(xf4) != int(ParticleKind::Fluid)) return;
-        const float r2 = Norm2(xs - (Xyz(xf4) + shift));
-        if (r2 >= filter.h2) return;
-        const float w = (c.mass / p.rhoP[j].x) * CubicW(sqrtf(r2), filter);
-        weight += w;
-        flux += w * Xyz(p.vel[j]);
-    });
+/// out, added to the filter's sums `weight` (sum V_f W_R) and `flux` (sum V_f W_R v_f): one
+/// read per cell, not per particle (the filter reaches ceil(R / h) cells each way: 729 cells
+/// at R = 4 h). DissolveSurfaceAt sums the 27 near cells particle by particle.
+STRATA_HD inline void AddFarCellFlow(Vec3 xs, const GridView& g, const KernelConstants& filter,
+                                     const CellFlowView& cells, float& weight, Vec3& flux) {
     const Vec3 cell = g.spec.cellSize;
     const float edge = fminf(cell.x, fminf(cell.y, cell.z));
     const int reach = int(ceilf(filter.h / edge));
@@ -383,7 +369,6 @@ STRATA_HD inline Vec3 FilteredFaceVelocity(Vec3 xs, const ParticleView& p, const
         weight += w * f.w;
         flux += w * Vec3{f.x, f.y, f.z};
     });
-    return (1.0f / weight) * flux;
 }
 
 /// `surface` (DissolutionModel::Surface): the dissolved fraction grows at
@@ -416,16 +401,23 @@ STRATA_HD inline void DissolveSurfaceAt(int i, const ParticleView& p, const Grid
                                         const StepConstants& c, const DissolutionParams& d,
                                         const CellFlowView& cells, float dt, float t) {
     const Vec3 xs = Xyz(p.pos[i]);
-    float colour = 0.0f;
+    // One pass over the 27 cells gives the colour (SPH kernel) and the velocity sums, over the
+    // face filter's kernel where it is wider (its further cells follow from their sums).
+    const bool wide = d.faceFilter.h > c.kernel.h;
+    const KernelConstants& velocityKernel = wide ? d.faceFilter : c.kernel;
+    float colour = 0.0f, weight = 0.0f;
     Vec3 flux{0.0f, 0.0f, 0.0f};
     ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
         const Vec4 xf4 = p.pos[j];
         if (KindOf(xf4) != int(ParticleKind::Fluid)) return;
         const float r2 = Norm2(xs - (Xyz(xf4) + shift));
-        if (r2 >= c.kernel.h2) return;
-        const float w = (c.mass / p.rhoP[j].x) * CubicW(sqrtf(r2), c.kernel);
-        colour += w;
+        if (r2 >= velocityKernel.h2) return;
+        const float volume = c.mass / p.rhoP[j].x;
+        const float r = sqrtf(r2);
+        const float w = volume * CubicW(r, velocityKernel);
+        weight += w;
         flux += w * Xyz(p.vel[j]);
+        if (r2 < c.kernel.h2) colour += wide ? volume * CubicW(r, c.kernel) : w;
     });
     if (colour <= 0.0f) return;
     const Vec2 phi = p.solidField[i];
@@ -433,9 +425,8 @@ STRATA_HD inline void DissolveSurfaceAt(int i, const ParticleView& p, const Grid
     const float floorArea = 2.0f * open * c.kernel.invH;
     const float wetting = 8.0f * colour / open < 1.0f ? 8.0f * colour / open : 1.0f;
     const float area = (phi.y > floorArea ? phi.y : floorArea) * wetting;
-    const Vec3 u = d.faceFilter.h > c.kernel.h
-                       ? FilteredFaceVelocity(xs, p, g, c, d.faceFilter, cells)
-                       : (1.0f / colour) * flux;
+    if (wide) AddFarCellFlow(xs, g, d.faceFilter, cells, weight, flux);
+    const Vec3 u = (1.0f / weight) * flux;
     const float e = 0.5f * (Norm2(u) + d.epsilon * d.epsilon);
     const float rate = 2.0f * area * d.rate * expf(-p.activation[i] / e);
     const float xi = p.energy[i] + dt * rate;
