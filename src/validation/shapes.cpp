@@ -169,6 +169,33 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     return r;
 }
 
+namespace {
+/// The same calibration at kEarlyFraction, where an exact area law predicts the plate (T S / f
+/// agrees across the four shapes within 2.5 %; at 95 % it cannot: the plate's T S is 32 % below
+/// the sphere's, see kEarlyFraction): fit, inversion for the plate's E0 and the plate simulated
+/// there. Writes its lines and returns the relative error of the plate's T20.
+double WriteEarlyCalibration(std::ostream& t, const ValidationOptions& options, int res, int k,
+                             double surface) {
+    const std::vector<DissolutionSample> early = MeasureDissolutionTimes(
+        {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube}, SweepActivations(), res,
+        options.backend, k, kShapeSweepStirring, kEarlyFraction);
+    double meanLog = 0.0;
+    for (const DissolutionSample& s : early) meanLog += std::log(s.time) / double(early.size());
+    const DissolutionFit fit = FitDissolutionTime(early);
+    const double target = std::exp(meanLog);
+    const float e0 = float(fit.Activation(target, surface));
+    const Ensemble plate = SimulateEnsemble(
+        {RockShape::Plate, e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
+    const Estimate simulated = plate.TimeToFraction(kEarlyFraction);
+    const double err = std::fabs(simulated.mean - target) / target;
+    t << "  at " << 100 * kEarlyFraction
+      << " % dissolved (the area-law regime): beta = " << fit.beta << ", target T = " << target
+      << " s -> E0 = " << e0 << " m^2/s^2, simulated T = " << simulated.Format()
+      << " s, rel_error = " << err << "\n";
+    return std::isfinite(err) ? err : 1.0;
+}
+}  // namespace
+
 // `calibrate`: Eq. 7 fitted on the sweep's three shapes, then inverted for the E0 that should
 // make a shape not in the fit dissolve in a target time: the centre of the calibrated range. The
 // held-out shape is a thin plate (side 5x its thickness, lying flat), S = 8.19: 1.3x the
@@ -212,7 +239,9 @@ ValidationResult RunCalibrate(const ValidationOptions& options) {
     if (std::isfinite(simulated.standardError)) t << " +- " << simulated.standardError / target;
     t << "\n";
     t << "  plate: " << plate.run(0).Describe() << "\n";
+    const double earlyErr = WriteEarlyCalibration(t, options, res, k, surface);
     r.table = t.str();
+    r.figures = {{"rel_error_early", earlyErr}};
     r.value = std::isfinite(err) ? err : 1.0;
     r.pass = err <= 0.15;
     if (!options.csvPath.empty()) {
