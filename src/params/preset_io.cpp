@@ -253,7 +253,17 @@ void ReadTable(const toml::table& table, const std::string& prefix, SceneConfig&
     }
 }
 
+/// Preset files are a few kB; anything past this is not one (and /dev/zero never ends).
+constexpr std::uintmax_t kMaxPresetFileBytes = 1 << 20;
+
 std::string ReadFile(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+        throw Error(path, "cannot read the preset file: no such file");
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(path, "cannot read the preset file: not a regular file");
+    if (std::filesystem::file_size(path, ec) > kMaxPresetFileBytes)
+        throw Error(path, "not a preset file: larger than 1 MiB");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path, "cannot read the preset file");
     std::ostringstream text;
@@ -284,33 +294,85 @@ std::string KeyLine(std::string_view key, const std::string& value, std::string_
 
 }  // namespace
 
-SceneConfig ParsePreset(std::string_view text, const std::string& source) {
+namespace {
+/// How many `base` links a preset may follow: deeper is a cycle or a mistake.
+constexpr int kMaxBaseDepth = 8;
+
+/// Where a preset's text comes from: its name in messages, and whether it is a file on disk
+/// (whose relative `base` paths are taken from its own folder) or a built-in.
+struct PresetSource {
+    std::string name;
+    bool onDisk = false;
+};
+
+SceneConfig LoadPresetFollowingBases(const std::string& nameOrPath, int depth);
+
+/// The configuration a preset starts from: its `base` preset (a built-in name or a path,
+/// relative to the preset's own folder), already resolved, or the defaults.
+SceneConfig BaseConfig(const toml::table& table, const PresetSource& source, int depth) {
+    const toml::node* node = table.get("base");
+    if (!node) return SceneConfig{};
+    const auto* name = node->as_string();
+    if (!name || name->get().empty())
+        throw UsageError(
+            Where(source.name, node->source()),
+            "'base' must be the name or path of a preset, not " + std::string(NodeTypeName(*node)));
+    if (depth >= kMaxBaseDepth)
+        throw UsageError(Where(source.name, node->source()),
+                         "'base' chain longer than " + std::to_string(kMaxBaseDepth) +
+                             " presets (does a preset name itself as its base?)");
+    std::string base = name->get();
+    const std::filesystem::path basePath(base);
+    if (source.onDisk && basePath.is_relative() &&
+        (base.find('/') != std::string::npos || base.ends_with(".toml")))
+        base = (std::filesystem::path(source.name).parent_path() / basePath).string();
+    try {
+        return LoadPresetFollowingBases(base, depth + 1);
+    } catch (const UsageError& e) {
+        throw UsageError(Where(source.name, node->source()),
+                         "its base preset: " + std::string(e.what()));
+    }
+}
+
+/// Parses preset text over its base configuration; `depth` counts the bases followed so far.
+SceneConfig ParsePresetAt(std::string_view text, const PresetSource& source, int depth) {
     toml::table table;
     try {
-        table = toml::parse(text, source);
+        table = toml::parse(text, source.name);
     } catch (const toml::parse_error& e) {
-        throw Error(Where(source, e.source()),
+        throw Error(Where(source.name, e.source()),
                     "TOML syntax error: " + std::string(e.description()));
     }
-    SceneConfig config;
-    ReadTable(table, "", config, source);
+    SceneConfig config = BaseConfig(table, source, depth);
+    table.erase("base");
+    ReadTable(table, "", config, source.name);
     return config;
 }
 
-SceneConfig LoadPreset(const std::string& nameOrPath) {
+SceneConfig LoadPresetFollowingBases(const std::string& nameOrPath, int depth) {
     namespace fs = std::filesystem;
     const bool looksLikePath =
         nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".toml");
     if (!looksLikePath) {
         for (const EmbeddedPreset& p : EmbeddedPresets())
-            if (p.name == nameOrPath) return ParsePreset(p.text, "presets/" + nameOrPath + ".toml");
+            if (p.name == nameOrPath)
+                return ParsePresetAt(p.text, {"presets/" + nameOrPath + ".toml", false}, depth);
         std::error_code ec;
         if (!fs::is_regular_file(nameOrPath, ec))
             throw UsageError(nameOrPath,
                              "unknown preset (built-in: " + BuiltinList() +
                                  "; nearest: " + Nearest(nameOrPath, BuiltinPresetNames()) + ")");
     }
-    return ParsePreset(ReadFile(nameOrPath), nameOrPath);
+    return ParsePresetAt(ReadFile(nameOrPath), {nameOrPath, true}, depth);
+}
+}  // namespace
+
+SceneConfig ParsePreset(std::string_view text, const std::string& source) {
+    return ParsePresetAt(text, {source, false}, 0);
+}
+
+SceneConfig LoadPreset(const std::string& nameOrPath) {
+    return LoadPresetFollowingBases(nameOrPath, 0);
 }
 
 void ApplyOverride(SceneConfig& config, const std::string& keyEqualsValue) {

@@ -15,9 +15,16 @@ namespace strata {
 /// An unreadable file or a TOML syntax error: Error naming the file and line. An unknown key, a
 /// wrong type or a bad layer geometry: UsageError naming the key, file and line (and the
 /// nearest valid key).
+///
+/// A preset may start from another: `base = "coastal-arch"` (a built-in name, or a path, taken
+/// relative to the preset's own folder) gives every key the base's value, then the preset's
+/// own keys override it; its `[[layers]]`, when given, replace the base's column whole (a
+/// column of beds is one thing: merging two by index would silently mix them). A bad base
+/// names this file and line.
 SceneConfig LoadPreset(const std::string& nameOrPath);
 
-/// Parses preset text; `source` names it in error messages ("presets/canyon.toml").
+/// Parses preset text; `source` names it in error messages ("presets/canyon.toml"). A `base`
+/// here may name a built-in or a path relative to the working directory.
 SceneConfig ParsePreset(std::string_view text, const std::string& source);
 
 /// Applies one `--set KEY=VALUE`: any scene key ("water.level=3.5"), or a layer key by index

@@ -11,6 +11,7 @@
 
 #include "src/common/error.h"
 #include "src/params/param_table.h"
+#include "tests/common/temp_dir.h"
 
 namespace strata {
 namespace {
@@ -348,6 +349,58 @@ TEST(PresetFile, LoadsFromAPathAndReportsAMissingFile) {
     } catch (const Error& e) {
         EXPECT_EQ(e.where(), "no/such/preset.toml");
     }
+}
+
+TEST(PresetBase, InheritsEveryKeyAndOverridesWhatTheFileSets) {
+    const test::TempDir dir;
+    std::ofstream(dir.File("mine.toml")) << "base = \"coastal-arch\"\nname = \"mine\"\n"
+                                         << "[sim]\nspacing = 0.2\n";
+    const SceneConfig base = LoadPreset("coastal-arch");
+    const SceneConfig mine = LoadPreset(dir.File("mine.toml"));
+    EXPECT_EQ(mine.name, "mine");
+    EXPECT_EQ(mine.sim.spacing, 0.2);
+    SceneConfig expected = base;
+    expected.name = "mine";
+    expected.sim.spacing = 0.2;
+    EXPECT_EQ(Values(mine), Values(expected));
+}
+
+TEST(PresetBase, LayersReplaceTheBasesColumnWhole) {
+    const SceneConfig c = ParsePreset(
+        "base = \"coastal-arch\"\n[[layers]]\nname = \"granite\"\nactivation_energy = 50.0\n",
+        "mine.toml");
+    ASSERT_EQ(c.layers.size(), 1u);
+    EXPECT_EQ(c.layers[0].name, "granite");
+    EXPECT_EQ(c.water.level, LoadPreset("coastal-arch").water.level);
+}
+
+TEST(PresetBase, ChainsThroughRelativePathsFromTheFilesOwnFolder) {
+    const test::TempDir dir;
+    std::filesystem::create_directories(dir.File("sub"));
+    std::ofstream(dir.File("sub/a.toml")) << "base = \"river-bed\"\n[water]\nlevel = 2.0\n";
+    std::ofstream(dir.File("b.toml")) << "base = \"sub/a.toml\"\n[sim]\nduration = 5.0\n";
+    const SceneConfig b = LoadPreset(dir.File("b.toml"));
+    EXPECT_EQ(b.water.level, 2.0);
+    EXPECT_EQ(b.sim.duration, 5.0);
+    EXPECT_EQ(b.layers.size(), LoadPreset("river-bed").layers.size());
+}
+
+TEST(PresetBase, BadBasesNameTheFileAndLine) {
+    const std::string unknown =
+        UsageMessage([] { ParsePreset("\nbase = \"coastal-arc\"\n", "mine.toml"); });
+    EXPECT_NE(unknown.find("mine.toml:2"), std::string::npos) << unknown;
+    EXPECT_NE(unknown.find("coastal-arch"), std::string::npos) << unknown;  // the nearest
+    const std::string notText = UsageMessage([] { ParsePreset("base = 3\n", "mine.toml"); });
+    EXPECT_NE(notText.find("'base' must be the name or path of a preset"), std::string::npos)
+        << notText;
+    const test::TempDir dir;
+    std::ofstream(dir.File("loop.toml")) << "base = \"loop.toml\"\n";
+    const std::string loop = UsageMessage([&] { LoadPreset(dir.File("loop.toml")); });
+    EXPECT_NE(loop.find("chain longer than 8"), std::string::npos) << loop;
+    EXPECT_NE(UsageMessage([] {
+                  ParsePreset("[sim]\nbase = \"canyon\"\n", "m.toml");
+              }).find("unknown preset key 'sim.base'"),
+              std::string::npos);
 }
 
 }  // namespace
