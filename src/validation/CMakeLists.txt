@@ -1,9 +1,22 @@
-# Validation scenes (physics against physics), shared by `strata validate` and the tests.
-add_library(strata_validation validation.cpp hydrostatic.cpp dam_break.cpp
+# Validation scenes (physics against physics), shared by `strata validate` and the tests. The
+# scenes a file can describe are scenes/*.toml, embedded like the presets.
+file(GLOB STRATA_VALIDATION_SCENE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.toml)
+string(REPLACE ";" "," STRATA_VALIDATION_SCENE_LIST "${STRATA_VALIDATION_SCENE_FILES}")
+set(STRATA_VALIDATION_SCENES_CPP ${CMAKE_CURRENT_BINARY_DIR}/validation_scene_files.cpp)
+add_custom_command(
+  OUTPUT ${STRATA_VALIDATION_SCENES_CPP}
+  COMMAND ${CMAKE_COMMAND} -DPRESET_FILES=${STRATA_VALIDATION_SCENE_LIST}
+          -DOUTPUT=${STRATA_VALIDATION_SCENES_CPP} -DFUNCTION=EmbeddedValidationScenes
+          -P ${PROJECT_SOURCE_DIR}/src/params/embed_presets.cmake
+  DEPENDS ${STRATA_VALIDATION_SCENE_FILES} ${PROJECT_SOURCE_DIR}/src/params/embed_presets.cmake
+  COMMENT "Embedding src/validation/scenes/*.toml"
+  VERBATIM)
+
+add_library(strata_validation validation.cpp validation_scenes.cpp ${STRATA_VALIDATION_SCENES_CPP} hydrostatic.cpp dam_break.cpp
   dissolution_scene.cpp ensemble.cpp calibration.cpp shapes.cpp sampling.cpp resolution.cpp timestep.cpp
   layers.cpp hard_cases_common.cpp hard_waves.cpp hard_impact.cpp hard_strata.cpp hard_utm.cpp
   hard_terrain.cpp hard_long_run.cpp hard_cfl_edge.cpp still_tank_scene.cpp rigid_fall.cpp
   body_tank_scene.cpp)
 target_include_directories(strata_validation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_validation PUBLIC strata_eroded strata_scene strata_core
-  PRIVATE strata_common strata_rigid)
+  PRIVATE strata_common strata_rigid strata_params)

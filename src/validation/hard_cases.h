@@ -156,10 +156,6 @@ void SetHardCaseSimSettings(SimSettings& sim);
 Heightfield MakeHeightfield(int width, int height, double cell,
                             const std::function<double(double, double)>& z);
 
-/// The strata of presets/coastal-arch.toml (cap sandstone, shale, limestone, bedrock), with
-/// the shale's top at `shaleTop` and the others shifted with it.
-std::vector<LayerSpec> CoastalArchLayers(double shaleTop = 4.6);
-
 /// Joukowsky's water hammer through Tait: an impact at speed v on a rigid wall raises the
 /// pressure by rho0 c0 v, a compression of (1 + gamma v / c0)^(1/gamma) - 1 (7.9 % at v = c0 /
 /// 10). No particle of a stable run is compressed beyond the hammer of its fastest flow.

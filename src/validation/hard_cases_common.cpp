@@ -269,31 +269,6 @@ std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, dou
     return v;
 }
 
-std::vector<LayerSpec> CoastalArchLayers(double shaleTop) {
-    // presets/coastal-arch.toml: strata layers cannot be read here (the preset parser lives in
-    // src/params), so its beds are repeated; the offsets keep its bed thicknesses. The
-    // activation energies are the `surface` model's (J/kg = m^2/s^2; a face recedes at
-    // Z exp(-E0 / e), e = 1/2 u^2): surf at u = 1-2 m/s (e = 0.5-2) cuts the shale (E0 = 0.5)
-    // at 0.37-0.78 Z and the hard beds (E0 = 5) at 5e-5 to 0.08 Z.
-    LayerSpec cap, shale, limestone, bedrock;
-    cap.name = "cap sandstone";
-    cap.activationEnergy = 5.0;
-    shale.name = "shale";
-    shale.activationEnergy = 0.5;
-    shale.topKind = LayerTopKind::Elevation;
-    shale.topElevation = shaleTop;
-    limestone.name = "limestone";
-    limestone.activationEnergy = 5.0;
-    limestone.topKind = LayerTopKind::Elevation;
-    limestone.topElevation = shaleTop - 2.0;
-    bedrock.name = "bedrock";
-    bedrock.activationEnergy = 10.0;
-    bedrock.erodible = false;
-    bedrock.topKind = LayerTopKind::Elevation;
-    bedrock.topElevation = shaleTop - 3.4;
-    return {cap, shale, limestone, bedrock};
-}
-
 ValidationResult RunHardWaves(const ValidationOptions& o) {
     return MeasureHardWaves(o).ToResult(o);
 }

@@ -8,6 +8,7 @@
 #include "src/common/format_number.h"
 #include "src/scene/lattice.h"
 #include "src/validation/hard_cases.h"
+#include "src/validation/validation_scenes.h"
 
 namespace strata {
 
@@ -35,8 +36,8 @@ ImpactScene BuildImpact(int res, const ValidationOptions& options) {
     // The domain's floor is the rock's top (z = 0): three rows of erodible rock over two of
     // bedrock, on the fluid lattice so the water meets it as it meets a wall.
     const Box domain{{0, 0, 0}, {width, thickness, top}};
-    // The rock is the coastal-arch cap sandstone (surface model, m^2/s^2).
-    s.rockE0 = float(CoastalArchLayers().front().activationEnergy);
+    // The rock is the cap sandstone of the hard cases' coastal beds (surface model, m^2/s^2).
+    s.rockE0 = float(LoadValidationScene("hard-waves").layers.front().activationEnergy);
     HostParticles& particles = s.particles;
     AddLattice(particles, Box{{0, 0, -3 * d}, {width, thickness, 0}}, d, ParticleKind::Solute, 0,
                s.rockE0);

@@ -14,14 +14,13 @@
 #include "src/export/eroded_surface.h"
 #include "src/scene/scene_builder.h"
 #include "src/validation/hard_cases.h"
+#include "src/validation/validation_scenes.h"
 
 namespace strata {
 
 namespace {
 constexpr int kCols = 41, kRows = 21;  ///< 4 x 2 m at 0.1 m cells
 constexpr double kCell = 0.1;
-constexpr double kLevel = 1.2, kSplash = 0.6;  ///< m
-constexpr double kAmplitude = 2.5, kPeriod = 2.0;
 constexpr double kDuration = 1.0;  ///< s
 
 /// A sea bed at 0.5 m running up a beach to 2 m at the far end.
@@ -30,20 +29,11 @@ double Beach(double x, double) { return x < 2.5 ? 0.5 : 0.5 + (x - 2.5); }
 int Col(double x) { return int(std::lround(x / kCell)); }
 int Row(double y) { return kRows - 1 - int(std::lround(y / kCell)); }
 
+/// The beach's water, waves and beds (scenes/hard-terrain.toml) at 1 m / res.
 SceneConfig Config(int res, float cfl) {
-    SceneConfig c;
-    c.name = "hard-terrain";
-    c.water.level = kLevel;
-    c.water.splashHeight = kSplash;
-    c.forces.waveAmplitude = kAmplitude;
-    c.forces.wavePeriod = kPeriod;
-    c.forces.waveDirection = 90.0;
+    SceneConfig c = LoadValidationScene("hard-terrain");
     c.sim.spacing = 1.0 / res;
-    c.sim.erosionDepth = 0.4;
-    SetHardCaseSimSettings(c.sim);
-    c.sim.maxSpeed = 3.0;  // A T / pi = 1.6 m/s of sloshing plus sqrt(g depth)
     if (cfl > 0.0f) c.sim.cfl = cfl;
-    c.layers = CoastalArchLayers(1.0);
     return c;
 }
 
@@ -97,8 +87,8 @@ TerrainCase RunTerrain(const std::string& label, const SceneConfig& c, const Hei
         t.fluidInMaskedAtEnd += KindOf(x) == int(ParticleKind::Fluid) && masked(x);
     // A parcel falls at most from the ceiling to the lattice floor, and the waves add at most
     // A T / pi in a half period.
-    t.speedBound =
-        std::sqrt(2.0 * 9.81 * (kLevel + kSplash - L.zLow)) + kAmplitude * kPeriod / M_PI;
+    t.speedBound = std::sqrt(2.0 * 9.81 * (c.water.level + c.water.splashHeight - L.zLow)) +
+                   c.forces.waveAmplitude * c.forces.wavePeriod / M_PI;
     t.hammer = WaterHammerCompression(scene.sim.sph, t.run.maxSpeed);
     const Heightfield eroded = ErodedHeightfield(hf, ComputeErodedSurface(scene, t.run.last));
     for (size_t i = 0; i < hf.CellCount(); ++i)
@@ -160,8 +150,8 @@ std::string TerrainHeader(const SceneConfig& c, const std::vector<TerrainCase>& 
                           Backend backend) {
     std::ostringstream t;
     t << "hard-terrain: 4 x 2 m beach, " << kCell << " m cells, spacing " << c.sim.spacing
-      << " m, waves " << kAmplitude << " m/s^2 every " << kPeriod << " s for " << kDuration
-      << " s, device " << DeviceDescription(backend) << "\n";
+      << " m, waves " << c.forces.waveAmplitude << " m/s^2 every " << c.forces.wavePeriod
+      << " s for " << kDuration << " s, device " << DeviceDescription(backend) << "\n";
     t << "  terrain            fluid  rock   walls  nodata_cells  masked_columns  refused\n";
     for (const TerrainCase& k : cases) {
         std::string name = k.label;

@@ -11,6 +11,7 @@
 #include "src/scene/scene_builder.h"
 #include "src/scene/terrain_generators.h"
 #include "src/validation/hard_cases.h"
+#include "src/validation/validation_scenes.h"
 
 namespace strata {
 
@@ -49,38 +50,12 @@ bool SamePositions(const HostParticles& a, const HostParticles& b) {
            std::memcmp(a.pos.data(), b.pos.data(), a.pos.size() * sizeof(Vec4)) == 0;
 }
 
-/// The headland under coastal-arch's waves, `res` particles across its neck.
+/// The headland under coastal-arch's waves (scenes/hard-utm.toml), `res` particles across its
+/// neck.
 SceneConfig UtmConfig(int res, float cfl) {
-    SceneConfig c;
-    c.name = "hard-utm";
-    c.terrain.kind = "headland";
-    c.terrain.sizeX = 12;
-    c.terrain.sizeY = 10;
-    c.terrain.cellSize = 0.25;
-    c.terrain.height = 6;
-    c.terrain.width = 3;
-    c.terrain.neck = 2;
-    c.water.level = 3.0;
-    c.water.splashHeight = 1.0;
-    c.forces.waveAmplitude = 2.5;  // coastal-arch's sea
-    c.forces.wavePeriod = 3.0;
-    c.sim.spacing = c.terrain.neck / res;  // particles across the neck
-    c.sim.erosionDepth = 1.2;
-    SetHardCaseSimSettings(c.sim);
-    c.sim.maxSpeed = 3.0;
+    SceneConfig c = LoadValidationScene("hard-utm");
+    c.sim.spacing = c.terrain.neck / res;
     if (cfl > 0.0f) c.sim.cfl = cfl;
-    // The coastal-arch beds with the shale's top tilted and warped: the layer model is
-    // evaluated at local coordinates too (its dip is about the terrain's local origin).
-    c.layers = CoastalArchLayers(4.1);
-    c.layers[1].dipDegrees = 2.0;
-    c.layers[1].dipDirectionDegrees = 45.0;
-    c.layers[1].noiseAmplitude = 0.2;
-    c.layers[1].noiseWavelength = 3.0;
-    // A fast rate, so that two seconds of waves dissolve enough to compare: at Z = 0.1 m/s a
-    // face recedes one 0.4 m spacing (CI size) in d / Z = 4 s, and nothing dissolved in the 2 s
-    // even with the shale at E0 = 0.002 m^2/s^2; at Z = 1 m/s the coastal-arch shale (E0 = 0.5)
-    // loses 10 m^3 at CI size and the hard beds (E0 = 5) nothing.
-    c.sim.dissolutionRate = 1.0;
     return c;
 }
 

@@ -8,41 +8,34 @@
 #include "src/common/format_number.h"
 #include "src/scene/scene_builder.h"
 #include "src/validation/hard_cases.h"
+#include "src/validation/validation_scenes.h"
 
 namespace strata {
 
 namespace {
 constexpr double kSeabed = 1.0, kCliffTop = 7.0, kCliffX = 7.0;  ///< m
-constexpr double kLevel = 3.5, kSplash = 1.5;                    ///< coastal-arch's water
-constexpr double kAmplitude = 3.0 * 2.5, kPeriod = 1.0;          ///< m/s^2, s
 constexpr double kDuration = 4.0;                                ///< s: four wave periods
 constexpr double kG = 9.81;                                      ///< m/s^2
 
 /// The fastest a parcel falls: from the ceiling to the sea bed.
-double FallSpeed() { return std::sqrt(2.0 * kG * (kLevel + kSplash - kSeabed)); }
+double FallSpeed(const SceneConfig& c) {
+    return std::sqrt(2.0 * kG * (c.water.level + c.water.splashHeight - kSeabed));
+}
 
+/// The most the forcing adds in a half period: the integral of A sin over it, A T / pi.
+double WaveKick(const SceneConfig& c) {
+    return c.forces.waveAmplitude * c.forces.wavePeriod / M_PI;
+}
+
+/// scenes/hard-waves.toml, `res` particles across the sea's depth.
 SceneConfig WavesConfig(int res, float cfl) {
-    const double depth = kLevel - kSeabed;  // the reference length: particles across the depth
-    SceneConfig c;
-    c.name = "hard-waves";
-    c.water.level = kLevel;
-    c.water.splashHeight = kSplash;
-    c.forces.waveAmplitude = kAmplitude;
-    c.forces.wavePeriod = kPeriod;
-    c.forces.waveDirection = 90.0;  // +x: straight at the cliff
-    c.sim.spacing = depth / res;
-    c.sim.erosionDepth = 1.0;
-    SetHardCaseSimSettings(c.sim);
-    // Monaghan's alpha at 0.05, not 0.01: these waves break against the cliff, and at 0.01 the
-    // breakers threw single particles at 27 m/s (0.3 c0) with 12 % compression (CI size, L/d =
-    // 8); at 0.05 the fastest is 6.5 m/s and the worst compression 3 %.
-    c.sim.artificialViscosity = 0.05;
+    SceneConfig c = LoadValidationScene("hard-waves");
+    c.sim.spacing = (c.water.level - kSeabed) / res;
     // The sound speed follows the fastest flow the scene can have (c0 = 10 max_speed): a parcel
     // falling from the ceiling to the sea bed. The preset's max_speed = 3 m/s is run too (what
     // a user turning only the waves up gets), reported beside it.
-    c.sim.maxSpeed = FallSpeed();
+    c.sim.maxSpeed = FallSpeed(c);
     if (cfl > 0.0f) c.sim.cfl = cfl;
-    c.layers = CoastalArchLayers();
     return c;
 }
 
@@ -57,18 +50,18 @@ std::string WavesHeader(const BuiltScene& scene, const SceneConfig& c, int res, 
     const double c0 = scene.sim.sph.soundSpeed;
     std::ostringstream t;
     t << "hard-waves: " << DescribeParticleCounts(scene.counts) << ", spacing " << c.sim.spacing
-      << " m (" << res << " across the 2.5 m depth), waves " << kAmplitude << " m/s^2 every "
-      << kPeriod << " s at a vertical cliff, c0 = " << c0 << " m/s, " << kDuration << " s, device "
-      << DeviceDescription(backend) << "\n";
+      << " m (" << res << " across the 2.5 m depth), waves " << c.forces.waveAmplitude
+      << " m/s^2 every " << c.forces.wavePeriod << " s at a vertical cliff, c0 = " << c0 << " m/s, "
+      << kDuration << " s, device " << DeviceDescription(backend) << "\n";
     return t.str();
 }
 
-void JudgeWaves(HardCaseReport& rep) {
+void JudgeWaves(HardCaseReport& rep, const SceneConfig& c) {
     const RunRecord& run = rep.runs[0];
     const RunRecord& presetRun = rep.runs[1];
     // A parcel falls at most from the ceiling to the sea bed and the forcing adds at most
     // A T / pi in a half period (the integral of A sin over it): any faster is not physics.
-    const double bound = FallSpeed() + kAmplitude * kPeriod / M_PI;
+    const double bound = FallSpeed(c) + WaveKick(c);
     rep.Check("mean compression", run.worstMeanCompression, "<= 0.01 (WCSPH, M^2 at c0 = 10 v)",
               run.worstMeanCompression <= 0.01);
     rep.CheckClean(run);
@@ -82,13 +75,14 @@ void JudgeWaves(HardCaseReport& rep) {
               presetRun.maxSpeed <= bound);
 }
 
-std::string WavesNotes(const BuiltScene& scene, const HardCaseReport& rep) {
+std::string WavesNotes(const BuiltScene& scene, const SceneConfig& c, const HardCaseReport& rep) {
     const RunRecord& run = rep.runs[0];
     const RunRecord& presetRun = rep.runs[1];
     const double c0 = scene.sim.sph.soundSpeed;
     const double voxel = std::pow(scene.lattice.spacing, 3);
     std::ostringstream n;
-    const double staticAt30 = std::pow(1.0 + 7.0 * kG * (kLevel - kSeabed) / 900.0, 1.0 / 7) - 1;
+    const double staticAt30 =
+        std::pow(1.0 + 7.0 * kG * (c.water.level - kSeabed) / 900.0, 1.0 / 7) - 1;
     n << "  c0 = 30 m/s (the preset's max_speed = 3): density reported, not required; its "
          "hydrostatic compression at the 2.5 m sea bed alone is "
       << staticAt30 << "\n";
@@ -126,8 +120,8 @@ HardCaseReport MeasureHardWaves(const ValidationOptions& options) {
     rep.runs.push_back(
         RunMonitored("waves, c0 = 30 m/s", presetScene.sim, presetScene.particles, kDuration, m));
     rep.header = WavesHeader(scene, c, res, options.backend);
-    JudgeWaves(rep);
-    rep.notes = WavesNotes(scene, rep);
+    JudgeWaves(rep, c);
+    rep.notes = WavesNotes(scene, c, rep);
     return rep;
 }
 

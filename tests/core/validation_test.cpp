@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "src/common/error.h"
+#include "src/strata/strata_model.h"
+#include "src/validation/validation_scenes.h"
 
 namespace strata {
 namespace {
@@ -68,6 +70,21 @@ TEST(Validation, SolverChoiceOnlyWhereHonoured) {
 
 TEST(Validation, UnknownNameIsAUsageError) {
     EXPECT_THROW(RunValidation("no-such-scene", {}), Error);
+}
+
+TEST(ValidationScenes, EveryFileLoadsAsAValidationOfItsNameWithValidStrata) {
+    const std::vector<std::string> names = ValidationSceneNames();
+    ASSERT_GE(names.size(), 3u);
+    for (const std::string& name : names) {
+        SCOPED_TRACE(name);
+        const SceneConfig c = LoadValidationScene(name);
+        EXPECT_EQ(c.name, name);
+        bool registered = false;
+        for (const ValidationScene& s : ValidationScenes()) registered |= s.name == name;
+        EXPECT_TRUE(registered) << "a scene file no validation runs";
+        EXPECT_NO_THROW(StrataModel(c.layers, c.seed));
+    }
+    EXPECT_THROW(LoadValidationScene("hard-nothing"), UsageError);
 }
 
 }  // namespace
