@@ -1,16 +1,8 @@
 # Validation scenes (physics against physics), shared by `strata validate` and the tests. The
 # scenes a file can describe are scenes/*.toml, embedded like the presets.
-file(GLOB STRATA_VALIDATION_SCENE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.toml)
-string(REPLACE ";" "," STRATA_VALIDATION_SCENE_LIST "${STRATA_VALIDATION_SCENE_FILES}")
-set(STRATA_VALIDATION_SCENES_CPP ${CMAKE_CURRENT_BINARY_DIR}/validation_scene_files.cpp)
-add_custom_command(
-  OUTPUT ${STRATA_VALIDATION_SCENES_CPP}
-  COMMAND ${CMAKE_COMMAND} -DPRESET_FILES=${STRATA_VALIDATION_SCENE_LIST}
-          -DOUTPUT=${STRATA_VALIDATION_SCENES_CPP} -DFUNCTION=EmbeddedValidationScenes
-          -P ${PROJECT_SOURCE_DIR}/src/params/embed_presets.cmake
-  DEPENDS ${STRATA_VALIDATION_SCENE_FILES} ${PROJECT_SOURCE_DIR}/src/params/embed_presets.cmake
-  COMMENT "Embedding src/validation/scenes/*.toml"
-  VERBATIM)
+include(${PROJECT_SOURCE_DIR}/src/params/EmbedToml.cmake)
+strata_embed_toml(STRATA_VALIDATION_SCENES_CPP ${CMAKE_CURRENT_SOURCE_DIR}/scenes
+                  EmbeddedValidationScenes)
 
 add_library(strata_validation validation.cpp validation_scenes.cpp ${STRATA_VALIDATION_SCENES_CPP} hydrostatic.cpp dam_break.cpp
   dissolution_scene.cpp ensemble.cpp calibration.cpp shapes.cpp sampling.cpp resolution.cpp timestep.cpp
