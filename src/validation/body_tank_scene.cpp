@@ -4,6 +4,7 @@
 
 #include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
+#include "src/validation/hard_cases.h"
 
 namespace strata {
 
@@ -20,6 +21,12 @@ BodyTankScene MakeBodyTankScene(float length, float width, float depth, int res,
                               {snap(b.hi.x), snap(b.hi.y), snap(b.hi.z)}});
     s.config.backend = backend;
     s.config.sph = MakeSphParams(d, std::sqrt(2.0f * 9.81f * depth), s.tank);  // the presets' c0
+    // The hard cases' water, no-slip walls with it. Inviscid (nu = nu_b = 0, Monaghan alpha =
+    // 0.02 alone) this tank is not at rest even with no box in it: at 12 particles per 0.5 m of
+    // a 1 x 1 m tank the water's largest speed grew from 0.02 to 3-5 m/s at the tank's vertical
+    // edges within 0.6 s, 0.2-0.4 m/s in its middle (the agitation once blamed on a floating
+    // body); with nu = nu_b = 0.02 m^2/s it stays at 0.1 m/s at the edges, 0.02 m/s elsewhere.
+    s.config.sph.viscosity = s.config.sph.wallViscosity = kHardCaseViscosity;
     s.config.dissolution.enabled = false;
     s.config.dissolution.soluteSpacing = d;
     const Box water{{0, 0, 0}, {s.tank.hi.x, s.tank.hi.y, depth}};

@@ -11,7 +11,7 @@ namespace strata {
 
 struct BodyTankScene {
     HostParticles particles;
-    SimulationConfig config;  ///< WCSPH, sound speed from the depth, no dissolution
+    SimulationConfig config;  ///< WCSPH, sound speed from the depth, viscous, no dissolution
     float spacing = 0.0f;     ///< d, of the water and of the boxes' particles
     float depth = 0.0f;       ///< water depth before the boxes displace it (m)
     Box tank;                 ///< the tank's inside (its walls lie outside it)
@@ -24,7 +24,8 @@ struct BodyTankScene {
 /// Water `depth` deep in a tank `length` x `width` (x, y), open space above up to twice the
 /// depth, walls two layers deep on every face but the top; `res` particles across the depth.
 /// Each box (corners snapped to the lattice) is solid rock (kind Solute) and holds no water;
-/// the water around it starts at its hydrostatic density.
+/// the water around it starts at its hydrostatic density. The water's viscosity and the walls'
+/// are kHardCaseViscosity (src/validation/hard_cases.h).
 BodyTankScene MakeBodyTankScene(float length, float width, float depth, int res,
                                 const std::vector<Box>& boxes, Backend backend);
 

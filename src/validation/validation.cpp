@@ -77,6 +77,9 @@ const std::vector<ValidationScene>& ValidationScenes() {
         {"rigid-fall",
          "a tumbling rock block dropped 2 m onto the floor comes to rest (rigid body, no water)",
          12, 6, &RunRigidFall},
+        {"buoyancy",
+         "a raft of density 500 floats at its Archimedes draft, a 2500 cube sinks (body + water)",
+         12, 8, &RunBuoyancy},
     };
     return scenes;
 }

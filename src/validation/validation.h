@@ -75,6 +75,11 @@ ValidationResult RunLayers(const ValidationOptions& options);
 /// energy below 1e-3 of the fall's, penetration never deeper than d / 2. Resolution: particles
 /// along it.
 ValidationResult RunRigidFall(const ValidationOptions& options);
+/// Two-way coupled bodies in still water (FluidCoupling): a raft of density 500 released a
+/// spacing off its waterline settles at the Archimedes draft (within 5 %, averaged over the
+/// last second, and stays within it), a cube of 2500 sinks to the floor and stays. Resolution:
+/// particles across the 0.5 m depth.
+ValidationResult RunBuoyancy(const ValidationOptions& options);
 
 struct TimeStepStats;
 /// " (N density / M divergence iterations per step, K unconverged)" for DFSPH runs, "" else.

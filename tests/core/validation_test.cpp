@@ -60,6 +60,20 @@ TEST(Validation, RigidFallComesToRest) {
     EXPECT_LT(r.Figure("free_fall_error"), 1e-3);
 }
 
+/// Issue 16's buoyancy at CI size (8 particles per 0.5 m: a 6 x 6 x 4 d raft, Archimedes draft
+/// 2 d; a 3 d cube). A guard, not the target: the raft floats upright but 0.21 d high, a 10.7 %
+/// draft error against the 5 % target (measured; the coupling's lift is 4 % above rho g V_sub
+/// for a raft held at its draft, a resolution-bound boundary error: README, `buoyancy`).
+TEST(Validation, BuoyancyRaftFloatsCubeSinks) {
+    const ValidationResult r = RunValidationAtCiSize("buoyancy");
+    std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
+    EXPECT_LT(r.Figure("draft_error"), 0.15);   // guard; measured 0.107
+    EXPECT_LT(r.Figure("max_tilt"), 0.1);       // upright: width / height 1.5 > 1.22
+    EXPECT_GT(r.Figure("heavy_landed"), 0.25);  // free fall from 0.16 m takes 0.18 s
+    EXPECT_LT(r.Figure("heavy_landed"), 1.0);
+    EXPECT_LT(r.Figure("heavy_highest_after_over_d"), 0.25);  // stays on the floor
+}
+
 TEST(Validation, SolverChoiceOnlyWhereHonoured) {
     ValidationOptions o;
     o.solver = PressureSolver::Dfsph;
