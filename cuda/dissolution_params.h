@@ -34,7 +34,8 @@ enum class DissolutionModel {
 ///   impinging water (unit m^2/s). The paper's (m_f/rho_f)^2 would make E depend on the fluid
 ///   particle volume; the single V_f keeps the sum an SPH interpolant of v_l^2.
 /// - Eq. 4 uses the unit direction (x_s - x_f)/|x_s - x_f|, so v_l is a velocity (m/s).
-/// Neither model has the rotation term v_w = w x r: the rock is static (no rotating bodies).
+/// Both measure the water against the solid's own velocity, v_s + v_w = v + w x r for a rigid
+/// body's particles and 0 for static rock (SolidVelocityAt, cuda/step_functions.h).
 struct DissolutionParams {
     bool enabled = true;
     DissolutionModel model = DissolutionModel::Surface;

@@ -296,14 +296,26 @@ STRATA_HD inline void RemoveDissolvedAt(int i, const ParticleView& p, int* disso
     AtomicIncrement(dissolvedCount);  // an integer count: the same in any thread order
 }
 
+/// The velocity of solid particle i's material that the dissolution models measure the water
+/// against: a rigid body's particle (marked rhoP.y = 1, cuda/body_coupling.h) holds its body's
+/// v + omega x r, the paper's v_s with its angular term v_w = w x r (Sec. 3.2: "only needed
+/// when there is obvious relative rotational motion"); rock of no body is static, 0. Then
+/// v_f - 0 is v_f to the bit, so a scene without bodies computes exactly what it did without
+/// the term.
+STRATA_HD inline Vec3 SolidVelocityAt(int i, const ParticleView& p) {
+    return p.rhoP[i].y != 0.0f ? Xyz(p.vel[i]) : Vec3{0.0f, 0.0f, 0.0f};
+}
+
 /// `paper` (Eq. 3-4): a solute particle's excitation grows at
 ///   dE/dt = 1/2 phi_s sum_f V_f (v_l + eps)^2 W_poly6(x_s - x_f),
 ///   v_l = max((v_f - v_s) . (x_s - x_f) / |x_s - x_f|, 0)   (unit direction: a velocity),
-/// and the particle leaves the solid once E >= E0 (v_s = 0: the rock is static).
+/// and the particle leaves the solid once E >= E0 (v_s: SolidVelocityAt, so a spinning body's
+/// leading faces, where the rock moves into the water, are struck and its trailing ones not).
 STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridView& g,
                                       const StepConstants& c, const DissolutionParams& d, float dt,
                                       float t) {
     const Vec3 xs = Xyz(p.pos[i]);
+    const Vec3 vs = SolidVelocityAt(i, p);
     float sum = 0.0f;
     ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
         const Vec4 xf4 = p.pos[j];
@@ -311,7 +323,7 @@ STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridVi
         const Vec3 rsf = xs - (Xyz(xf4) + shift);
         const float r2 = Norm2(rsf);
         if (r2 >= c.kernel.h2 || r2 <= 0.0f) return;
-        const float vn = Dot(Xyz(p.vel[j]), rsf) / sqrtf(r2);
+        const float vn = Dot(Xyz(p.vel[j]) - vs, rsf) / sqrtf(r2);
         const float vl = vn > 0.0f ? vn : 0.0f;
         const float s = vl + d.epsilon;
         sum += (c.mass / p.rhoP[j].x) * s * s * Poly6W(r2, c.kernel);
@@ -374,8 +386,9 @@ STRATA_HD inline void AddFarCellFlow(Vec3 xs, const GridView& g, const KernelCon
 /// `surface` (DissolutionModel::Surface): the dissolved fraction grows at
 ///   dxi/dt = 2 a_s Z exp(-E0 / (1/2 |u_f|^2 + 1/2 eps^2)),
 ///   a_s = max(|grad phi_s|, 2 (1 - phi_s) / h) * min(1, 8 c_f / (1 - phi_s)),
-/// with u_f = sum_f V_f W v_f / c_f the filtered water velocity at the particle (the rock is
-/// static; filtering before squaring keeps the particles' zero-mean noise out of e) and
+/// with u_f = sum_f V_f W v_f / c_f - v_s the filtered water velocity at the particle relative
+/// to the rock's (v_s: SolidVelocityAt, 0 for rock of no body; filtering before squaring keeps
+/// the particles' zero-mean noise out of e) and
 /// c_f = sum_f V_f W the water's colour field there. With a face filter wider than the kernel
 /// (DissolutionParams::faceFilter) u_f is the water's mean velocity over that radius instead: e
 /// then measures the flow at a fixed distance from the rock, not the layer within 2 d of it
@@ -426,7 +439,7 @@ STRATA_HD inline void DissolveSurfaceAt(int i, const ParticleView& p, const Grid
     const float wetting = 8.0f * colour / open < 1.0f ? 8.0f * colour / open : 1.0f;
     const float area = (phi.y > floorArea ? phi.y : floorArea) * wetting;
     if (wide) AddFarCellFlow(xs, g, d.faceFilter, cells, weight, flux);
-    const Vec3 u = (1.0f / weight) * flux;
+    const Vec3 u = (1.0f / weight) * flux - SolidVelocityAt(i, p);
     const float e = 0.5f * (Norm2(u) + d.epsilon * d.epsilon);
     const float rate = 2.0f * area * d.rate * expf(-p.activation[i] / e);
     const float xi = p.energy[i] + dt * rate;

@@ -170,6 +170,55 @@ TEST(BodyCoupling, HeavyCubeSinksToTheFloorAndStays) {
     EXPECT_LT(world.deepestPenetration(0), 0.5 * d);
 }
 
+/// The dissolution models measure the water against the body's material (SolidVelocityAt): a
+/// cube spinning about z in still water, under `paper` (Eq. 3-4), is struck hardest on the
+/// leading half of each vertical face (where its rock moves into the water);
+/// held at rest as a body it gains, in the first step, exactly the energy it gains as static
+/// rock (the water's velocity is measured against 0 both ways).
+TEST(BodyCoupling, DissolutionSeesTheBodysRotation) {
+    BodyTankScene s = SubmergedCube();
+    s.config.dissolution.enabled = true;
+    s.config.dissolution.model = DissolutionModel::Paper;
+    auto firstStepEnergy = [&](bool attach, float omega) {
+        Simulation sim(s.config, s.particles);
+        if (attach) {
+            const Vec3 c = AttachCube(sim, s);
+            BodyPose pose;
+            pose.centre = c;
+            pose.angularVelocity = {0.0f, 0.0f, omega};
+            sim.SetBodyPoses({pose});
+        }
+        sim.Step();
+        return sim.Snapshot().energy;
+    };
+    const std::vector<float> rock = firstStepEnergy(false, 0.0f);
+    const std::vector<float> still = firstStepEnergy(true, 0.0f);
+    const std::vector<float> spun = firstStepEnergy(true, 2.0f);
+    const Box& b = s.boxes[0];
+    const Vec3 c = 0.5f * (b.lo + b.hi);
+    double leading = 0.0, trailing = 0.0;
+    int faceParticles = 0;
+    for (uint32_t id : s.boxIds[0]) {
+        EXPECT_EQ(still[id], rock[id]) << "particle " << id;  // bit for bit
+        const Vec3 o = Xyz(s.particles.pos[id]) - c;
+        // On the faces x = +-a: the rock moves along x at -omega o.y, into the water where that
+        // has the face's sign (o.x o.y < 0); on y = +-a at +omega o.x (o.x o.y > 0).
+        const float a = 0.5f * (b.hi.x - b.lo.x) - 0.5f * s.spacing;
+        const bool onX = std::fabs(std::fabs(o.x) - a) < 1e-4f,
+                   onY = std::fabs(std::fabs(o.y) - a) < 1e-4f;
+        if (onX == onY || std::fabs(o.x * o.y) < 1e-6f) continue;  // edges, or a face's middle
+        ++faceParticles;
+        const bool leads = onX ? o.x * o.y < 0.0f : o.x * o.y > 0.0f;
+        (leads ? leading : trailing) += spun[id];
+    }
+    std::printf("%d face particles: energy on the leading halves %.4g, trailing %.4g\n",
+                faceParticles, leading, trailing);
+    ASSERT_GT(faceParticles, 0);
+    // The trailing halves are struck too, at the pairs whose line crosses the rock's tangential
+    // motion (v_l is per pair): measured 7.8e-6 against 2.4e-6.
+    EXPECT_GT(leading, 2.0 * trailing);
+}
+
 TEST(BodyCoupling, RefusesDfsphAndMalformedBodies) {
     BodyTankScene s = SubmergedCube();
     const size_t n = s.particles.size();
