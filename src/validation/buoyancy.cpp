@@ -24,7 +24,7 @@ constexpr double kHeavy = 2500.0;  // kg/m^3, sandstone
 constexpr double kDraftTolerance = 0.05;
 constexpr double kFloatTime = 4.0;   // s
 constexpr double kMeanWindow = 1.0;  // s: the draft is averaged over the run's last second
-constexpr double kSinkTime = 1.2;    // s
+constexpr double kSinkTime = 1.5;    // s
 
 /// The raft, 0.4 x 0.4 x 0.25 m (10 x 10 x 6 spacings at 12 particles per 0.5 m, 6 x 6 x 4 at
 /// 8): a box of specific gravity s floats upright only if its width over its height exceeds
@@ -86,6 +86,13 @@ double Draft(const TankBody& t, double zb) {
     return draft;
 }
 
+/// The height of a body's lowest particle face (m): its bottom, tilted or not.
+double LowestFace(const RigidBody& b) {
+    double z = 1e30;
+    for (size_t i = 0; i < b.size(); ++i) z = std::min(z, b.ParticlePosition(i).z());
+    return z - 0.5 * b.spacing();
+}
+
 struct FloatRecord {
     std::vector<std::vector<double>> rows;  ///< time, bottom z, draft, vertical speed, tilt
     double archimedes = 0.0;                ///< draft rho_b / rho_w h (m)
@@ -112,14 +119,18 @@ FloatRecord RunFloat(int res, Backend backend) {
     const RigidBody& b = t->world->body(0);
     f.width = std::sqrt(t->area);
     f.height = t->height;
+    // The body axis that starts vertical (the body frame is the principal frame, its axes'
+    // order and signs the eigen solver's); the raft's bottom is measured below its centre along
+    // it, the mean depth of its bottom face however it tilts.
+    const Eigen::Vector3d axis = b.orientation.conjugate() * Eigen::Vector3d::UnitZ();
     f.start = Draft(*t, b.centre.z() - 0.5 * t->height);
     double nextSample = 0.0;
     t->coupling->AdvanceTo(kFloatTime, [&] {
         const double time = t->sim->time();
         if (time + 1e-9 < nextSample) return true;
         nextSample += 0.01;
-        const double zb = b.centre.z() - 0.5 * t->height;
-        const double up = (b.orientation * Eigen::Vector3d::UnitZ()).z();
+        const double up = (b.orientation * axis).z();
+        const double zb = b.centre.z() - 0.5 * t->height * up;
         const double tilt = std::acos(std::clamp(up, -1.0, 1.0));
         f.rows.push_back({time, zb, Draft(*t, zb), b.Velocity().z(), tilt});
         f.maxTilt = std::max(f.maxTilt, tilt);
@@ -154,7 +165,7 @@ SinkRecord RunSink(int res, Backend backend) {
     const RigidBody& b = t->world->body(0);
     SinkRecord s;
     t->coupling->AdvanceTo(kSinkTime, [&] {
-        const double zb = b.centre.z() - 0.5 * t->height;
+        const double zb = LowestFace(b);
         if (s.landed < 0.0 && zb < 0.1 * d) s.landed = t->sim->time();
         if (s.landed >= 0.0) s.highestAfter = std::max(s.highestAfter, zb);
         return true;

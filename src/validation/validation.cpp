@@ -80,6 +80,9 @@ const std::vector<ValidationScene>& ValidationScenes() {
         {"buoyancy",
          "a raft of density 500 floats at its Archimedes draft, a 2500 cube sinks (body + water)",
          12, 8, &RunBuoyancy},
+        {"spinning",
+         "a rock bar spinning in still water (paper model): leading faces dissolve first", 16, 16,
+         &RunSpinning},
     };
     return scenes;
 }

@@ -80,6 +80,10 @@ ValidationResult RunRigidFall(const ValidationOptions& options);
 /// last second, and stays within it), a cube of 2500 sinks to the floor and stays. Resolution:
 /// particles across the 0.5 m depth.
 ValidationResult RunBuoyancy(const ValidationOptions& options);
+/// Paper Sec. 3.2 / Fig. 3: a rock bar held spinning in still water under the `paper` model
+/// dissolves from its leading faces first (the water measured against the rock's omega x r).
+/// Resolution: particles across the 0.5 m tank.
+ValidationResult RunSpinning(const ValidationOptions& options);
 
 struct TimeStepStats;
 /// " (N density / M divergence iterations per step, K unconverged)" for DFSPH runs, "" else.

@@ -69,9 +69,21 @@ TEST(Validation, BuoyancyRaftFloatsCubeSinks) {
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_LT(r.Figure("draft_error"), 0.15);   // guard; measured 0.107
     EXPECT_LT(r.Figure("max_tilt"), 0.1);       // upright: width / height 1.5 > 1.22
-    EXPECT_GT(r.Figure("heavy_landed"), 0.25);  // free fall from 0.16 m takes 0.18 s
+    EXPECT_GT(r.Figure("heavy_landed"), 0.25);  // measured 0.58 s; free fall takes 0.18 s
     EXPECT_LT(r.Figure("heavy_landed"), 1.0);
     EXPECT_LT(r.Figure("heavy_highest_after_over_d"), 0.25);  // stays on the floor
+}
+
+/// Issue 16's spinning (paper Fig. 3) at CI size, its own target: the bar held spinning at
+/// 4 rad/s loses more particles from its leading faces than from its trailing ones, and more of
+/// the earlier half. Measured at 16 particles per 0.5 m: 16 leading against 8 trailing of 24
+/// dissolved, 8 of the earliest 12; 12 s of CPU. (At 12 the bar is 32 particles, its earliest
+/// are not leading.)
+TEST(Validation, SpinningBarsLeadingFacesDissolveFirst) {
+    const ValidationResult r = RunValidationAtCiSize("spinning");
+    std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
+    EXPECT_TRUE(r.pass) << r.Verdict();
+    EXPECT_GT(r.Figure("leading"), r.Figure("trailing"));
 }
 
 TEST(Validation, SolverChoiceOnlyWhereHonoured) {
