@@ -78,7 +78,8 @@ TEST(Validation, BuoyancyRaftFloatsCubeSinks) {
 /// 4 rad/s loses more particles from its leading faces than from its trailing ones, and more of
 /// the earlier half. Measured at 16 particles per 0.5 m: 16 leading against 8 trailing of 24
 /// dissolved, 8 of the earliest 12; 12 s of CPU. (At 12 the bar is 32 particles, its earliest
-/// are not leading; at 24 leading and trailing tie, 7 and 7: README.)
+/// are not leading; at 24 leading and trailing tie, 7 and 7; at E0 = 0.001 trailing faces lose
+/// more: a fragile result, README.)
 TEST(Validation, SpinningBarsLeadingFacesDissolveFirst) {
     const ValidationResult r = RunValidationAtCiSize("spinning");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
