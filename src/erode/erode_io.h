@@ -36,6 +36,10 @@ class ErodeFrames {
     virtual void Restore(const std::string& state, const std::string& source) = 0;
 };
 
+/// The eroded solid as this build writes and draws it (the full build's OpenVDB level set,
+/// defined in erode_io_full.cpp): made once, in memory, for the .vdb file and the solid render.
+struct ErodeSolid;
+
 class ErodeIo {
   public:
     virtual ~ErodeIo() = default;
@@ -57,11 +61,13 @@ class ErodeIo {
     virtual void WriteTerrain(const Heightfield& h, const std::string& path) const = 0;
     virtual void WriteMask(const Heightfield& like, const std::vector<float>& values,
                            const std::string& path) const = 0;
-    virtual void WriteSolid(const std::string& path, const ErodeScene& s,
-                            const ErodedSurface& eroded) const = 0;
-    virtual void WriteRenders(const std::string& dir, const std::string& vdbPath,
-                              const ErodeScene& s, const ErodedSurface& eroded,
-                              const Heightfield& after,
+    /// Writes the eroded solid to `path` and hands it back for the renders.
+    virtual std::shared_ptr<const ErodeSolid> WriteSolid(const std::string& path,
+                                                         const ErodeScene& s,
+                                                         const ErodedSurface& eroded) const = 0;
+    /// The renders into `dir`, with the solid's where `solid` is non-null.
+    virtual void WriteRenders(const std::string& dir, const ErodeSolid* solid, const ErodeScene& s,
+                              const ErodedSurface& eroded, const Heightfield& after,
                               std::vector<std::string>& written) const = 0;
     /// The time-lapse frames of the run, into `dir` (nullptr where the build renders none).
     virtual std::unique_ptr<ErodeFrames> FrameWriter(const std::string& dir, const ErodeScene& s,

@@ -34,11 +34,11 @@ class CoreOnlyIo final : public ErodeIo {
         m.z = values;
         WriteRawHeightfield(m, path);
     }
-    void WriteSolid(const std::string& path, const ErodeScene&,
-                    const ErodedSurface&) const override {
+    std::shared_ptr<const ErodeSolid> WriteSolid(const std::string& path, const ErodeScene&,
+                                                 const ErodedSurface&) const override {
         throw UsageError(path, "this strata was built without OpenVDB (STRATA_CORE_ONLY)");
     }
-    void WriteRenders(const std::string& dir, const std::string&, const ErodeScene&,
+    void WriteRenders(const std::string& dir, const ErodeSolid*, const ErodeScene&,
                       const ErodedSurface&, const Heightfield&,
                       std::vector<std::string>&) const override {
         throw UsageError(dir, "this strata was built without OSMesa (STRATA_CORE_ONLY)");

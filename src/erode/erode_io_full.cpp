@@ -1,5 +1,4 @@
 // The full build's erode IO: GDAL rasters in and out, the solid as OpenVDB, OSMesa renders.
-#include <array>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -12,6 +11,10 @@
 #include "src/terrain/gdal_heightfield.h"
 
 namespace strata {
+
+struct ErodeSolid {
+    openvdb::FloatGrid::Ptr levelSet;  ///< SolidLevelSet of the eroded surface's solid
+};
 
 namespace {
 
@@ -135,17 +138,8 @@ class FullIo final : public ErodeIo {
         WriteFloatMask(like, values, path);
     }
 
-    void WriteSolid(const std::string& path, const ErodeScene& s,
-                    const ErodedSurface& eroded) const override {
-        const OccupancyGrid& g = eroded.solid;
-        std::vector<std::array<float, 3>> points;
-        for (int k = 0; k < g.nz; ++k)
-            for (int j = 0; j < g.ny; ++j)
-                for (int i = 0; i < g.nx; ++i)
-                    if (g.At(i, j, k))
-                        points.push_back({float(g.originX + (i + 0.5) * g.voxel),
-                                          float(g.originY + (j + 0.5) * g.voxel),
-                                          float(g.originZ + (k + 0.5) * g.voxel)});
+    std::shared_ptr<const ErodeSolid> WriteSolid(const std::string& path, const ErodeScene& s,
+                                                 const ErodedSurface& eroded) const override {
         VdbExportOptions v;
         v.metadata["strata_preset"] = s.config.name;
         v.metadata["crs_wkt"] = s.terrain.geo.crsWkt;
@@ -155,10 +149,13 @@ class FullIo final : public ErodeIo {
         v.metadata["geotransform"] = gt.str();
         v.metadata["local_origin"] =
             "x = geotransform origin (first column), y = last row; z = height (m)";
-        WriteSolidVdb(path, points, g.voxel, nullptr, v);
+        auto solid = std::make_shared<ErodeSolid>();
+        solid->levelSet = SolidLevelSet(eroded.solid, v, path);
+        WriteVdb(path, {solid->levelSet});
+        return solid;
     }
 
-    void WriteRenders(const std::string& dir, const std::string& vdbPath, const ErodeScene& s,
+    void WriteRenders(const std::string& dir, const ErodeSolid* solid, const ErodeScene& s,
                       const ErodedSurface& eroded, const Heightfield& after,
                       std::vector<std::string>& written) const override {
         ErodeRenderInputs r;
@@ -166,7 +163,7 @@ class FullIo final : public ErodeIo {
         r.after = &after;
         r.dissolvedThickness = ToInputGrid(s.terrain, eroded, eroded.dissolvedThickness, 0.0f);
         r.strataColour = StrataColour(s);
-        r.vdbPath = vdbPath;
+        if (solid) r.solid = solid->levelSet;
         r.waterLevel = s.config.water.level - s.config.input.heightOffset;
         WriteErodeRenders(dir, r, written);
     }

@@ -43,8 +43,8 @@ void WriteErodeRenders(const std::string& dir, const ErodeRenderInputs& in,
     render::WritePng(depthPath, render::RenderDepthMap(*in.after, in.dissolvedThickness, depth));
     written.push_back(depthPath);
 
-    if (!in.vdbPath.empty()) {
-        const render::Mesh solid = render::MeshFromVdbFile(in.vdbPath, "solid");
+    if (in.solid) {
+        const render::Mesh solid = render::MeshFromLevelSet(in.solid);
         render::RenderOptions s = view;
         s.water.reset();
         const std::string solidPath = out("solid.png");

@@ -1,6 +1,8 @@
 // The documented set of PNGs `strata erode --render DIR` writes (full build only).
 #pragma once
 
+#include <openvdb/openvdb.h>
+
 #include <string>
 #include <vector>
 
@@ -14,12 +16,12 @@ struct ErodeRenderInputs {
     const Heightfield* after = nullptr;
     std::vector<float> dissolvedThickness;  ///< per input cell: rock dissolved in the column (m)
     render::ColorFn strataColour;           ///< layer colour at a 3-D point
-    std::string vdbPath;                    ///< eroded solid ("" = no solid render)
+    openvdb::FloatGrid::ConstPtr solid;     ///< the eroded solid's level set (null: no render)
     double waterLevel = 0.0;
 };
 
 /// Writes DIR/after.png, before_after.png, hillshade.png, dissolved.png (rock dissolved per
-/// column, undercuts included, with a colour scale) and, with a VDB,
+/// column, undercuts included, with a colour scale) and, with a solid,
 /// solid.png (the solid's mesh: arches and overhangs). Appends each path to `written`.
 void WriteErodeRenders(const std::string& dir, const ErodeRenderInputs& in,
                        std::vector<std::string>& written);

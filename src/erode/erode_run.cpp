@@ -210,12 +210,13 @@ void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths&
         for (size_t l = 0; l + 1 < e.dissolvedPerLayer.size(); ++l)
             mask(e.dissolvedPerLayer[l], 0.0f, "dissolved_" + SafeName(e.layers[l].name));
     }
+    std::shared_ptr<const ErodeSolid> solid;
     if (!p.vdbPath.empty()) {
-        io.WriteSolid(p.vdbPath, s, e);
+        solid = io.WriteSolid(p.vdbPath, s, e);
         summary.written.push_back(p.vdbPath);
     }
     if (!p.renderDir.empty())
-        io.WriteRenders(p.renderDir, p.vdbPath, s, e, eroded, summary.written);
+        io.WriteRenders(p.renderDir, solid.get(), s, e, eroded, summary.written);
 }
 
 void PlanErodeRun(ErodeSummary& summary, SceneConfig& config, const ErodeOptions& o, bool generated,

@@ -6,7 +6,7 @@ target_link_libraries(strata_topology PRIVATE strata_common)
 if(NOT STRATA_CORE_ONLY)
   add_library(strata_vdb STATIC vdb_solid.cpp)
   target_include_directories(strata_vdb PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(strata_vdb PUBLIC OpenVDB::openvdb PRIVATE strata_common)
+  target_link_libraries(strata_vdb PUBLIC OpenVDB::openvdb strata_topology PRIVATE strata_common)
 endif()
 
 # The eroded surface: final particles back into rock columns and a voxel solid (no GDAL).

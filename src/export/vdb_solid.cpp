@@ -1,8 +1,8 @@
-// Narrow-band level sets of the solid and fluid particles, written atomically to a .vdb file.
+// Narrow-band level sets of the solid (from its occupancy grid) and of fluid particles, and the
+// atomic .vdb writer.
 #include "src/export/vdb_solid.h"
 
 #include <openvdb/io/File.h>
-#include <openvdb/openvdb.h>
 #include <openvdb/tools/ParticlesToLevelSet.h>
 #include <openvdb/tools/TopologyToLevelSet.h>
 
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <string_view>
 
 #include "src/common/atomic_file.h"
@@ -20,12 +21,10 @@
 namespace strata {
 namespace {
 
-using Points = std::vector<std::array<float, 3>>;
-
 // Fluid particles as OpenVDB's ParticlesToLevelSet reads them.
 struct ParticleList {
     using PosType = openvdb::Vec3R;
-    const Points& points;
+    const std::vector<std::array<float, 3>>& points;
     size_t size() const { return points.size(); }
     void getPos(size_t n, openvdb::Vec3R& xyz) const {
         xyz = openvdb::Vec3R(points[n][0], points[n][1], points[n][2]);
@@ -70,6 +69,25 @@ void InitializeOpenVdb() {
     std::call_once(once, [] { openvdb::initialize(); });
 }
 
+/// Level-set voxels per solid voxel of `spacing` along each axis: spacing / opts.voxel rounded,
+/// 2 for opts.voxel = 0.
+int SubVoxels(double spacing, const VdbExportOptions& opts, const std::string& where) {
+    if (!(opts.voxel >= 0) || !(opts.halfBandVoxels > 0)) {
+        throw Error(where, "voxel must be >= 0 and halfBandVoxels > 0");
+    }
+    const int sub = opts.voxel == 0 ? 2 : static_cast<int>(std::lround(spacing / opts.voxel));
+    if (sub < 1 || sub > 8) {
+        throw Error(where, "voxel must lie between spacing / 8 and spacing (got " +
+                               std::to_string(opts.voxel) + " m for spacing " +
+                               std::to_string(spacing) + " m)");
+    }
+    return sub;
+}
+
+int HalfWidth(const VdbExportOptions& opts) {
+    return std::max(1, static_cast<int>(std::ceil(opts.halfBandVoxels)));
+}
+
 void AddMetadata(openvdb::GridBase& grid, const std::string& description, double spacing,
                  const VdbExportOptions& opts) {
     grid.insertMeta("units", openvdb::StringMetadata("m"));
@@ -81,45 +99,31 @@ void AddMetadata(openvdb::GridBase& grid, const std::string& description, double
     }
 }
 
-// The solid is voxelised rather than splatted: every lattice particle owns the cube of side
-// `spacing` around it, split into sub^3 level-set voxels, and topologyToLevelSet puts the zero
-// crossing on the boundary of that voxel set. The surface is thus exactly half a spacing outside
-// the outermost particle centres, watertight for any lattice, and no narrow passage is closed
-// (closingSteps = 0), unlike sphere splatting, whose surface bulges and dips between particles
-// and whose radius must be tuned against the voxel size.
-openvdb::FloatGrid::Ptr SolidLevelSet(const Points& points, double spacing, int sub, int halfWidth,
-                                      const openvdb::math::Transform& xform) {
-    openvdb::BoolGrid::Ptr mask = openvdb::BoolGrid::create(false);
-    mask->setTransform(xform.copy());
-    auto acc = mask->getAccessor();
-    const std::array<float, 3>& anchor = points.front();
-    for (const auto& p : points) {
-        openvdb::Coord base;
-        for (int a = 0; a < 3; ++a) {
-            base[a] = static_cast<openvdb::Int32>(std::lround((p[a] - anchor[a]) / spacing)) * sub;
-        }
-        for (int dz = 0; dz < sub; ++dz)
-            for (int dy = 0; dy < sub; ++dy)
-                for (int dx = 0; dx < sub; ++dx) acc.setValueOn(base.offsetBy(dx, dy, dz), true);
-    }
-    return openvdb::tools::topologyToLevelSet(*mask, halfWidth, /*closingSteps=*/0,
-                                              /*dilation=*/0, /*smoothingSteps=*/0);
+/// The first rock voxel of `g` in storage order (x fastest), none in a grid without rock.
+std::optional<openvdb::Coord> FirstRock(const OccupancyGrid& g) {
+    for (int k = 0; k < g.nz; ++k)
+        for (int j = 0; j < g.ny; ++j)
+            for (int i = 0; i < g.nx; ++i)
+                if (g.solid[g.Index(i, j, k)]) return openvdb::Coord(i, j, k);
+    return std::nullopt;
 }
 
-// Fluid particles move freely, so they are splatted as overlapping spheres (radius 0.75 spacing,
-// at least the 1.5 voxels OpenVDB needs to rasterise a particle).
-openvdb::FloatGrid::Ptr FluidLevelSet(const Points& points, double spacing, double voxel,
-                                      int halfWidth, const openvdb::math::Transform& xform) {
-    openvdb::FloatGrid::Ptr grid =
-        openvdb::FloatGrid::create(static_cast<float>(voxel * halfWidth));
-    grid->setTransform(xform.copy());
-    grid->setGridClass(openvdb::GRID_LEVEL_SET);
-    const double radius = std::max(0.75 * spacing, 1.5 * voxel);
-    openvdb::tools::particlesToSdf(ParticleList{points}, *grid, radius);
-    return grid;
+/// Level-set index (0,0,0) is the lowest of the sub^3 level-set voxels of the first rock voxel.
+/// Its centre is placed from that rock voxel's centre rounded to float: the solid reached the
+/// writer as float particle positions until it was handed on as its grid, and the same placement
+/// keeps the files bit for bit those of earlier strata (the rounding moves it by < 1e-5 m).
+openvdb::math::Transform::Ptr LevelSetTransform(const OccupancyGrid& g, const openvdb::Coord& first,
+                                                int sub) {
+    const double voxel = g.voxel / sub;
+    const openvdb::Vec3d centre(float(g.originX + (first.x() + 0.5) * g.voxel),
+                                float(g.originY + (first.y() + 0.5) * g.voxel),
+                                float(g.originZ + (first.z() + 0.5) * g.voxel));
+    openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(voxel);
+    xform->postTranslate(centre - openvdb::Vec3d(0.5 * g.voxel - 0.5 * voxel));
+    return xform;
 }
 
-bool Finite(const Points& points) {
+bool Finite(const std::vector<std::array<float, 3>>& points) {
     return std::all_of(points.begin(), points.end(), [](const std::array<float, 3>& p) {
         return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
     });
@@ -127,48 +131,64 @@ bool Finite(const Points& points) {
 
 }  // namespace
 
-void WriteSolidVdb(const std::string& path, const Points& solidPoints, double spacing,
-                   const Points* fluidPoints, const VdbExportOptions& opts) {
-    if (!(spacing > 0) || !std::isfinite(spacing)) throw Error(path, "spacing must be > 0");
-    if (solidPoints.empty()) throw Error(path, "no solid particles to export");
-    if (!Finite(solidPoints) || (fluidPoints && !Finite(*fluidPoints))) {
-        throw Error(path, "particle positions must be finite");
-    }
-    if (!(opts.voxel >= 0) || !(opts.halfBandVoxels > 0)) {
-        throw Error(path, "voxel must be >= 0 and halfBandVoxels > 0");
-    }
-    const int sub = opts.voxel == 0 ? 2 : static_cast<int>(std::lround(spacing / opts.voxel));
-    if (sub < 1 || sub > 8) {
-        throw Error(path, "voxel must lie between spacing / 8 and spacing (got " +
-                              std::to_string(opts.voxel) + " m for spacing " +
-                              std::to_string(spacing) + " m)");
-    }
-    const double voxel = spacing / sub;
-    const int halfWidth = std::max(1, static_cast<int>(std::ceil(opts.halfBandVoxels)));
+// The solid is voxelised rather than splatted: every rock voxel is split into sub^3 level-set
+// voxels, and topologyToLevelSet puts the zero crossing on the boundary of that voxel set. The
+// surface is thus exactly half a voxel outside the outermost rock voxel centres, watertight, and
+// no narrow passage is closed (closingSteps = 0), unlike sphere splatting, whose surface bulges
+// and dips between particles and whose radius must be tuned against the voxel size.
+openvdb::FloatGrid::Ptr SolidLevelSet(const OccupancyGrid& g, const VdbExportOptions& opts,
+                                      const std::string& where) {
+    if (!(g.voxel > 0) || !std::isfinite(g.voxel)) throw Error(where, "spacing must be > 0");
+    const std::optional<openvdb::Coord> first = FirstRock(g);
+    if (!first) throw Error(where, "no solid rock to export");
+    const int sub = SubVoxels(g.voxel, opts, where);
     InitializeOpenVdb();
 
-    // Index (0,0,0) is the lowest sub-voxel of the first particle's cube.
-    openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(voxel);
-    const std::array<float, 3>& anchor = solidPoints.front();
-    xform->postTranslate(openvdb::Vec3d(anchor[0], anchor[1], anchor[2]) -
-                         openvdb::Vec3d(0.5 * spacing - 0.5 * voxel));
-
-    openvdb::GridPtrVec grids;
-    openvdb::FloatGrid::Ptr solid = SolidLevelSet(solidPoints, spacing, sub, halfWidth, *xform);
+    openvdb::BoolGrid::Ptr mask = openvdb::BoolGrid::create(false);
+    mask->setTransform(LevelSetTransform(g, *first, sub));
+    auto acc = mask->getAccessor();
+    for (int k = 0; k < g.nz; ++k)
+        for (int j = 0; j < g.ny; ++j)
+            for (int i = 0; i < g.nx; ++i) {
+                if (!g.solid[g.Index(i, j, k)]) continue;
+                const openvdb::Coord base((i - first->x()) * sub, (j - first->y()) * sub,
+                                          (k - first->z()) * sub);
+                for (int dz = 0; dz < sub; ++dz)
+                    for (int dy = 0; dy < sub; ++dy)
+                        for (int dx = 0; dx < sub; ++dx)
+                            acc.setValueOn(base.offsetBy(dx, dy, dz), true);
+            }
+    openvdb::FloatGrid::Ptr solid = openvdb::tools::topologyToLevelSet(
+        *mask, HalfWidth(opts), /*closingSteps=*/0, /*dilation=*/0, /*smoothingSteps=*/0);
     solid->setName("solid");
     solid->setGridClass(openvdb::GRID_LEVEL_SET);
-    AddMetadata(*solid, "strata solid rock: signed distance in metres, negative inside", spacing,
+    AddMetadata(*solid, "strata solid rock: signed distance in metres, negative inside", g.voxel,
                 opts);
-    grids.push_back(solid);
-    if (fluidPoints && !fluidPoints->empty()) {
-        openvdb::FloatGrid::Ptr fluid =
-            FluidLevelSet(*fluidPoints, spacing, voxel, halfWidth, *xform);
-        fluid->setName("fluid");
-        AddMetadata(*fluid, "strata fluid: signed distance in metres, negative inside", spacing,
-                    opts);
-        grids.push_back(fluid);
-    }
+    return solid;
+}
 
+// Fluid particles move freely, so they are splatted as overlapping spheres (radius 0.75 spacing,
+// at least the 1.5 voxels OpenVDB needs to rasterise a particle).
+openvdb::FloatGrid::Ptr FluidLevelSet(const std::vector<std::array<float, 3>>& fluidPoints,
+                                      const openvdb::FloatGrid& solidLevelSet, double spacing,
+                                      const VdbExportOptions& opts, const std::string& where) {
+    if (!Finite(fluidPoints)) throw Error(where, "particle positions must be finite");
+    const double voxel = spacing / SubVoxels(spacing, opts, where);
+    const int halfWidth = HalfWidth(opts);
+    InitializeOpenVdb();
+    openvdb::FloatGrid::Ptr fluid =
+        openvdb::FloatGrid::create(static_cast<float>(voxel * halfWidth));
+    fluid->setTransform(solidLevelSet.transform().copy());
+    fluid->setGridClass(openvdb::GRID_LEVEL_SET);
+    const double radius = std::max(0.75 * spacing, 1.5 * voxel);
+    openvdb::tools::particlesToSdf(ParticleList{fluidPoints}, *fluid, radius);
+    fluid->setName("fluid");
+    AddMetadata(*fluid, "strata fluid: signed distance in metres, negative inside", spacing, opts);
+    return fluid;
+}
+
+void WriteVdb(const std::string& path, const openvdb::GridCPtrVec& grids) {
+    InitializeOpenVdb();
     AtomicOutput output(path);
     try {
         openvdb::io::File file(output.TempPath());

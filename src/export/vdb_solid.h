@@ -1,14 +1,19 @@
-// OpenVDB export of the eroded solid (and optionally the fluid) as narrow-band level sets.
+// OpenVDB level sets of the eroded solid (and optionally the fluid), built in memory, and their
+// atomic .vdb file.
 #pragma once
+
+#include <openvdb/openvdb.h>
 
 #include <array>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "src/export/occupancy_grid.h"
+
 namespace strata {
 
-/// Options of WriteSolidVdb.
+/// Options of SolidLevelSet and FluidLevelSet.
 struct VdbExportOptions {
     /// Level-set voxel size in metres; 0 = spacing / 2. Rounded so that spacing / voxel is an
     /// integer between 1 and 8.
@@ -20,14 +25,23 @@ struct VdbExportOptions {
     std::map<std::string, std::string> metadata;
 };
 
-/// Writes the solid as a narrow-band level set grid named "solid" (float, metres, class level set,
-/// negative inside, world space = local metres), with the surface half a spacing outside the
-/// particle centres, and, when `fluidPoints` is non-null and non-empty, the fluid particles as a
-/// second level set grid named "fluid". `solidPoints` lie on a lattice of `spacing` (snapped to the
-/// lattice through the first point). The write is atomic (a temporary file in the same directory,
-/// then rename). Throws strata::Error naming `path` on bad input or a failed write.
-void WriteSolidVdb(const std::string& path, const std::vector<std::array<float, 3>>& solidPoints,
-                   double spacing, const std::vector<std::array<float, 3>>* fluidPoints,
-                   const VdbExportOptions& opts);
+/// The rock of `solid` as a narrow-band level set grid named "solid" (float, metres, class level
+/// set, negative inside, world space = `solid`'s frame, local metres), with the surface on the
+/// boundary of the rock voxels: half a voxel of `solid` outside their centres. Throws
+/// strata::Error(where) for a solid without rock or bad options.
+openvdb::FloatGrid::Ptr SolidLevelSet(const OccupancyGrid& solid, const VdbExportOptions& opts,
+                                      const std::string& where);
+
+/// Fluid particles (positions in the same frame) as a level set grid named "fluid" on the voxels
+/// of `solidLevelSet` (the grid SolidLevelSet made from a solid of voxel `spacing`). Throws
+/// strata::Error(where) for non-finite positions or bad options.
+openvdb::FloatGrid::Ptr FluidLevelSet(const std::vector<std::array<float, 3>>& fluidPoints,
+                                      const openvdb::FloatGrid& solidLevelSet, double spacing,
+                                      const VdbExportOptions& opts, const std::string& where);
+
+/// Writes `grids` to the .vdb file `path` atomically (a temporary file in the same directory,
+/// checked to read back whole, then renamed), the same grids giving the same bytes. Throws
+/// strata::Error naming `path` on a failed write.
+void WriteVdb(const std::string& path, const openvdb::GridCPtrVec& grids);
 
 }  // namespace strata

@@ -7,6 +7,7 @@
 #include <openvdb/tools/Interpolation.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -26,7 +27,7 @@ constexpr double kRadius = 4.0;
 const openvdb::Vec3d kCentre(100.0, -20.0, 7.0);
 
 // Lattice points (spacing kSpacing) inside a sphere of kRadius around kCentre.
-Points LatticeSphere() {
+Points LatticePointsInSphere() {
     Points pts;
     const int n = static_cast<int>(kRadius / kSpacing);
     for (int k = -n; k <= n; ++k)
@@ -37,6 +38,14 @@ Points LatticeSphere() {
                                float(kCentre.z() + k * kSpacing)});
             }
     return pts;
+}
+
+// Those points as the voxels of an occupancy grid (voxel = kSpacing).
+OccupancyGrid LatticeSphere() { return VoxelizeParticles(LatticePointsInSphere(), kSpacing); }
+
+// The solid's level set of LatticeSphere(), written alone to `path`.
+void WriteSphereVdb(const std::string& path, const VdbExportOptions& opts = {}) {
+    WriteVdb(path, {SolidLevelSet(LatticeSphere(), opts, path)});
 }
 
 class VdbSolid : public ::testing::Test {
@@ -68,7 +77,7 @@ TEST_F(VdbSolid, SphereLevelSet) {
     VdbExportOptions opts;
     opts.metadata["crs_wkt"] = "EPSG:2154";
     opts.metadata["origin_x"] = "652000";
-    WriteSolidVdb(path, LatticeSphere(), kSpacing, nullptr, opts);
+    WriteSphereVdb(path, opts);
 
     openvdb::FloatGrid::Ptr grid = Read(path, "solid");
     ASSERT_TRUE(grid);
@@ -101,13 +110,51 @@ TEST_F(VdbSolid, SphereLevelSet) {
     }
 }
 
+// The level set is built from the occupancy grid itself: its inside (value < 0) is exactly the
+// rock voxels, each split into 2^3 level-set voxels, an arch's opening included.
+TEST_F(VdbSolid, InsideIsExactlyTheRockVoxels) {
+    OccupancyGrid g;
+    g.nx = 12;
+    g.ny = 5;
+    g.nz = 8;
+    g.voxel = 0.4;
+    g.originX = -3.0;
+    g.originY = 10.0;
+    g.originZ = -1.2;
+    g.solid.assign(g.Size(), 0);
+    for (int k = 1; k < 7; ++k)
+        for (int j = 1; j < 4; ++j)
+            for (int i = 1; i < 11; ++i)
+                if (k >= 5 || i <= 3 || i >= 8) g.solid[g.Index(i, j, k)] = 1;  // an arch
+    const openvdb::FloatGrid::Ptr ls = SolidLevelSet(g, {}, "arch");
+    EXPECT_NEAR(ls->voxelSize()[0], g.voxel / 2, 1e-12);
+    auto acc = ls->getConstAccessor();
+    int inside = 0;
+    for (int k = -2; k < 2 * g.nz + 2; ++k)
+        for (int j = -2; j < 2 * g.ny + 2; ++j)
+            for (int i = -2; i < 2 * g.nx + 2; ++i) {
+                // The level-set voxel's centre, and the rock voxel that holds it.
+                const openvdb::Vec3d c = ls->indexToWorld(openvdb::Coord(i, j, k));
+                const int ri = int(std::floor((c.x() - g.originX) / g.voxel));
+                const int rj = int(std::floor((c.y() - g.originY) / g.voxel));
+                const int rk = int(std::floor((c.z() - g.originZ) / g.voxel));
+                const bool rock = g.At(ri, rj, rk);
+                EXPECT_EQ(acc.getValue(openvdb::Coord(i, j, k)) < 0.0f, rock)
+                    << i << " " << j << " " << k;
+                inside += rock;
+            }
+    EXPECT_EQ(inside, 8 * int(std::count(g.solid.begin(), g.solid.end(), 1)));
+}
+
 TEST_F(VdbSolid, FluidGridAndNoTemporaryFiles) {
     const std::string path = (dir_ / "both.vdb").string();
     Points fluid;
     for (int i = 0; i < 10; ++i) fluid.push_back({float(200 + 0.5 * i), 0.0f, 0.0f});
-    WriteSolidVdb(path, LatticeSphere(), kSpacing, &fluid, VdbExportOptions{});
+    const openvdb::FloatGrid::Ptr solid = SolidLevelSet(LatticeSphere(), {}, path);
+    const openvdb::GridCPtrVec grids{solid, FluidLevelSet(fluid, *solid, kSpacing, {}, path)};
+    WriteVdb(path, grids);
     // Overwriting an existing file goes through the same temp-and-rename path.
-    WriteSolidVdb(path, LatticeSphere(), kSpacing, &fluid, VdbExportOptions{});
+    WriteVdb(path, grids);
 
     openvdb::FloatGrid::Ptr f = Read(path, "fluid");
     ASSERT_TRUE(f);
@@ -128,7 +175,7 @@ TEST_F(VdbSolid, ReadableByVdbPrint) {
         GTEST_SKIP() << "vdb_print is not on PATH (Debian: libopenvdb-tools)";
     }
     const std::string path = (dir_ / "print.vdb").string();
-    WriteSolidVdb(path, LatticeSphere(), kSpacing, nullptr, VdbExportOptions{});
+    WriteSphereVdb(path);
     const std::string out = (dir_ / "print.txt").string();
     ASSERT_EQ(std::system(("vdb_print -l '" + path + "' > '" + out + "' 2>&1").c_str()), 0);
     std::ifstream in(out);
@@ -140,16 +187,18 @@ TEST_F(VdbSolid, ReadableByVdbPrint) {
 TEST_F(VdbSolid, ErrorsNameThePath) {
     const std::string bad = (dir_ / "no_such_dir" / "x.vdb").string();
     try {
-        WriteSolidVdb(bad, LatticeSphere(), kSpacing, nullptr, VdbExportOptions{});
+        WriteSphereVdb(bad);
         FAIL() << "expected strata::Error";
     } catch (const Error& e) {
         EXPECT_EQ(e.where(), bad);
     }
-    EXPECT_THROW(WriteSolidVdb((dir_ / "e.vdb").string(), {}, kSpacing, nullptr, {}), Error);
+    EXPECT_THROW(SolidLevelSet(VoxelizeParticles({}, kSpacing), {}, "empty"), Error);
     VdbExportOptions tiny;
     tiny.voxel = kSpacing / 100;
-    EXPECT_THROW(WriteSolidVdb((dir_ / "t.vdb").string(), LatticeSphere(), kSpacing, nullptr, tiny),
-                 Error);
+    EXPECT_THROW(SolidLevelSet(LatticeSphere(), tiny, "tiny"), Error);
+    const Points nan{{NAN, 0.0f, 0.0f}};
+    EXPECT_THROW(
+        FluidLevelSet(nan, *SolidLevelSet(LatticeSphere(), {}, "nan"), kSpacing, {}, "nan"), Error);
     EXPECT_TRUE(fs::is_empty(dir_));
 }
 
