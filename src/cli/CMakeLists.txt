@@ -2,7 +2,7 @@
 add_executable(strata main.cpp command_validate.cpp command_presets.cpp command_erode.cpp
   progress_bar.cpp command_calibrate.cpp)
 target_include_directories(strata PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(strata PRIVATE strata_validation strata_erode strata_params strata_version
+target_link_libraries(strata PRIVATE strata_calibrate strata_validation strata_erode strata_params strata_version
   CLI11::CLI11)
 if(NOT STRATA_CORE_ONLY)
   target_sources(strata PRIVATE command_info.cpp command_render.cpp)

@@ -6,12 +6,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "src/calibrate/calibration.h"
+#include "src/calibrate/ensemble.h"
+#include "src/calibrate/stirred_tank.h"
 #include "src/cli/commands.h"
 #include "src/cli/option_checks.h"
+#include "src/common/csv_file.h"
 #include "src/common/error.h"
-#include "src/validation/calibration.h"
-#include "src/validation/dissolution_scene.h"
-#include "src/validation/ensemble.h"
 
 namespace strata::cli {
 

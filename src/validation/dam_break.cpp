@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cuda/simulation.h"
+#include "src/common/csv_file.h"
 #include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
 #include "src/validation/dam_break_scene.h"

@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "src/common/csv_file.h"
 #include "src/common/error.h"
 #include "src/common/format_number.h"
 #include "src/scene/scene_builder.h"

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cuda/simulation.h"
+#include "src/common/csv_file.h"
 #include "src/validation/still_tank_scene.h"
 #include "src/validation/validation.h"
 

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "src/validation/dissolution_scene.h"
+#include "src/calibrate/stirred_tank.h"
+#include "src/common/csv_file.h"
+#include "src/validation/dissolution_checks.h"
 #include "src/validation/validation.h"
 
 namespace strata {

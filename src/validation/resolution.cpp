@@ -7,8 +7,9 @@
 // (T95 0.13 against 0.48 s) and did not converge.
 #include <sstream>
 
-#include "src/validation/dissolution_scene.h"
-#include "src/validation/ensemble.h"
+#include "src/calibrate/ensemble.h"
+#include "src/calibrate/stirred_tank.h"
+#include "src/validation/dissolution_checks.h"
 #include "src/validation/validation.h"
 
 namespace strata {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "src/common/csv_file.h"
 #include "src/rigid/rigid_world.h"
 #include "src/validation/validation.h"
 

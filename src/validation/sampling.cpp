@@ -9,8 +9,9 @@
 // The `paper` model gave 11.4 % +- 1.4 % (8 realizations) with the finer rock slower.
 #include <sstream>
 
-#include "src/validation/dissolution_scene.h"
-#include "src/validation/ensemble.h"
+#include "src/calibrate/ensemble.h"
+#include "src/calibrate/stirred_tank.h"
+#include "src/validation/dissolution_checks.h"
 #include "src/validation/validation.h"
 
 namespace strata {

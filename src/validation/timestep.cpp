@@ -8,8 +8,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "src/validation/dissolution_scene.h"
-#include "src/validation/ensemble.h"
+#include "src/calibrate/ensemble.h"
+#include "src/calibrate/stirred_tank.h"
+#include "src/validation/dissolution_checks.h"
 #include "src/validation/validation.h"
 
 namespace strata {

@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "cuda/simulation.h"
-#include "src/common/atomic_file.h"
 #include "src/common/error.h"
 #include "src/validation/hard_cases.h"
 
@@ -121,18 +120,6 @@ std::string SolverIterations(const TimeStepStats& s) {
       << " divergence iterations per step, at most " << s.maxDensityIterations << ", "
       << s.unconvergedSolves << " unconverged)";
     return o.str();
-}
-
-void WriteCsv(const std::string& path, const std::string& header,
-              const std::vector<std::vector<double>>& rows) {
-    std::ostringstream out;
-    out << header << "\n";
-    out.precision(9);
-    for (const auto& row : rows) {
-        for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
-        out << "\n";
-    }
-    WriteFileAtomically(path, out.str());
 }
 
 }  // namespace strata

@@ -80,8 +80,4 @@ struct TimeStepStats;
 /// " (N density / M divergence iterations per step, K unconverged)" for DFSPH runs, "" else.
 std::string SolverIterations(const TimeStepStats& stats);
 
-/// Writes rows to a CSV file atomically (temp + rename); throws strata::Error on failure.
-void WriteCsv(const std::string& path, const std::string& header,
-              const std::vector<std::vector<double>>& rows);
-
 }  // namespace strata

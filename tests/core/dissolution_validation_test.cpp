@@ -4,9 +4,10 @@
 
 #include <cmath>
 
+#include "src/calibrate/calibration.h"
+#include "src/calibrate/stirred_tank.h"
 #include "src/common/error.h"
-#include "src/validation/calibration.h"
-#include "src/validation/dissolution_scene.h"
+#include "src/validation/dissolution_checks.h"
 #include "src/validation/validation.h"
 
 namespace strata {

@@ -1,5 +1,5 @@
 // Ensemble statistics of dissolution runs, on hand-made runs whose answers are known.
-#include "src/validation/ensemble.h"
+#include "src/calibrate/ensemble.h"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "src/validation/dissolution_scene.h"
+#include "src/calibrate/stirred_tank.h"
 
 namespace strata {
 
@@ -75,21 +75,5 @@ struct EnsembleDifference {
     double standardError = 0.0;
 };
 EnsembleDifference MaxMeanFractionDifference(const Ensemble& a, const Ensemble& b);
-
-/// Table rows for two ensembles of one rock: particles, spacings, T50 and T95 (mean +- se over
-/// the realizations) and the first realization's run line.
-std::string CompareEnsembles(const std::string& labelA, const Ensemble& a,
-                             const std::string& labelB, const Ensemble& b);
-
-/// Writes both ensembles' mean dissolved fraction against time as rows (case, t,
-/// mean_fraction, standard_error), case 0 = a.
-void WriteEnsemblePairCsv(const std::string& path, const Ensemble& a, const Ensemble& b);
-
-/// The verdict of a two-case comparison by the largest difference of the mean dissolved
-/// fraction (`sampling`, `resolution`); the table also gives each case's realization spread.
-ValidationResult FractionDifferenceVerdict(const std::string& name, const std::string& header,
-                                           const std::string& labelA, const Ensemble& a,
-                                           const std::string& labelB, const Ensemble& b,
-                                           double target, const ValidationOptions& options);
 
 }  // namespace strata

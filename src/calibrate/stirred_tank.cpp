@@ -1,5 +1,5 @@
 // The stirred tank, the rock shapes of Fig. 4 and the dissolved-volume record of a run.
-#include "src/validation/dissolution_scene.h"
+#include "src/calibrate/stirred_tank.h"
 
 #include <algorithm>
 #include <cmath>
@@ -423,23 +423,6 @@ const DissolutionRun& SimulateShape(const ShapeCase& c) {
 const std::vector<float>& SweepActivations() {
     static const std::vector<float> e0 = {0.05f, 0.1f, 0.15f, 0.2f};
     return e0;
-}
-
-namespace {
-const ValidationScene& RegisteredScene(const std::string& scene) {
-    for (const ValidationScene& s : ValidationScenes())
-        if (scene == s.name) return s;
-    throw Error("validate", "no scene " + scene);
-}
-}  // namespace
-
-int SceneResolution(const ValidationOptions& options, const std::string& scene) {
-    return options.resolution > 0 ? options.resolution : RegisteredScene(scene).defaultResolution;
-}
-
-int SceneRealizations(const ValidationOptions& options, const std::string& scene) {
-    return options.realizations > 0 ? options.realizations
-                                    : RegisteredScene(scene).defaultRealizations;
 }
 
 }  // namespace strata

@@ -1,5 +1,6 @@
-// Shared set-up of the dissolution validations: a periodic tank of moving water around a fixed
-// rock sampled as solute particles, and the rock's dissolved volume against time.
+// The stirred tank `strata calibrate` and the dissolution checks measure in: a periodic tank of
+// moving water around a fixed rock sampled as solute particles, and the rock's dissolved volume
+// against time.
 #pragma once
 
 #include <functional>
@@ -7,8 +8,7 @@
 #include <vector>
 
 #include "cuda/simulation.h"
-#include "src/validation/calibration.h"
-#include "src/validation/validation.h"
+#include "src/calibrate/calibration.h"
 
 namespace strata {
 
@@ -177,14 +177,5 @@ constexpr Stirring kShapeSweepStirring = Stirring::Rotating;
 /// past it every 0.2 s) the rock lasts from about one to eight flows past it; in the rotating
 /// tank (Z = 0.2 m/s) the sphere's T95 runs from 0.30 to 1.17 s at L/d = 8.
 const std::vector<float>& SweepActivations();
-
-/// E0 (m^2/s) of the single-case checks (sampling, resolution, time step), all three in the
-/// current-and-slosh tank: one of the sweep's values.
-constexpr float kReferenceActivation = 0.1f;
-
-/// The scene's resolution: the option when given, else the scene's default from the registry.
-int SceneResolution(const ValidationOptions& options, const std::string& scene);
-/// Realizations per case: the option when given, else the scene's default from the registry.
-int SceneRealizations(const ValidationOptions& options, const std::string& scene);
 
 }  // namespace strata

@@ -1,5 +1,5 @@
 // Least-squares fit of the paper's Eq. 7 and its inverse.
-#include "src/validation/calibration.h"
+#include "src/calibrate/calibration.h"
 
 #include <cmath>
 #include <set>
