@@ -90,21 +90,19 @@ std::vector<double> Ensemble::StepTimes() const {
     return times;
 }
 
-Ensemble SimulateEnsemble(ShapeCase c, int count) {
+Ensemble SimulateEnsemble(ShapeRuns& runs, ShapeCase c, int count) {
     if (count < 1) throw UsageError("--realizations", "needs at least 1 realization");
-    std::vector<const DissolutionRun*> runs;
+    std::vector<const DissolutionRun*> realizations;
     for (int k = 0; k < count; ++k) {
         c.realization = k;
-        runs.push_back(&SimulateShape(c));
+        realizations.push_back(&runs.Run(c));
     }
-    return Ensemble(std::move(runs));
+    return Ensemble(std::move(realizations));
 }
 
-std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
-                                                       const std::vector<float>& activations,
-                                                       int resolution, Backend backend,
-                                                       int realizations, Stirring stirring,
-                                                       double fraction) {
+std::vector<DissolutionSample> MeasureDissolutionTimes(
+    ShapeRuns& runs, const std::vector<RockShape>& shapes, const std::vector<float>& activations,
+    int resolution, Backend backend, int realizations, Stirring stirring, double fraction) {
     std::vector<DissolutionSample> samples;
     for (RockShape shape : shapes)
         for (float e0 : activations) {
@@ -114,7 +112,7 @@ std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockSha
             c.resolution = resolution;
             c.backend = backend;
             c.stirring = stirring;
-            const Estimate t = SimulateEnsemble(c, realizations).TimeToFraction(fraction);
+            const Estimate t = SimulateEnsemble(runs, c, realizations).TimeToFraction(fraction);
             samples.push_back({e0, UnitSurfaceArea(shape), t.mean, t.standardError});
         }
     return samples;

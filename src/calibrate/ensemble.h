@@ -55,12 +55,14 @@ class Ensemble {
     std::vector<const DissolutionRun*> runs_;
 };
 
-/// Runs (or recalls) realizations 0 .. count-1 of a case.
-Ensemble SimulateEnsemble(ShapeCase c, int count);
+/// Realizations 0 .. count-1 of a case, run (or recalled) by `runs`.
+Ensemble SimulateEnsemble(ShapeRuns& runs, ShapeCase c, int count);
 
 /// Eq. 7 samples (E0, S, T) for every shape at every activation energy, T the mean over
-/// `realizations` runs of each (with its standard error) of the time to `fraction` dissolved.
-std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
+/// `realizations` runs of each (with its standard error) of the time to `fraction` dissolved;
+/// the runs are made (or recalled) by `runs`.
+std::vector<DissolutionSample> MeasureDissolutionTimes(ShapeRuns& runs,
+                                                       const std::vector<RockShape>& shapes,
                                                        const std::vector<float>& activations,
                                                        int resolution, Backend backend,
                                                        int realizations, Stirring stirring,

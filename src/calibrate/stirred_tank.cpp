@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <mutex>
 #include <sstream>
 
 #include "cuda/simulation.h"
@@ -382,21 +380,12 @@ bool InsideRockShape(RockShape shape, Vec3 u) {
     return false;
 }
 
-const DissolutionRun& SimulateShape(const ShapeCase& c) {
-    static std::mutex mutex;
-    static std::map<ShapeCase, TankScene> built;  // keyed with activation 0: shared by all E0
-    static std::map<ShapeCase, DissolutionRun> done;
+const DissolutionRun& ShapeRuns::Run(const ShapeCase& c) {
+    if (const auto it = done_.find(c); it != done_.end()) return it->second;
     ShapeCase flowCase = c;
     flowCase.activation = 0.0f;
-    TankScene scene;
-    {
-        const std::lock_guard<std::mutex> lock(mutex);
-        const auto it = done.find(c);
-        if (it != done.end()) return it->second;
-        const auto b = built.find(flowCase);
-        if (b != built.end()) scene = b->second;
-    }
-    if (scene.rockCount == 0) {
+    auto built = built_.find(flowCase);
+    if (built == built_.end()) {
         TankSetup tank;
         tank.resolution = c.resolution;
         tank.soluteRefinement = c.soluteRefinement;
@@ -410,14 +399,12 @@ const DissolutionRun& SimulateShape(const ShapeCase& c) {
         rock.activation = {0.0f};
         rock.centre = 0.5f * tank.size;
         rock.radius = 0.9f;  // the spiky cube's tips reach 0.754 L, the plate's corners 0.855 L
-        scene = BuildTank(tank, rock);
-        const std::lock_guard<std::mutex> lock(mutex);
-        built.emplace(flowCase, scene);
+        built = built_.emplace(flowCase, BuildTank(tank, rock)).first;
     }
+    TankScene scene = built->second;
     for (size_t i = 0; i < scene.rockCount; ++i) scene.particles.activation[i] = c.activation;
     DissolutionRun run = DissolveTank(scene, RunLimits{kDissolvedFraction, kMaxRunTime});
-    const std::lock_guard<std::mutex> lock(mutex);
-    return done.emplace(c, std::move(run)).first->second;
+    return done_.emplace(c, std::move(run)).first->second;
 }
 
 const std::vector<float>& SweepActivations() {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -162,11 +163,21 @@ struct ShapeCase {
 /// usual t95).
 constexpr double kDissolvedFraction = 0.95;
 
-/// Runs a shape case until kDissolvedFraction of the rock has dissolved. Runs are
-/// deterministic, so each case is simulated once per process and remembered (and the spun-up
-/// flow once per shape, resolution and time step): scenes that share a case, as the test binary
-/// running them all does, share the run.
-const DissolutionRun& SimulateShape(const ShapeCase& c);
+/// Shape cases run until kDissolvedFraction of the rock has dissolved, each remembered by the
+/// caller that owns this object: runs are deterministic, so a case asked for again is not run
+/// again (nor the spun-up flow, shared by every E0 of a shape, resolution and time step). A
+/// scene that asks for one case twice, or a test binary whose scenes share cases, shares the
+/// runs by sharing one ShapeRuns. Not for concurrent use.
+class ShapeRuns {
+  public:
+    /// The run of case `c`, simulated on the first request; the reference stays valid for the
+    /// life of this object.
+    const DissolutionRun& Run(const ShapeCase& c);
+
+  private:
+    std::map<ShapeCase, TankScene> built_;  ///< keyed with activation 0: shared by all E0
+    std::map<ShapeCase, DissolutionRun> done_;
+};
 
 /// The stirring of the `shapes` sweep, `calibrate` and `strata calibrate`: Eq. 6 is a statement
 /// about area, so the water must not favour some faces over others.

@@ -67,10 +67,11 @@ void AddCalibrateOptions(CLI::App* sub, CalibrateOptions& opts) {
 std::vector<DissolutionSample> MeasureSamples(const CalibrateOptions& opts,
                                               const std::vector<RockShape>& shapes, Backend backend,
                                               bool quiet) {
+    ShapeRuns runs;  // one spun-up flow per shape, shared by its E0 values
     std::vector<DissolutionSample> samples;
     for (RockShape shape : shapes)
         for (float e0 : opts.activations) {
-            samples.push_back(MeasureDissolutionTimes({shape}, {e0}, opts.resolution, backend,
+            samples.push_back(MeasureDissolutionTimes(runs, {shape}, {e0}, opts.resolution, backend,
                                                       opts.realizations, kShapeSweepStirring)
                                   .front());
             const DissolutionSample& s = samples.back();

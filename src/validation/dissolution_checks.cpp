@@ -28,6 +28,12 @@ int SceneRealizations(const ValidationOptions& options, const std::string& scene
                                     : RegisteredScene(scene).defaultRealizations;
 }
 
+ShapeRuns& ShapeRunsOf(const ValidationOptions& options) {
+    if (!options.shapeRuns)
+        throw Error("validate", "a dissolution check was run without stirred-tank runs to use");
+    return *options.shapeRuns;
+}
+
 std::string CompareEnsembles(const std::string& labelA, const Ensemble& a,
                              const std::string& labelB, const Ensemble& b) {
     std::ostringstream t;

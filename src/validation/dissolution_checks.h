@@ -19,6 +19,9 @@ int SceneResolution(const ValidationOptions& options, const std::string& scene);
 /// Realizations per case: the option when given, else the scene's default from the registry.
 int SceneRealizations(const ValidationOptions& options, const std::string& scene);
 
+/// The stirred-tank runs of `options`: never null in a scene RunValidation runs.
+ShapeRuns& ShapeRunsOf(const ValidationOptions& options);
+
 /// Table rows for two ensembles of one rock: particles, spacings, T50 and T95 (mean +- se over
 /// the realizations) and the first realization's run line.
 std::string CompareEnsembles(const std::string& labelA, const Ensemble& a,

@@ -18,8 +18,10 @@ ValidationResult RunResolution(const ValidationOptions& options) {
     const int res = SceneResolution(options, "resolution");
     const int k = SceneRealizations(options, "resolution");
     const Ensemble full = SimulateEnsemble(
+        ShapeRunsOf(options),
         {RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend}, k);
     const Ensemble preview = SimulateEnsemble(
+        ShapeRunsOf(options),
         {RockShape::Sphere, kReferenceActivation, res / 2, 1, 1.0f, options.backend}, k);
     std::ostringstream header;
     header << "resolution: sphere at E0 = " << kReferenceActivation

@@ -21,8 +21,10 @@ ValidationResult RunSampling(const ValidationOptions& options) {
     const int k = SceneRealizations(options, "sampling");
     const int n = options.soluteRefinement;
     const Ensemble coarse = SimulateEnsemble(
+        ShapeRunsOf(options),
         {RockShape::Sphere, kReferenceActivation, res, n, 1.0f, options.backend}, k);
     const Ensemble fine = SimulateEnsemble(
+        ShapeRunsOf(options),
         {RockShape::Sphere, kReferenceActivation, res, 2 * n, 1.0f, options.backend}, k);
     const std::string a = n == 1 ? "d" : "d/" + std::to_string(n);
     const std::string b = "d/" + std::to_string(2 * n);

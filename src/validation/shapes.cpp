@@ -45,12 +45,14 @@ int OrderedSteps(const std::vector<DissolutionSample>& s, size_t n) {
     return steps;
 }
 
-/// The sweep: its shapes, activation energies, resolution, realizations and device.
+/// The sweep: its shapes, activation energies, resolution, realizations and device, and the
+/// runs it makes and recalls.
 struct Sweep {
     std::vector<RockShape> shapes;
     std::vector<float> e0;
     int res = 0, k = 0;
     Backend backend = Backend::Cpu;
+    ShapeRuns* runs = nullptr;
 };
 
 /// The sweep's setting and its rocks, one line per shape (S and particle count).
@@ -63,7 +65,7 @@ void WriteShapesHeader(std::ostream& t, const Sweep& sw) {
     t << "  shape     S(V=1)  particles\n";
     for (RockShape shape : sw.shapes) {
         const DissolutionRun& run =
-            SimulateShape({shape, sw.e0[0], sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring});
+            sw.runs->Run({shape, sw.e0[0], sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring});
         t << "  " << RockShapeName(shape) << "  " << UnitSurfaceArea(shape) << "  "
           << run.RockCount() << "\n";
     }
@@ -103,7 +105,7 @@ DissolutionFit WriteFits(std::ostream& t, const Sweep& sw,
       << " of " << n << " E0 values (" << OrderedSteps(samples, n) << " of " << 2 * n
       << " steps)\n";
     const std::vector<DissolutionSample> early = MeasureDissolutionTimes(
-        sw.shapes, sw.e0, sw.res, sw.backend, sw.k, kShapeSweepStirring, kEarlyFraction);
+        *sw.runs, sw.shapes, sw.e0, sw.res, sw.backend, sw.k, kShapeSweepStirring, kEarlyFraction);
     const DissolutionFit earlyFit = FitDissolutionTime(early);
     t << "  at " << 100 * kEarlyFraction
       << " % dissolved (the area-law regime): alpha = " << earlyFit.alpha
@@ -118,7 +120,8 @@ void WriteShapesCsv(const std::string& path, const Sweep& sw) {
     for (size_t s = 0; s < sw.shapes.size(); ++s)
         for (float e : sw.e0) {
             const Ensemble runs = SimulateEnsemble(
-                {sw.shapes[s], e, sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring}, sw.k);
+                *sw.runs, {sw.shapes[s], e, sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring},
+                sw.k);
             for (const std::vector<double>& row : runs.FractionSeries(101))
                 rows.push_back({double(s), e, row[0], row[1], row[2]});
         }
@@ -134,8 +137,9 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     sw.shapes = {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube};
     sw.e0 = SweepActivations();
     sw.backend = options.backend;
-    const std::vector<DissolutionSample> samples =
-        MeasureDissolutionTimes(sw.shapes, sw.e0, sw.res, sw.backend, sw.k, kShapeSweepStirring);
+    sw.runs = &ShapeRunsOf(options);
+    const std::vector<DissolutionSample> samples = MeasureDissolutionTimes(
+        *sw.runs, sw.shapes, sw.e0, sw.res, sw.backend, sw.k, kShapeSweepStirring);
     bool finished = true;
     for (const DissolutionSample& s : samples) finished = finished && std::isfinite(s.time);
 
@@ -155,8 +159,7 @@ ValidationResult RunShapes(const ValidationOptions& options) {
     const int ordered = WriteTimesTable(t, samples, fit, sw.e0);
     const DissolutionFit earlyFit = WriteFits(t, sw, samples, fit, ordered);
     t << "  sphere at E0 = " << sw.e0[0] << ": "
-      << SimulateShape(
-             {sw.shapes[0], sw.e0[0], sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring})
+      << sw.runs->Run({sw.shapes[0], sw.e0[0], sw.res, 1, 1.0f, sw.backend, 0, kShapeSweepStirring})
              .Describe()
       << "\n";
     r.table = t.str();
@@ -179,14 +182,15 @@ namespace {
 double WriteEarlyCalibration(std::ostream& t, const ValidationOptions& options, int res, int k,
                              double surface) {
     const std::vector<DissolutionSample> early = MeasureDissolutionTimes(
-        {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube}, SweepActivations(), res,
-        options.backend, k, kShapeSweepStirring, kEarlyFraction);
+        ShapeRunsOf(options), {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube},
+        SweepActivations(), res, options.backend, k, kShapeSweepStirring, kEarlyFraction);
     double meanLog = 0.0;
     for (const DissolutionSample& s : early) meanLog += std::log(s.time) / double(early.size());
     const DissolutionFit fit = FitDissolutionTime(early);
     const double target = std::exp(meanLog);
     const float e0 = float(fit.Activation(target, surface));
     const Ensemble plate = SimulateEnsemble(
+        ShapeRunsOf(options),
         {RockShape::Plate, e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
     const Estimate simulated = plate.TimeToFraction(kEarlyFraction);
     const double err = std::fabs(simulated.mean - target) / target;
@@ -206,9 +210,9 @@ double WriteEarlyCalibration(std::ostream& t, const ValidationOptions& options, 
 ValidationResult RunCalibrate(const ValidationOptions& options) {
     const int res = SceneResolution(options, "calibrate");
     const int k = SceneRealizations(options, "calibrate");
-    const std::vector<DissolutionSample> samples =
-        MeasureDissolutionTimes({RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube},
-                                SweepActivations(), res, options.backend, k, kShapeSweepStirring);
+    const std::vector<DissolutionSample> samples = MeasureDissolutionTimes(
+        ShapeRunsOf(options), {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube},
+        SweepActivations(), res, options.backend, k, kShapeSweepStirring);
     ValidationResult r;
     r.name = "calibrate";
     r.metric = "rel_error";
@@ -224,6 +228,7 @@ ValidationResult RunCalibrate(const ValidationOptions& options) {
     const double surface = UnitSurfaceArea(RockShape::Plate);
     const float e0 = float(fit.Activation(target, surface));
     const Ensemble plate = SimulateEnsemble(
+        ShapeRunsOf(options),
         {RockShape::Plate, e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
     const Estimate simulated = plate.TimeToFraction(kDissolvedFraction);
     const double err = std::fabs(simulated.mean - target) / target;

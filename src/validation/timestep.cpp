@@ -30,6 +30,7 @@ ValidationResult RunTimestep(const ValidationOptions& options) {
     const int k = SceneRealizations(options, "timestep");
     auto ensemble = [&](float dtScale) {
         return SimulateEnsemble(
+            ShapeRunsOf(options),
             {RockShape::Sphere, kReferenceActivation, res, 1, dtScale, options.backend}, k);
     };
     const Ensemble base = ensemble(1.0f), half = ensemble(0.5f);

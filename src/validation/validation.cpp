@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cuda/simulation.h"
+#include "src/calibrate/stirred_tank.h"
 #include "src/common/error.h"
 #include "src/validation/hard_cases.h"
 
@@ -80,6 +81,15 @@ const std::vector<ValidationScene>& ValidationScenes() {
     return scenes;
 }
 
+namespace {
+/// Runs scene `s` with `o`, on stirred-tank runs of its own unless `o` brings some.
+ValidationResult RunScene(const ValidationScene& s, ValidationOptions o) {
+    ShapeRuns own;
+    if (!o.shapeRuns) o.shapeRuns = &own;
+    return s.run(o);
+}
+}  // namespace
+
 ValidationResult RunValidation(const std::string& name, const ValidationOptions& options) {
     std::string names;
     for (const ValidationScene& s : ValidationScenes()) {
@@ -93,20 +103,21 @@ ValidationResult RunValidation(const std::string& name, const ValidationOptions&
                 throw UsageError(
                     "--solver",
                     "validation '" + name + "' runs WCSPH only (its tank is calibrated for it)");
-            return s.run(o);
+            return RunScene(s, o);
         }
         names += std::string(names.empty() ? "" : ", ") + s.name;
     }
     throw UsageError("validate", "unknown validation '" + name + "' (known: " + names + ")");
 }
 
-ValidationResult RunValidationAtCiSize(const std::string& name) {
+ValidationResult RunValidationAtCiSize(const std::string& name, ShapeRuns* shapeRuns) {
     for (const ValidationScene& s : ValidationScenes())
         if (name == s.name) {
             ValidationOptions o;
             o.resolution = s.ciResolution;
             o.realizations = s.ciRealizations;
-            return s.run(o);
+            o.shapeRuns = shapeRuns;
+            return RunScene(s, o);
         }
     return RunValidation(name, {});  // throws the unknown-name UsageError
 }

@@ -11,6 +11,8 @@
 
 namespace strata {
 
+class ShapeRuns;
+
 struct ValidationOptions {
     Backend backend = Backend::Cpu;
     /// Resolution: particles across the scene's reference length (0 = the scene's default).
@@ -23,6 +25,10 @@ struct ValidationOptions {
     int realizations = 0;
     /// `sampling` only: compares solute spacings d/N and d/(2N) (N = 1: d and d/2).
     int soluteRefinement = 1;
+    /// The stirred-tank runs the dissolution checks make and recall, owned by the caller that
+    /// shares them between scenes (the dissolution test binary); null: RunValidation gives the
+    /// scene runs of its own.
+    ShapeRuns* shapeRuns = nullptr;
 };
 
 struct ValidationResult {
@@ -54,8 +60,9 @@ struct ValidationScene {
 const std::vector<ValidationScene>& ValidationScenes();
 /// Runs the named scene; throws strata::UsageError for an unknown name (listing valid ones).
 ValidationResult RunValidation(const std::string& name, const ValidationOptions& options);
-/// Runs the named scene on the CPU at its CI resolution (what the test suite checks).
-ValidationResult RunValidationAtCiSize(const std::string& name);
+/// Runs the named scene on the CPU at its CI resolution (what the test suite checks), with the
+/// stirred-tank runs of `shapeRuns` when given.
+ValidationResult RunValidationAtCiSize(const std::string& name, ShapeRuns* shapeRuns = nullptr);
 
 ValidationResult RunHydrostatic(const ValidationOptions& options);
 ValidationResult RunDamBreak(const ValidationOptions& options);

@@ -52,7 +52,13 @@ TEST(DissolutionShapes, EqualVolumeAndTheirSurfaces) {
     EXPECT_THROW(ParseRockShape("pyramid"), Error);
 }
 
-// The scenes below share their runs through SimulateShape's memory of finished cases: the
+// The runs the scenes below share, owned by this binary: each case is simulated once.
+ShapeRuns& TankRuns() {
+    static ShapeRuns runs;
+    return runs;
+}
+
+// The scenes below share their runs through TankRuns(): the
 // sweep of `shapes` (in the rotating tank) is the fit of `calibrate`, and the sphere run at
 // kReferenceActivation in the current-and-slosh tank is the baseline of `sampling`,
 // `resolution` and `timestep`. `sampling`, `resolution` and `timestep`
@@ -66,14 +72,14 @@ TEST(DissolutionShapes, EqualVolumeAndTheirSurfaces) {
 // targets not met stay in the scenes (`strata validate` prints FAIL); the tests named
 // RegressionGuard hold the values measured, so a regression fails.
 TEST(DissolutionValidation, ShapesFitEq7AndOrder) {
-    const ValidationResult r = RunValidationAtCiSize("shapes");
+    const ValidationResult r = RunValidationAtCiSize("shapes", &TankRuns());
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_GE(r.value, 0.95) << r.table << r.Verdict();  // R^2
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();       // and the order at every E0
 }
 
 TEST(DissolutionValidation, CalibrationHeldOutPlateRegressionGuard) {
-    const ValidationResult r = RunValidationAtCiSize("calibrate");
+    const ValidationResult r = RunValidationAtCiSize("calibrate", &TankRuns());
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_LE(r.value, 0.60) << r.table << r.Verdict();
 }
@@ -81,7 +87,7 @@ TEST(DissolutionValidation, CalibrationHeldOutPlateRegressionGuard) {
 // The target itself (the paper's 3.4 %): measured 1.9 % +- 0.2 % at CI size with the tank's
 // face filter of one rock length (9.4 % with the SPH kernel's).
 TEST(DissolutionValidation, SoluteSamplingIndependence) {
-    const ValidationResult r = RunValidationAtCiSize("sampling");
+    const ValidationResult r = RunValidationAtCiSize("sampling", &TankRuns());
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_LE(r.value, 0.034) << r.table << r.Verdict();
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
@@ -91,7 +97,7 @@ TEST(DissolutionValidation, SoluteSamplingIndependence) {
 // CI affords L/d = 8 against 4; the target's own comparison, 16 against 8, is in the README
 // (7.0 %, one realization; `strata validate resolution`).
 TEST(DissolutionValidation, WholeResolutionPreviewConverges) {
-    const ValidationResult r = RunValidationAtCiSize("resolution");
+    const ValidationResult r = RunValidationAtCiSize("resolution", &TankRuns());
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
@@ -100,7 +106,7 @@ TEST(DissolutionValidation, WholeResolutionPreviewConverges) {
 // standard error of a difference of 4-run means is itself about 3 % here (8 runs, the scene's
 // default: 4.3 % +- 3.0 %), so a 3 % target cannot be resolved by fewer runs.
 TEST(DissolutionValidation, TimeStepIndependence) {
-    const ValidationResult r = RunValidationAtCiSize("timestep");
+    const ValidationResult r = RunValidationAtCiSize("timestep", &TankRuns());
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     const double se = r.Figure("standard_error");
     ASSERT_TRUE(std::isfinite(se)) << r.table;
@@ -111,7 +117,7 @@ TEST(DissolutionValidation, TimeStepIndependence) {
 }
 
 TEST(DissolutionValidation, WeakLayerRecedesFastest) {
-    const ValidationResult r = RunValidationAtCiSize("layers");
+    const ValidationResult r = RunValidationAtCiSize("layers", &TankRuns());
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 
