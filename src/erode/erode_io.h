@@ -56,11 +56,15 @@ class ErodeIo {
     /// Throws when the heightmap could not be written (format, creation options).
     virtual void CheckHeightmapOutput(const ErodeOptions& o, const std::string& path) const = 0;
 
+    /// The writers of rasters: `progress` hears the fraction of the write done where the
+    /// format reports one (GDAL's).
     virtual void WriteHeightmap(const Heightfield& h, const std::string& path,
-                                const ErodeOptions& o, const MessageFn& say) const = 0;
-    virtual void WriteTerrain(const Heightfield& h, const std::string& path) const = 0;
+                                const ErodeOptions& o, const MessageFn& say,
+                                const WriteProgressFn& progress) const = 0;
+    virtual void WriteTerrain(const Heightfield& h, const std::string& path,
+                              const WriteProgressFn& progress) const = 0;
     virtual void WriteMask(const Heightfield& like, const std::vector<float>& values,
-                           const std::string& path) const = 0;
+                           const std::string& path, const WriteProgressFn& progress) const = 0;
     /// Writes the eroded solid to `path` and hands it back for the renders.
     virtual std::shared_ptr<const ErodeSolid> WriteSolid(const std::string& path,
                                                          const ErodeScene& s,

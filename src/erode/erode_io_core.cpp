@@ -22,14 +22,15 @@ class CoreOnlyIo final : public ErodeIo {
     void CheckHeightmapOutput(const ErodeOptions&, const std::string&) const override {}
 
     void WriteHeightmap(const Heightfield& h, const std::string& path, const ErodeOptions&,
-                        const MessageFn&) const override {
+                        const MessageFn&, const WriteProgressFn&) const override {
         WriteRawHeightfield(h, path);
     }
-    void WriteTerrain(const Heightfield& h, const std::string& path) const override {
+    void WriteTerrain(const Heightfield& h, const std::string& path,
+                      const WriteProgressFn&) const override {
         WriteRawHeightfield(h, path);
     }
     void WriteMask(const Heightfield& like, const std::vector<float>& values,
-                   const std::string& path) const override {
+                   const std::string& path, const WriteProgressFn&) const override {
         Heightfield m = like;
         m.z = values;
         WriteRawHeightfield(m, path);

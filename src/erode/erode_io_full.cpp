@@ -20,10 +20,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-HeightfieldWriteOptions WriteOptionsOf(const ErodeOptions& o) {
+HeightfieldWriteOptions WriteOptionsOf(const ErodeOptions& o,
+                                       const WriteProgressFn& progress = {}) {
     HeightfieldWriteOptions w;
     w.format = o.format;
     w.creationOptions = o.creationOptions;
+    w.progress = progress;
     return w;
 }
 
@@ -119,8 +121,9 @@ class FullIo final : public ErodeIo {
     }
 
     void WriteHeightmap(const Heightfield& h, const std::string& path, const ErodeOptions& o,
-                        const MessageFn& say) const override {
-        const HeightfieldWriteReport report = WriteHeightfield(h, path, WriteOptionsOf(o));
+                        const MessageFn& say, const WriteProgressFn& progress) const override {
+        const HeightfieldWriteReport report =
+            WriteHeightfield(h, path, WriteOptionsOf(o, progress));
         if (report.quantised && say) {
             std::ostringstream m;
             m << "heightmap quantised to " << report.format << ": height = " << report.rangeMin
@@ -129,13 +132,16 @@ class FullIo final : public ErodeIo {
         }
     }
 
-    void WriteTerrain(const Heightfield& h, const std::string& path) const override {
-        WriteHeightfield(h, path, {});
+    void WriteTerrain(const Heightfield& h, const std::string& path,
+                      const WriteProgressFn& progress) const override {
+        HeightfieldWriteOptions w;
+        w.progress = progress;
+        WriteHeightfield(h, path, w);
     }
 
     void WriteMask(const Heightfield& like, const std::vector<float>& values,
-                   const std::string& path) const override {
-        WriteFloatMask(like, values, path);
+                   const std::string& path, const WriteProgressFn& progress) const override {
+        WriteFloatMask(like, values, path, -9999.0f, progress);
     }
 
     std::shared_ptr<const ErodeSolid> WriteSolid(const std::string& path, const ErodeScene& s,

@@ -183,17 +183,47 @@ void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
     summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing);
 }
 
+namespace {
+/// The export's progress over its outputs, written in turn: output k of n reports k / n as it
+/// starts and (k + f) / n while a GDAL write has done f of it. It reports, never cancels: an
+/// interrupt is honoured once every output is whole (RunErode).
+class ExportShares {
+  public:
+    ExportShares(const WriteProgressFn& report, int outputs) : report_(report), outputs_(outputs) {}
+    /// The progress of the next output.
+    WriteProgressFn Next() {
+        if (!report_) return {};
+        const int k = next_++;
+        report_(double(k) / outputs_);
+        return [this, k](double f) { return report_((k + f) / outputs_); };
+    }
+    /// Every output written.
+    void Done() const {
+        if (report_) report_(1.0);
+    }
+
+  private:
+    const WriteProgressFn& report_;
+    int outputs_;
+    int next_ = 0;
+};
+}  // namespace
+
 void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& p,
-                 const ErodeScene& s, const ErodeIo& io, const MessageFn& say) {
+                 const ErodeScene& s, const ErodeIo& io, const MessageFn& say,
+                 const WriteProgressFn& progress) {
     const Heightfield& terrain = s.terrain;
     const ErodedSurface& e = summary.eroded;
+    const int masks = p.masksDir.empty() ? 0 : 3 + std::max(int(e.dissolvedPerLayer.size()) - 1, 0);
+    ExportShares shares(progress, 1 + int(p.generated) + masks + int(!p.vdbPath.empty()) +
+                                      int(!p.renderDir.empty()));
     // Heightmap at the input's own resolution and georeferencing.
     const Heightfield eroded = ErodedHeightfield(terrain, e);
-    io.WriteHeightmap(eroded, p.heightmap, o, say);
+    io.WriteHeightmap(eroded, p.heightmap, o, say, shares.Next());
     summary.written.push_back(p.heightmap);
     if (p.generated) {
         const std::string before = (p.outDir / ("terrain_before" + io.MaskExtension())).string();
-        io.WriteTerrain(terrain, before);
+        io.WriteTerrain(terrain, before, shares.Next());
         summary.written.push_back(before);
     }
     if (!p.masksDir.empty()) {
@@ -201,7 +231,7 @@ void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths&
         auto mask = [&](const std::vector<float>& perColumn, float outside,
                         const std::string& name) {
             const std::string path = (fs::path(p.masksDir) / (name + io.MaskExtension())).string();
-            io.WriteMask(terrain, ToInputGrid(terrain, e, perColumn, outside), path);
+            io.WriteMask(terrain, ToInputGrid(terrain, e, perColumn, outside), path, shares.Next());
             summary.written.push_back(path);
         };
         mask(e.surfaceLowering, 0.0f, "erosion_depth");
@@ -212,11 +242,15 @@ void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths&
     }
     std::shared_ptr<const ErodeSolid> solid;
     if (!p.vdbPath.empty()) {
+        shares.Next();
         solid = io.WriteSolid(p.vdbPath, s, e);
         summary.written.push_back(p.vdbPath);
     }
-    if (!p.renderDir.empty())
+    if (!p.renderDir.empty()) {
+        shares.Next();
         io.WriteRenders(p.renderDir, solid.get(), s, e, eroded, summary.written);
+    }
+    shares.Done();
 }
 
 void PlanErodeRun(ErodeSummary& summary, SceneConfig& config, const ErodeOptions& o, bool generated,
@@ -331,10 +365,14 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
         SimulateWithCheckpoints(o, s, resume, identity, frameWriter.get(), wallStart, progress);
     summary.steps = run.stats;
 
-    if (progress) progress({"exporting", 0.0, summary.steps.time, duration, summary.steps.steps});
+    const WriteProgressFn exporting = [&](double fraction) {
+        return !progress ||
+               progress({"exporting", fraction, summary.steps.time, duration, summary.steps.steps});
+    };
+    exporting(0.0);
     ReconstructErode(summary, scene, run);
     summary.config = config;
-    ExportErode(summary, o, paths, s, io, say);
+    ExportErode(summary, o, paths, s, io, say, exporting);
     WriteRunRecord(summary, paths, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
     // The run is complete: its checkpoint would only resume what is done.
     if (!o.checkpointDir.empty()) RemoveCheckpoint(o.checkpointDir);

@@ -107,9 +107,11 @@ SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& conf
                                 const SimulationState* resume = nullptr);
 /// The eroded solid, its arch and detached pieces, into `summary`.
 void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene, const SimulationOutcome& run);
-/// Heightmap, terrain before (generated), masks, solid and renders, each added to `written`.
+/// Heightmap, terrain before (generated), masks, solid and renders, each added to `written`;
+/// `progress` (when given) hears the fraction of them written, within the GDAL writes too.
 void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& paths,
-                 const ErodeScene& s, const ErodeIo& io, const MessageFn& say);
+                 const ErodeScene& s, const ErodeIo& io, const MessageFn& say,
+                 const WriteProgressFn& progress = {});
 /// The run's record beside its outputs: STEM.config.toml (summary.config) and
 /// STEM.summary.txt, whose wall time counts `wallBefore` seconds (the runs it resumes) and the
 /// time since `wallStart`.

@@ -195,11 +195,16 @@ void SetCellSize(Heightfield& hf, const OGRSpatialReference* srs,
     CheckCellSize(hf.cellSizeY, "geotransform cell size y", path);
 }
 
+/// GDAL's progress callback over a WriteProgressFn (`arg`): GDAL cancels when it returns FALSE.
+int CPL_STDCALL ReportWriteProgress(double fraction, const char*, void* arg) {
+    return (*static_cast<const WriteProgressFn*>(arg))(fraction) ? TRUE : FALSE;
+}
+
 /// Writes one band of `type` samples with hf's size and georeferencing through `driver`,
-/// atomically, after refusing to overwrite hf.sourcePath.
+/// atomically, after refusing to overwrite hf.sourcePath; GDAL's progress goes to `progress`.
 void WriteBand(const Heightfield& hf, GDALDriver* driver, GDALDataType type, void* data,
                std::optional<double> nodata, const CPLStringList& creationOptions,
-               const std::string& path) {
+               const WriteProgressFn& progress, const std::string& path) {
     RefuseToOverwriteInput(path, hf.sourcePath);
     GdalErrorCapture errors;
     GDALDriver* memDriver = GetGDALDriverManager()->GetDriverByName("MEM");
@@ -220,8 +225,10 @@ void WriteBand(const Heightfield& hf, GDALDriver* driver, GDALDataType type, voi
     }
 
     AtomicOutput output(path);
+    WriteProgressFn report = progress;  // GDAL's progress argument is a void*
     DatasetPtr written(driver->CreateCopy(output.TempPath().c_str(), mem.get(), FALSE,
-                                          creationOptions.List(), nullptr, nullptr));
+                                          creationOptions.List(),
+                                          report ? ReportWriteProgress : nullptr, &report));
     if (!written) {
         throw Error(path, std::string("cannot write as ") + driver->GetDescription() + ": " +
                               errors.Message());
@@ -490,7 +497,8 @@ HeightfieldWriteReport WriteHeightfield(const Heightfield& hf, const std::string
         std::tie(report.rangeMin, report.rangeMax) = ValidHeightRange(hf, path);
         report.nodata = hf.nodata;
         std::vector<float> data = hf.z;
-        WriteBand(hf, driver, GDT_Float32, data.data(), report.nodata, creationOptions, path);
+        WriteBand(hf, driver, GDT_Float32, data.data(), report.nodata, creationOptions,
+                  options.progress, path);
         return report;
     }
     const bool sixteen = ListHas(types, "UInt16");
@@ -506,10 +514,12 @@ HeightfieldWriteReport WriteHeightfield(const Heightfield& hf, const std::string
         report.nodata = 0.0;
     }
     if (sixteen) {
-        WriteBand(hf, driver, GDT_UInt16, values.data(), report.nodata, creationOptions, path);
+        WriteBand(hf, driver, GDT_UInt16, values.data(), report.nodata, creationOptions,
+                  options.progress, path);
     } else {
         std::vector<uint8_t> bytes(values.begin(), values.end());
-        WriteBand(hf, driver, GDT_Byte, bytes.data(), report.nodata, creationOptions, path);
+        WriteBand(hf, driver, GDT_Byte, bytes.data(), report.nodata, creationOptions,
+                  options.progress, path);
     }
     return report;
 }
@@ -526,7 +536,7 @@ void CheckHeightfieldOutput(const std::string& path, const HeightfieldWriteOptio
 }
 
 void WriteFloatMask(const Heightfield& like, const std::vector<float>& values,
-                    const std::string& path, float nodata) {
+                    const std::string& path, float nodata, const WriteProgressFn& progress) {
     CheckHeightfieldShape(like, path);
     if (values.size() != like.CellCount()) {
         throw Error(path, "mask has " + std::to_string(values.size()) + " values for " +
@@ -540,7 +550,7 @@ void WriteFloatMask(const Heightfield& like, const std::vector<float>& values,
         if (!like.valid[i]) data[i] = nodata;
     }
     WriteBand(like, gtiff, GDT_Float32, data.data(), double(nodata),
-              CreationOptions(gtiff, {}, path), path);
+              CreationOptions(gtiff, {}, path), progress, path);
 }
 
 }  // namespace strata

@@ -40,6 +40,8 @@ struct HeightfieldWriteOptions {
     std::vector<std::string> creationOptions;  ///< NAME=VALUE, over the GTiff defaults
     /// Range for integer outputs (16-bit PNG, .r16); else the data min/max.
     std::optional<std::pair<double, double>> range;
+    /// GDAL's progress of the write (none for raw .r16/.r32 files); empty: none asked for.
+    WriteProgressFn progress;
 };
 
 /// What WriteHeightfield wrote.
@@ -64,8 +66,10 @@ HeightfieldWriteReport WriteHeightfield(const Heightfield& hf, const std::string
 /// before a run, so a run that would fail at the end fails in its first second.
 void CheckHeightfieldOutput(const std::string& path, const HeightfieldWriteOptions& options);
 
-/// A float mask with the heightfield's georeferencing (GeoTIFF, DEFLATE), nodata where !hf.valid.
+/// A float mask with the heightfield's georeferencing (GeoTIFF, DEFLATE), nodata where !hf.valid,
+/// reporting GDAL's progress of the write to `progress` when given.
 void WriteFloatMask(const Heightfield& like, const std::vector<float>& values,
-                    const std::string& path, float nodata = -9999.0f);
+                    const std::string& path, float nodata = -9999.0f,
+                    const WriteProgressFn& progress = {});
 
 }  // namespace strata

@@ -3,11 +3,16 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace strata {
+
+/// A write's progress: called with the fraction of it done (0..1); returning false cancels the
+/// write, which then throws strata::Error.
+using WriteProgressFn = std::function<bool(double)>;
 
 /// GDAL-style georeferencing carried unchanged from input to output.
 struct GeoReference {

@@ -2,6 +2,7 @@
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +61,40 @@ BandInfo Inspect(const std::string& path) {
 Heightfield KagweneCopy(const TempDir& dir, const std::string& name = "input.tif") {
     fs::copy_file(kKagwene, dir.File(name));
     return ReadHeightfield(dir.File(name));
+}
+
+// GDAL's progress reaches the caller: rising fractions ending at 1, and the same bytes as a
+// write without it; a progress that says stop cancels the write, which throws and leaves no file.
+TEST(WriteHeightfield, ReportsGdalProgressAndCancelsOnFalse) {
+    TempDir dir;
+    const Heightfield hf = ReadHeightfield(kKagwene);
+    std::vector<double> fractions;
+    const WriteProgressFn record = [&](double f) {
+        fractions.push_back(f);
+        return true;
+    };
+    HeightfieldWriteOptions options;
+    options.progress = record;
+    WriteHeightfield(hf, dir.File("with.tif"), options);
+    WriteHeightfield(hf, dir.File("without.tif"));
+    ASSERT_FALSE(fractions.empty());
+    EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+    EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+    EXPECT_EQ(FileBytes(dir.File("with.tif")), FileBytes(dir.File("without.tif")));
+
+    fractions.clear();
+    WriteFloatMask(hf, hf.z, dir.File("mask.tif"), -9999.0f, record);
+    ASSERT_FALSE(fractions.empty());
+    EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+
+    options.progress = [](double) { return false; };
+    ExpectError([&] { WriteHeightfield(hf, dir.File("stopped.tif"), options); },
+                dir.File("stopped.tif"), "cannot write as GTiff");
+    Names left;
+    for (const auto& entry : fs::directory_iterator(dir.File("")))
+        left.push_back(entry.path().filename().string());
+    std::sort(left.begin(), left.end());
+    EXPECT_EQ(left, (Names{"mask.tif", "with.tif", "without.tif"}));
 }
 
 TEST(WriteHeightfield, Float32GeoTiffRoundTripIsBitExact) {
