@@ -2,6 +2,7 @@
 include(GoogleTest)
 add_subdirectory(common)
 add_subdirectory(core)
+add_subdirectory(calibrate)     # the stirred tank's ensembles and run cache
 add_subdirectory(export)
 add_subdirectory(scene)
 add_subdirectory(params)

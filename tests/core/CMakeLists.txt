@@ -1,6 +1,6 @@
 add_executable(strata_core_tests kernels_test.cpp neighbour_test.cpp determinism_test.cpp
   forces_and_stability_test.cpp
-  validation_test.cpp ensemble_test.cpp surface_model_test.cpp rock_components_test.cpp
+  validation_test.cpp surface_model_test.cpp rock_components_test.cpp
   body_coupling_test.cpp)
 target_include_directories(strata_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_core_tests PRIVATE strata_validation strata_scene strata_core

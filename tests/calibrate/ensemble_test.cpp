@@ -93,5 +93,26 @@ TEST(Ensemble, RealizationsPerturbTheStartBySeedOnly) {
 
 TEST(Ensemble, NeedsARun) { EXPECT_ANY_THROW(Ensemble({})); }
 
+// A ShapeRuns runs a case once and hands the same run back; another ShapeRuns runs it afresh,
+// to the same bits (runs are deterministic); a realization is a case of its own.
+TEST(ShapeRuns, RecallsACaseAndRunsItAgainElsewhereToTheSameBits) {
+    ShapeCase c;
+    c.shape = RockShape::Cube;
+    c.activation = 0.05f;
+    c.resolution = 4;
+    c.stirring = Stirring::Rotating;
+    ShapeRuns runs, others;
+    const DissolutionRun& first = runs.Run(c);
+    EXPECT_EQ(&runs.Run(c), &first);
+    const DissolutionRun& fresh = others.Run(c);
+    EXPECT_NE(&fresh, &first);
+    EXPECT_EQ(fresh.dissolvedAt, first.dissolvedAt);
+    EXPECT_EQ(fresh.seriesFraction, first.seriesFraction);
+    ShapeCase another = c;
+    another.realization = 1;
+    EXPECT_NE(&runs.Run(another), &first);
+    EXPECT_EQ(SimulateEnsemble(runs, c, 2).size(), 2u);
+}
+
 }  // namespace
 }  // namespace strata
