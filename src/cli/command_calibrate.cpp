@@ -6,12 +6,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "src/calibrate/calibration.h"
+#include "src/calibrate/ensemble.h"
+#include "src/calibrate/stirred_tank.h"
 #include "src/cli/commands.h"
 #include "src/cli/option_checks.h"
+#include "src/common/csv_file.h"
 #include "src/common/error.h"
-#include "src/validation/calibration.h"
-#include "src/validation/dissolution_scene.h"
-#include "src/validation/ensemble.h"
 
 namespace strata::cli {
 
@@ -66,10 +67,11 @@ void AddCalibrateOptions(CLI::App* sub, CalibrateOptions& opts) {
 std::vector<DissolutionSample> MeasureSamples(const CalibrateOptions& opts,
                                               const std::vector<RockShape>& shapes, Backend backend,
                                               bool quiet) {
+    ShapeRuns runs;  // one spun-up flow per shape, shared by its E0 values
     std::vector<DissolutionSample> samples;
     for (RockShape shape : shapes)
         for (float e0 : opts.activations) {
-            samples.push_back(MeasureDissolutionTimes({shape}, {e0}, opts.resolution, backend,
+            samples.push_back(MeasureDissolutionTimes(runs, {shape}, {e0}, opts.resolution, backend,
                                                       opts.realizations, kShapeSweepStirring)
                                   .front());
             const DissolutionSample& s = samples.back();

@@ -22,23 +22,24 @@ class CoreOnlyIo final : public ErodeIo {
     void CheckHeightmapOutput(const ErodeOptions&, const std::string&) const override {}
 
     void WriteHeightmap(const Heightfield& h, const std::string& path, const ErodeOptions&,
-                        const MessageFn&) const override {
+                        const MessageFn&, const WriteProgressFn&) const override {
         WriteRawHeightfield(h, path);
     }
-    void WriteTerrain(const Heightfield& h, const std::string& path) const override {
+    void WriteTerrain(const Heightfield& h, const std::string& path,
+                      const WriteProgressFn&) const override {
         WriteRawHeightfield(h, path);
     }
     void WriteMask(const Heightfield& like, const std::vector<float>& values,
-                   const std::string& path) const override {
+                   const std::string& path, const WriteProgressFn&) const override {
         Heightfield m = like;
         m.z = values;
         WriteRawHeightfield(m, path);
     }
-    void WriteSolid(const std::string& path, const ErodeScene&,
-                    const ErodedSurface&) const override {
+    std::shared_ptr<const ErodeSolid> WriteSolid(const std::string& path, const ErodeScene&,
+                                                 const ErodedSurface&) const override {
         throw UsageError(path, "this strata was built without OpenVDB (STRATA_CORE_ONLY)");
     }
-    void WriteRenders(const std::string& dir, const std::string&, const ErodeScene&,
+    void WriteRenders(const std::string& dir, const ErodeSolid*, const ErodeScene&,
                       const ErodedSurface&, const Heightfield&,
                       std::vector<std::string>&) const override {
         throw UsageError(dir, "this strata was built without OSMesa (STRATA_CORE_ONLY)");

@@ -1,5 +1,4 @@
 // The full build's erode IO: GDAL rasters in and out, the solid as OpenVDB, OSMesa renders.
-#include <array>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -13,14 +12,20 @@
 
 namespace strata {
 
+struct ErodeSolid {
+    openvdb::FloatGrid::Ptr levelSet;  ///< SolidLevelSet of the eroded surface's solid
+};
+
 namespace {
 
 namespace fs = std::filesystem;
 
-HeightfieldWriteOptions WriteOptionsOf(const ErodeOptions& o) {
+HeightfieldWriteOptions WriteOptionsOf(const ErodeOptions& o,
+                                       const WriteProgressFn& progress = {}) {
     HeightfieldWriteOptions w;
     w.format = o.format;
     w.creationOptions = o.creationOptions;
+    w.progress = progress;
     return w;
 }
 
@@ -116,8 +121,9 @@ class FullIo final : public ErodeIo {
     }
 
     void WriteHeightmap(const Heightfield& h, const std::string& path, const ErodeOptions& o,
-                        const MessageFn& say) const override {
-        const HeightfieldWriteReport report = WriteHeightfield(h, path, WriteOptionsOf(o));
+                        const MessageFn& say, const WriteProgressFn& progress) const override {
+        const HeightfieldWriteReport report =
+            WriteHeightfield(h, path, WriteOptionsOf(o, progress));
         if (report.quantised && say) {
             std::ostringstream m;
             m << "heightmap quantised to " << report.format << ": height = " << report.rangeMin
@@ -126,26 +132,20 @@ class FullIo final : public ErodeIo {
         }
     }
 
-    void WriteTerrain(const Heightfield& h, const std::string& path) const override {
-        WriteHeightfield(h, path, {});
+    void WriteTerrain(const Heightfield& h, const std::string& path,
+                      const WriteProgressFn& progress) const override {
+        HeightfieldWriteOptions w;
+        w.progress = progress;
+        WriteHeightfield(h, path, w);
     }
 
     void WriteMask(const Heightfield& like, const std::vector<float>& values,
-                   const std::string& path) const override {
-        WriteFloatMask(like, values, path);
+                   const std::string& path, const WriteProgressFn& progress) const override {
+        WriteFloatMask(like, values, path, -9999.0f, progress);
     }
 
-    void WriteSolid(const std::string& path, const ErodeScene& s,
-                    const ErodedSurface& eroded) const override {
-        const OccupancyGrid& g = eroded.solid;
-        std::vector<std::array<float, 3>> points;
-        for (int k = 0; k < g.nz; ++k)
-            for (int j = 0; j < g.ny; ++j)
-                for (int i = 0; i < g.nx; ++i)
-                    if (g.At(i, j, k))
-                        points.push_back({float(g.originX + (i + 0.5) * g.voxel),
-                                          float(g.originY + (j + 0.5) * g.voxel),
-                                          float(g.originZ + (k + 0.5) * g.voxel)});
+    std::shared_ptr<const ErodeSolid> WriteSolid(const std::string& path, const ErodeScene& s,
+                                                 const ErodedSurface& eroded) const override {
         VdbExportOptions v;
         v.metadata["strata_preset"] = s.config.name;
         v.metadata["crs_wkt"] = s.terrain.geo.crsWkt;
@@ -155,10 +155,13 @@ class FullIo final : public ErodeIo {
         v.metadata["geotransform"] = gt.str();
         v.metadata["local_origin"] =
             "x = geotransform origin (first column), y = last row; z = height (m)";
-        WriteSolidVdb(path, points, g.voxel, nullptr, v);
+        auto solid = std::make_shared<ErodeSolid>();
+        solid->levelSet = SolidLevelSet(eroded.solid, v, path);
+        WriteVdb(path, {solid->levelSet});
+        return solid;
     }
 
-    void WriteRenders(const std::string& dir, const std::string& vdbPath, const ErodeScene& s,
+    void WriteRenders(const std::string& dir, const ErodeSolid* solid, const ErodeScene& s,
                       const ErodedSurface& eroded, const Heightfield& after,
                       std::vector<std::string>& written) const override {
         ErodeRenderInputs r;
@@ -166,7 +169,7 @@ class FullIo final : public ErodeIo {
         r.after = &after;
         r.dissolvedThickness = ToInputGrid(s.terrain, eroded, eroded.dissolvedThickness, 0.0f);
         r.strataColour = StrataColour(s);
-        r.vdbPath = vdbPath;
+        if (solid) r.solid = solid->levelSet;
         r.waterLevel = s.config.water.level - s.config.input.heightOffset;
         WriteErodeRenders(dir, r, written);
     }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "src/common/csv_file.h"
 #include "src/rigid/fluid_coupling.h"
 #include "src/validation/body_tank_scene.h"
 #include "src/validation/hard_cases.h"

@@ -7,8 +7,9 @@
 // (T95 0.13 against 0.48 s) and did not converge.
 #include <sstream>
 
-#include "src/validation/dissolution_scene.h"
-#include "src/validation/ensemble.h"
+#include "src/calibrate/ensemble.h"
+#include "src/calibrate/stirred_tank.h"
+#include "src/validation/dissolution_checks.h"
 #include "src/validation/validation.h"
 
 namespace strata {
@@ -17,8 +18,10 @@ ValidationResult RunResolution(const ValidationOptions& options) {
     const int res = SceneResolution(options, "resolution");
     const int k = SceneRealizations(options, "resolution");
     const Ensemble full = SimulateEnsemble(
+        ShapeRunsOf(options),
         {RockShape::Sphere, kReferenceActivation, res, 1, 1.0f, options.backend}, k);
     const Ensemble preview = SimulateEnsemble(
+        ShapeRunsOf(options),
         {RockShape::Sphere, kReferenceActivation, res / 2, 1, 1.0f, options.backend}, k);
     std::ostringstream header;
     header << "resolution: sphere at E0 = " << kReferenceActivation

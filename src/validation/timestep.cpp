@@ -8,8 +8,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "src/validation/dissolution_scene.h"
-#include "src/validation/ensemble.h"
+#include "src/calibrate/ensemble.h"
+#include "src/calibrate/stirred_tank.h"
+#include "src/validation/dissolution_checks.h"
 #include "src/validation/validation.h"
 
 namespace strata {
@@ -29,6 +30,7 @@ ValidationResult RunTimestep(const ValidationOptions& options) {
     const int k = SceneRealizations(options, "timestep");
     auto ensemble = [&](float dtScale) {
         return SimulateEnsemble(
+            ShapeRunsOf(options),
             {RockShape::Sphere, kReferenceActivation, res, 1, dtScale, options.backend}, k);
     };
     const Ensemble base = ensemble(1.0f), half = ensemble(0.5f);

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "cuda/simulation.h"
-#include "src/common/atomic_file.h"
+#include "src/calibrate/stirred_tank.h"
 #include "src/common/error.h"
 #include "src/validation/hard_cases.h"
 
@@ -87,6 +87,15 @@ const std::vector<ValidationScene>& ValidationScenes() {
     return scenes;
 }
 
+namespace {
+/// Runs scene `s` with `o`, on stirred-tank runs of its own unless `o` brings some.
+ValidationResult RunScene(const ValidationScene& s, ValidationOptions o) {
+    ShapeRuns own;
+    if (!o.shapeRuns) o.shapeRuns = &own;
+    return s.run(o);
+}
+}  // namespace
+
 ValidationResult RunValidation(const std::string& name, const ValidationOptions& options) {
     std::string names;
     for (const ValidationScene& s : ValidationScenes()) {
@@ -100,20 +109,21 @@ ValidationResult RunValidation(const std::string& name, const ValidationOptions&
                 throw UsageError(
                     "--solver",
                     "validation '" + name + "' runs WCSPH only (its tank is calibrated for it)");
-            return s.run(o);
+            return RunScene(s, o);
         }
         names += std::string(names.empty() ? "" : ", ") + s.name;
     }
     throw UsageError("validate", "unknown validation '" + name + "' (known: " + names + ")");
 }
 
-ValidationResult RunValidationAtCiSize(const std::string& name) {
+ValidationResult RunValidationAtCiSize(const std::string& name, ShapeRuns* shapeRuns) {
     for (const ValidationScene& s : ValidationScenes())
         if (name == s.name) {
             ValidationOptions o;
             o.resolution = s.ciResolution;
             o.realizations = s.ciRealizations;
-            return s.run(o);
+            o.shapeRuns = shapeRuns;
+            return RunScene(s, o);
         }
     return RunValidation(name, {});  // throws the unknown-name UsageError
 }
@@ -127,18 +137,6 @@ std::string SolverIterations(const TimeStepStats& s) {
       << " divergence iterations per step, at most " << s.maxDensityIterations << ", "
       << s.unconvergedSolves << " unconverged)";
     return o.str();
-}
-
-void WriteCsv(const std::string& path, const std::string& header,
-              const std::vector<std::vector<double>>& rows) {
-    std::ostringstream out;
-    out << header << "\n";
-    out.precision(9);
-    for (const auto& row : rows) {
-        for (size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
-        out << "\n";
-    }
-    WriteFileAtomically(path, out.str());
 }
 
 }  // namespace strata

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "src/validation/dissolution_scene.h"
+#include "src/calibrate/stirred_tank.h"
 
 namespace strata {
 
@@ -55,12 +55,14 @@ class Ensemble {
     std::vector<const DissolutionRun*> runs_;
 };
 
-/// Runs (or recalls) realizations 0 .. count-1 of a case.
-Ensemble SimulateEnsemble(ShapeCase c, int count);
+/// Realizations 0 .. count-1 of a case, run (or recalled) by `runs`.
+Ensemble SimulateEnsemble(ShapeRuns& runs, ShapeCase c, int count);
 
 /// Eq. 7 samples (E0, S, T) for every shape at every activation energy, T the mean over
-/// `realizations` runs of each (with its standard error) of the time to `fraction` dissolved.
-std::vector<DissolutionSample> MeasureDissolutionTimes(const std::vector<RockShape>& shapes,
+/// `realizations` runs of each (with its standard error) of the time to `fraction` dissolved;
+/// the runs are made (or recalled) by `runs`.
+std::vector<DissolutionSample> MeasureDissolutionTimes(ShapeRuns& runs,
+                                                       const std::vector<RockShape>& shapes,
                                                        const std::vector<float>& activations,
                                                        int resolution, Backend backend,
                                                        int realizations, Stirring stirring,
@@ -75,21 +77,5 @@ struct EnsembleDifference {
     double standardError = 0.0;
 };
 EnsembleDifference MaxMeanFractionDifference(const Ensemble& a, const Ensemble& b);
-
-/// Table rows for two ensembles of one rock: particles, spacings, T50 and T95 (mean +- se over
-/// the realizations) and the first realization's run line.
-std::string CompareEnsembles(const std::string& labelA, const Ensemble& a,
-                             const std::string& labelB, const Ensemble& b);
-
-/// Writes both ensembles' mean dissolved fraction against time as rows (case, t,
-/// mean_fraction, standard_error), case 0 = a.
-void WriteEnsemblePairCsv(const std::string& path, const Ensemble& a, const Ensemble& b);
-
-/// The verdict of a two-case comparison by the largest difference of the mean dissolved
-/// fraction (`sampling`, `resolution`); the table also gives each case's realization spread.
-ValidationResult FractionDifferenceVerdict(const std::string& name, const std::string& header,
-                                           const std::string& labelA, const Ensemble& a,
-                                           const std::string& labelB, const Ensemble& b,
-                                           double target, const ValidationOptions& options);
 
 }  // namespace strata

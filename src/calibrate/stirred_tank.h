@@ -1,14 +1,15 @@
-// Shared set-up of the dissolution validations: a periodic tank of moving water around a fixed
-// rock sampled as solute particles, and the rock's dissolved volume against time.
+// The stirred tank `strata calibrate` and the dissolution checks measure in: a periodic tank of
+// moving water around a fixed rock sampled as solute particles, and the rock's dissolved volume
+// against time.
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "cuda/simulation.h"
-#include "src/validation/calibration.h"
-#include "src/validation/validation.h"
+#include "src/calibrate/calibration.h"
 
 namespace strata {
 
@@ -162,11 +163,21 @@ struct ShapeCase {
 /// usual t95).
 constexpr double kDissolvedFraction = 0.95;
 
-/// Runs a shape case until kDissolvedFraction of the rock has dissolved. Runs are
-/// deterministic, so each case is simulated once per process and remembered (and the spun-up
-/// flow once per shape, resolution and time step): scenes that share a case, as the test binary
-/// running them all does, share the run.
-const DissolutionRun& SimulateShape(const ShapeCase& c);
+/// Shape cases run until kDissolvedFraction of the rock has dissolved, each remembered by the
+/// caller that owns this object: runs are deterministic, so a case asked for again is not run
+/// again (nor the spun-up flow, shared by every E0 of a shape, resolution and time step). A
+/// scene that asks for one case twice, or a test binary whose scenes share cases, shares the
+/// runs by sharing one ShapeRuns. Not for concurrent use.
+class ShapeRuns {
+  public:
+    /// The run of case `c`, simulated on the first request; the reference stays valid for the
+    /// life of this object.
+    const DissolutionRun& Run(const ShapeCase& c);
+
+  private:
+    std::map<ShapeCase, TankScene> built_;  ///< keyed with activation 0: shared by all E0
+    std::map<ShapeCase, DissolutionRun> done_;
+};
 
 /// The stirring of the `shapes` sweep, `calibrate` and `strata calibrate`: Eq. 6 is a statement
 /// about area, so the water must not favour some faces over others.
@@ -177,14 +188,5 @@ constexpr Stirring kShapeSweepStirring = Stirring::Rotating;
 /// past it every 0.2 s) the rock lasts from about one to eight flows past it; in the rotating
 /// tank (Z = 0.2 m/s) the sphere's T95 runs from 0.30 to 1.17 s at L/d = 8.
 const std::vector<float>& SweepActivations();
-
-/// E0 (m^2/s) of the single-case checks (sampling, resolution, time step), all three in the
-/// current-and-slosh tank: one of the sweep's values.
-constexpr float kReferenceActivation = 0.1f;
-
-/// The scene's resolution: the option when given, else the scene's default from the registry.
-int SceneResolution(const ValidationOptions& options, const std::string& scene);
-/// Realizations per case: the option when given, else the scene's default from the registry.
-int SceneRealizations(const ValidationOptions& options, const std::string& scene);
 
 }  // namespace strata
