@@ -45,7 +45,7 @@ STRATA_HD inline void DfsphFactorAt(int i, const ParticleView& p, const GridView
     ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
         const Vec4 xj4 = p.pos[j];
         const int kj = KindOf(xj4);
-        if (kj == int(ParticleKind::Dissolved)) return;
+        if (IsInactive(kj)) return;
         const Vec3 rij = xi - (Xyz(xj4) + shift);
         const float r2 = Norm2(rij);
         if (r2 >= c.kernel.h2) return;

@@ -94,6 +94,10 @@ void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, D
     ex.For(n, [=] STRATA_HD(int i) { RemoveDissolvedAt(i, p, dissolvedCount); });
 }
 template <class Exec>
+void RunRiverExchange(Exec& ex, int n, ParticleView p, StepConstants c, float t) {
+    ex.For(n, [=] STRATA_HD(int i) { RiverExchangeAt(i, p, c, t); });
+}
+template <class Exec>
 void RunIntegrate(Exec& ex, int n, ParticleView p, StepConstants c, float dt, int* clamped) {
     ex.For(n, [=] STRATA_HD(int i) { IntegrateAt(i, p, c, dt, clamped); });
 }
@@ -264,6 +268,9 @@ class EngineImpl final : public StepEngine {
         } else {
             RunIntegrate(ex_, active_, View(), cfg_.constants, dt, clamped);
         }
+        // Over all particles, not the active ones: the reserve lies beyond them.
+        if (cfg_.constants.forces.openRiver.enabled)
+            RunRiverExchange(ex_, n_, View(), cfg_.constants, time + dt);
         int counters[2];  // one read for both: the dissolved flag and the clamp count
         ex_.ReadInts(dissolvedFlag, counters, 2);
         out.dissolvedAny = counters[0] != 0;

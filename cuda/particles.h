@@ -15,6 +15,11 @@ enum class ParticleKind : int {
     Solute = 1,     ///< erodible rock: an Akinci boundary particle that can dissolve
     Boundary = 2,   ///< static, non-erodible boundary (bedrock shell, box walls)
     Dissolved = 3,  ///< left the solid; kept at the end of the arrays for the record
+    /// A river's reserve: water waiting at its inflow until its emission time (dissolvedAt),
+    /// inactive like Dissolved (RiverExchangeAt turns it into Fluid).
+    Reserve = 4,
+    /// Water that left through a river's open outflow (dissolvedAt = when): counted, inactive.
+    Drained = 5,
 };
 
 /// E0 that marks rock the scene holds fixed (kind Solute): the non-erodible shell that closes the
@@ -25,6 +30,9 @@ constexpr float kFixedRockActivation = FLT_MAX;
 
 STRATA_HD inline int KindOf(const Vec4& pos) { return int(pos.w); }
 STRATA_HD inline bool IsSolid(int kind) { return kind == 1 || kind == 2; }
+/// Dissolved, Reserve and Drained particles take no part in a step: they sort to the end of
+/// the arrays and are nobody's neighbours.
+STRATA_HD inline bool IsInactive(int kind) { return kind >= int(ParticleKind::Dissolved); }
 
 /// Host copy of a particle set: what scenes build and what the simulation hands back.
 /// Positions are local coordinates (metres, relative to the scene origin).

@@ -48,10 +48,18 @@ struct RiverRecycle {
     Vec3 inflowVelocity{};
 };
 
+/// A river's open boundaries (water.fill = river): reserve particles enter at their emission
+/// times, fluid within `drainBand` of the side faces or the floor leaves (RiverExchangeAt).
+struct RiverOpenBoundary {
+    bool enabled = false;
+    float drainBand = 0.0f;  ///< m
+};
+
 struct DrivingForces {
     CurrentForce current;
     WaveForce waves;
     RiverRecycle river;
+    RiverOpenBoundary openRiver;
 };
 
 /// How pressure keeps the water incompressible.

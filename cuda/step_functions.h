@@ -20,7 +20,7 @@ STRATA_HD inline void ForEachNeighbourInSupport(int i, const ParticleView& p, co
         if (j == uint32_t(i)) return;
         const Vec4 xj4 = p.pos[j];
         const int kj = KindOf(xj4);
-        if (kj == int(ParticleKind::Dissolved)) return;
+        if (IsInactive(kj)) return;
         const Vec3 rij = xi - (Xyz(xj4) + shift);
         const float r2 = Norm2(rij);
         if (r2 >= c.kernel.h2) return;
@@ -31,7 +31,7 @@ STRATA_HD inline void ForEachNeighbourInSupport(int i, const ParticleView& p, co
 /// Keys for the per-step counting/radix sort: the cell, or the sentinel for dissolved ones.
 STRATA_HD inline uint32_t SortKeyAt(int i, const ParticleView& p, const GridSpec& g) {
     const Vec4 x = p.pos[i];
-    return KindOf(x) == int(ParticleKind::Dissolved) ? g.SentinelKey() : g.KeyOf(Xyz(x));
+    return IsInactive(KindOf(x)) ? g.SentinelKey() : g.KeyOf(Xyz(x));
 }
 
 /// Marks the start and end of every occupied cell in the sorted key array.
@@ -271,6 +271,32 @@ STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants&
     if (outside) AtomicIncrement(clamped);
     p.pos[i] = MakeVec4(x, x4.w);
     p.vel[i] = MakeVec4(v, 0.0f);
+}
+
+/// A river's open boundaries, after the step that ends at time t: reserve water whose emission
+/// time has come becomes fluid at its inflow (position and velocity set by the scene), and
+/// fluid within `drainBand` of the domain's side faces or floor (where the channel leaves the
+/// raster, or water spilled from the corridor into the unsampled void) is drained: kind
+/// Drained, dissolvedAt = t. Each thread changes only its own particle, so the counts of
+/// emitted and drained water, taken from the kinds, are the same in any thread order.
+STRATA_HD inline void RiverExchangeAt(int i, const ParticleView& p, const StepConstants& c,
+                                      float t) {
+    const Vec4 x4 = p.pos[i];
+    const int kind = KindOf(x4);
+    if (kind == int(ParticleKind::Reserve)) {
+        if (p.dissolvedAt[i] > t) return;
+        p.pos[i].w = float(int(ParticleKind::Fluid));
+        p.dissolvedAt[i] = -1.0f;
+        return;
+    }
+    if (kind != int(ParticleKind::Fluid)) return;
+    const Box& d = c.domain;
+    const float band = c.forces.openRiver.drainBand;
+    const bool out = x4.x < d.lo.x + band || x4.x > d.hi.x - band || x4.y < d.lo.y + band ||
+                     x4.y > d.hi.y - band || x4.z < d.lo.z + band;
+    if (!out) return;
+    p.pos[i].w = float(int(ParticleKind::Drained));
+    p.dissolvedAt[i] = t;
 }
 
 /// WCSPH's semi-implicit Euler step: the kick, then the drift.

@@ -13,6 +13,7 @@
 #include "src/erode/erode_run.h"
 #include "src/erode/lake.h"
 #include "src/erode/preset_fit.h"
+#include "src/erode/river.h"
 #include "src/params/preset_io.h"
 #include "src/terrain/gdal_heightfield.h"
 #include "src/terrain/heightfield_info.h"
@@ -112,6 +113,8 @@ void RunInfo(const InfoOptions& opts, bool bandGiven, bool rangeGiven) {
     try {
         if (const std::string lake = ResolveLake(config, hf); !lake.empty())
             std::cout << lake << "\n";
+        if (const std::string river = ResolveRiver(config, hf); !river.empty())
+            std::cout << river << "\n";
     } catch (const Error& e) {
         std::cout << "plan: refused: " << e.what() << "\n";
         return;

@@ -18,6 +18,7 @@
 #include "src/erode/erode_io.h"
 #include "src/erode/erode_plan.h"
 #include "src/erode/lake.h"
+#include "src/erode/river.h"
 #include "src/params/preset_io.h"
 #include "src/scene/scene_builder.h"
 #include "src/scene/terrain_generators.h"
@@ -181,6 +182,9 @@ void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
     summary.eroded = ComputeErodedSurface(scene, run.final);
     summary.arch = FindArch(summary.eroded.solid);
     summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing);
+    if (scene.sim.forces.openRiver.enabled)
+        summary.river = MeasureRiverBalance(run.final, scene.counts.fluid, scene.counts.reserve,
+                                            scene.sim.sph.spacing);
 }
 
 void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& p,
@@ -226,6 +230,7 @@ void PlanErodeRun(ErodeSummary& summary, SceneConfig& config, const ErodeOptions
         say(summary.fit.Text());
     }
     if (const std::string lake = ResolveLake(config, terrain); !lake.empty()) say(lake);
+    if (const std::string river = ResolveRiver(config, terrain); !river.empty()) say(river);
     UseAutoSpacingOnInput(config, o.preset, o.overrides, !generated);
     summary.plan = PlanErode(config, terrain, backend, o.maxMemory);
     say(summary.plan.Text());
@@ -261,8 +266,8 @@ std::string ErodeSummary::Text() const {
     s.precision(3);
     s << "strata erode: preset " << config.name << " on " << device << "\n";
     s << "particles: " << counts.fluid << " fluid, " << counts.solute << " rock (erodible), "
-      << counts.shell << " rock shell, " << counts.boundary << " walls; "
-      << double(counts.bytes) / (1 << 20) << " MiB\n";
+      << counts.shell << " rock shell, " << counts.boundary << " walls, " << counts.reserve
+      << " river reserve; " << double(counts.bytes) / (1 << 20) << " MiB\n";
     if (fit.applied) s << fit.Text() << "\n";
     s << plan.choice.why << "\n";
     s << "simulated " << steps.time << " s in " << steps.steps << " steps (dt " << steps.dtMin
@@ -280,6 +285,7 @@ std::string ErodeSummary::Text() const {
     if (steps.clampedAtDomain > 0)
         s << "water held at the domain's faces: " << steps.clampedAtDomain
           << " particle-steps (it would have left the simulated box; none was lost)\n";
+    if (river.river) s << river.Text() << "\n";
     s << "dissolved particles: " << eroded.dissolvedParticles << "\n";
     s << "layer                  sampled_m3  dissolved_m3  fraction\n";
     for (const LayerTally& t : eroded.layers) {
@@ -348,7 +354,9 @@ std::string DescribeBuiltScene(const BuiltScene& scene, const SceneConfig& confi
     std::ostringstream m;
     m << "scene " << config.name << ": " << scene.counts.fluid << " fluid + " << scene.counts.solute
       << " erodible rock + " << scene.counts.shell << " rock shell + " << scene.counts.boundary
-      << " wall particles, " << scene.counts.bytes / (1 << 20) << " MiB on " << device;
+      << " wall particles";
+    if (scene.counts.reserve > 0) m << " + " << scene.counts.reserve << " river reserve";
+    m << ", " << scene.counts.bytes / (1 << 20) << " MiB on " << device;
     return m.str();
 }
 

@@ -13,6 +13,7 @@
 #include "src/erode/erode_plan.h"
 #include "src/erode/preset_fit.h"
 #include "src/erode/progress.h"
+#include "src/erode/river.h"
 #include "src/export/eroded_surface.h"
 #include "src/export/solid_topology.h"
 #include "src/scene/scene_builder.h"
@@ -58,6 +59,7 @@ struct ErodeSummary {
     ErodedSurface eroded;
     ArchReport arch;
     DetachedRock detached;             ///< rock cut loose by the erosion (left in place)
+    RiverBalance river;                ///< water.fill = river: the volume balance
     std::vector<std::string> written;  ///< every file written
     std::string Text() const;          ///< the run summary (also written beside the outputs)
 };

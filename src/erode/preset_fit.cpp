@@ -37,7 +37,7 @@ double Percentile(const std::vector<size_t>& histogram, size_t total, double fra
 
 bool Scales(std::string_view key) {
     return !key.starts_with("terrain.") && !key.starts_with("input.") && key != "water.level" &&
-           key != "water.lake_level";
+           key != "water.lake_level" && !key.starts_with("water.river_");
 }
 
 }  // namespace
@@ -73,6 +73,8 @@ double FroudeExponent(std::string_view unit) {
     if (unit == "m/s^2" || unit == "degrees" || unit == "-") return 0.0;
     if (unit == "m^2/s") return 1.5;
     if (unit == "m^2/s^2") return 1.0;
+    if (unit == "km^2") return 2.0;
+    if (unit == "m^3/s") return 2.5;
     throw std::logic_error("FroudeExponent: unit '" + std::string(unit) + "' is not classified");
 }
 

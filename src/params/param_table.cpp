@@ -48,7 +48,8 @@ constexpr SceneParam kSceneParams[] = {
     {"water.fill", "-",
      "Where water fills below the level: sea (connected to the terrain's edge; closed pits stay "
      "dry) | all (every column below it) | lake (connected to water.lake_col, lake_row, up to "
-     "water.lake_level)",
+     "water.lake_level) | river (a channel down the input's D8 path from water.river_source: "
+     "only the channel and its banks are simulated; water.level is unused)",
      [](SceneConfig& c) -> ParamRef { return &c.water.fill; }},
     {"water.lake_col", "-",
      "Lake seed: column of a cell in the input raster (0-based; `strata info` lists closed "
@@ -60,6 +61,30 @@ constexpr SceneParam kSceneParams[] = {
      "Lake surface height; \"auto\" = the spill height of the seed's basin (a lake full to its "
      "outlet)",
      [](SceneConfig& c) -> ParamRef { return &c.water.lakeLevel; }, std::nullopt, false, true},
+    {"water.river_source", "-",
+     "River sources (water.fill = river): main (the head of the main river by drainage area) | "
+     "area (every channel head whose drainage area reaches water.river_min_area)",
+     [](SceneConfig& c) -> ParamRef { return &c.water.river.source; }},
+    {"water.river_min_area", "km^2",
+     "Drainage area where a channel begins (D8 flow accumulation on the depression-filled "
+     "input); > 0, at least one input cell",
+     [](SceneConfig& c) -> ParamRef { return &c.water.river.minArea; }},
+    {"water.river_discharge", "m^3/s",
+     "Discharge entering at each source (> 0; required for water.fill = river); a stretch below "
+     "k sources carries k times it. Taken as given, not scaled by input.fit",
+     [](SceneConfig& c) -> ParamRef { return &c.water.river.discharge; }},
+    {"water.river_width", "m",
+     "Channel width; \"auto\" = 4 Q^0.5 (Leopold & Maddock's downstream exponent b = 0.5, Q in "
+     "m^3/s); >= 0",
+     [](SceneConfig& c) -> ParamRef { return &c.water.river.width; }, std::nullopt, false, true},
+    {"water.river_depth", "m",
+     "Channel depth of the starting water and the inflow; \"auto\" = 0.3 Q^0.4 (Leopold & "
+     "Maddock's f = 0.4); >= 0",
+     [](SceneConfig& c) -> ParamRef { return &c.water.river.depth; }, std::nullopt, false, true},
+    {"water.river_bank_width", "m",
+     "Bank simulated each side of the channel (rock only); \"auto\" = the channel width; >= 0",
+     [](SceneConfig& c) -> ParamRef { return &c.water.river.bankWidth; }, std::nullopt, false,
+     true},
     {"forces.wave_amplitude", "m/s^2", "Peak oscillating wave acceleration (0 = no waves)",
      [](SceneConfig& c) -> ParamRef { return &c.forces.waveAmplitude; }},
     {"forces.wave_period", "s", "Wave period",

@@ -12,6 +12,7 @@
 #include "src/scene/height_closure.h"
 #include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
+#include "src/scene/river_corridor.h"
 #include "src/scene/still_water_columns.h"
 
 namespace strata {
@@ -45,6 +46,11 @@ struct Classified {
     RockLattice lattice;
     std::vector<uint8_t> distance;  ///< nx * ny * simTopK
     int erodeVoxels = 0;            ///< erosion depth in voxels
+    /// Per column: the water's surface under still water (water.level) or in a river's channel
+    /// (RiverCorridor::waterTop); waterHigh is the highest of them.
+    std::vector<float> waterTop;
+    double waterHigh = 0.0;
+    bool river = false;  ///< water.fill = river
 };
 
 /// Multi-source BFS from the open (non-rock) simulated voxels into the rock, `maxLevel` deep:
@@ -143,14 +149,40 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
         }
     if (lo > hi) throw Error(terrain.sourcePath, "the terrain has no valid heights to sample");
     L.closed = CloseInvalidHeights(L.surface, L.nx, L.ny);
-    std::optional<GridColumn> lake;
-    if (config.water.fill == "lake" && config.water.lakeXY)  // the column holding the seed
-        lake = GridColumn{int(std::floor((*config.water.lakeXY)[0] / d)),  // X(i) = (i + 1/2) d
-                          int(std::floor((*config.water.lakeXY)[1] / d))};
-    L.wet = StillWaterColumns(L.surface, L.nx, L.ny, config.water, lake);
-    const double ceiling = config.water.level + config.water.splashHeight;
-    L.reachable = WaterReachableColumns(L.surface, L.nx, L.ny, L.wet, ceiling);
-    L.zLow = std::min(lo, config.water.level) - config.sim.erosionDepth - 3 * d;
+    c.river = config.water.fill == "river";
+    double ceiling = 0.0;
+    if (c.river) {
+        // Only the channel and its banks: water in the channel up to its surface, rock under
+        // and beside both, the slab's top a splash height above the highest water.
+        const RiverCorridor r = RiverCorridorColumns(
+            config.water.river, ColumnGrid{L.nx, L.ny, 0.5 * d, 0.5 * d, d, d});
+        L.wet.assign(L.surface.size(), 0);
+        for (size_t e = 0; e < L.surface.size(); ++e)
+            L.wet[e] = r.channel[e] && L.surface[e] < r.waterTop[e];
+        L.reachable = r.corridor;
+        c.waterTop = r.waterTop;
+        c.waterHigh = r.highestWater;
+        ceiling = r.highestWater + config.water.splashHeight;
+        lo = 1e30;
+        for (size_t e = 0; e < L.surface.size(); ++e)
+            if (L.reachable[e]) lo = std::min(lo, double(L.surface[e]));
+        if (!(lo < 1e30))
+            throw Error("water.river_width",
+                        "the river's corridor covers no column of the "
+                        "rock lattice: widen it or refine sim.spacing");
+    } else {
+        std::optional<GridColumn> lake;
+        if (config.water.fill == "lake" && config.water.lakeXY)  // the column holding the seed
+            lake = GridColumn{int(std::floor((*config.water.lakeXY)[0] / d)),  // X(i) = (i + 1/2) d
+                              int(std::floor((*config.water.lakeXY)[1] / d))};
+        L.wet = StillWaterColumns(L.surface, L.nx, L.ny, config.water, lake);
+        ceiling = config.water.level + config.water.splashHeight;
+        L.reachable = WaterReachableColumns(L.surface, L.nx, L.ny, L.wet, ceiling);
+        c.waterTop.assign(L.surface.size(), float(config.water.level));
+        c.waterHigh = config.water.level;
+        lo = std::min(lo, config.water.level);
+    }
+    L.zLow = lo - config.sim.erosionDepth - 3 * d;
     L.nz = int(std::ceil((std::max(hi, ceiling) - L.zLow) / d)) + 1;
     L.simTopK = std::clamp(int(std::ceil((ceiling - L.zLow) / d)), 0, L.nz);
     c.erodeVoxels = int(std::ceil(config.sim.erosionDepth / d - 1e-6));
@@ -236,23 +268,26 @@ struct FluidLattice {
     int fx = 0, fy = 0, fz = 0;
 };
 
-FluidLattice FluidLatticeOf(const SceneConfig& config, const RockLattice& L) {
+FluidLattice FluidLatticeOf(const SceneConfig& config, const Classified& c) {
+    const RockLattice& L = c.lattice;
     FluidLattice f;
     f.df = config.sim.spacing;
     const double sizeX = L.nx * L.spacing, sizeY = L.ny * L.spacing;
     f.fx = int(std::floor(sizeX / f.df));
     f.fy = int(std::floor(sizeY / f.df));
-    f.fz = std::max(0, int(std::floor((config.water.level - L.zLow) / f.df)));
+    f.fz = std::max(0, int(std::floor((c.waterHigh - L.zLow) / f.df)));
     return f;
 }
 
-/// Water: the fluid lattice below the water level, clear of rock. A fluid particle stands
+/// Water: the fluid lattice below the water's surface (the level, or a river's channel), clear
+/// of rock. A fluid particle stands
 /// for the cell of half a fluid spacing about it and a rock particle for half a solute
 /// spacing, so water keeps (df + ds) / 2 from rock centres and the two fill the space
 /// without overlap or gap at any solute spacing (one spacing when they are equal, as the
 /// walls are). A finer solute at a clearance of df left a void of (df - ds) / 2 between
 /// water and rock; a coarser one overlapped the water's cells.
-void SampleWater(const RockLattice& L, const FluidLattice& f, SampleOutput& out) {
+void SampleWater(const Classified& c, const FluidLattice& f, SampleOutput& out) {
+    const RockLattice& L = c.lattice;
     const double df = f.df;
     const double clearance = 0.5 * (df + L.spacing);
     for (int k = 0; k < f.fz; ++k)
@@ -263,12 +298,43 @@ void SampleWater(const RockLattice& L, const FluidLattice& f, SampleOutput& out)
                 const int ci = std::min(int(x.x / L.spacing), L.nx - 1);
                 const int cj = std::min(int(x.y / L.spacing), L.ny - 1);
                 const float s = L.surface[L.Column(ci, cj)];
-                if (!L.wet[L.Column(ci, cj)] || x.z < s || !ClearOfRock(L, x, clearance)) continue;
+                if (!L.wet[L.Column(ci, cj)] || x.z < s || !(x.z < c.waterTop[L.Column(ci, cj)]) ||
+                    !ClearOfRock(L, x, clearance))
+                    continue;
                 out.e.fluid += 1;
                 if (!out.p) continue;
                 out.p->Add(x, ParticleKind::Fluid);
                 out.voxelOf->push_back(-1);
             }
+}
+
+/// A river's inflows: every particle they emit during the run, as inactive reserve at its slot
+/// of the source's cross-section (across the flow, then up from the bed or the terrain,
+/// whichever is higher, (df + ds) / 2 clear of it, as SampleWater keeps water from rock), with
+/// the inflow's velocity and its emission time in dissolvedAt (RiverExchangeAt).
+void SampleReserve(const SceneConfig& config, const Classified& c, double df, SampleOutput& out) {
+    const RockLattice& L = c.lattice;
+    const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
+    for (const RiverInflow& f : RiverInflows(config.water.river, df, duration)) {
+        out.e.reserve += f.Particles();
+        if (!out.p) continue;
+        const Vec3 normal{-f.dir.y, f.dir.x, 0.0f};
+        for (int a = 0; a < f.across; ++a) {
+            const double offset = (a - 0.5 * (f.across - 1)) * df;
+            const double x = f.x + offset * normal.x, y = f.y + offset * normal.y;
+            const int ci = std::clamp(int(std::floor(x / L.spacing)), 0, L.nx - 1);
+            const int cj = std::clamp(int(std::floor(y / L.spacing)), 0, L.ny - 1);
+            const double base =
+                std::max(f.bed, double(L.surface[L.Column(ci, cj)])) + 0.5 * (df + L.spacing);
+            for (int u = 0; u < f.up; ++u)
+                for (size_t layer = 0; layer < f.layers; ++layer) {
+                    out.p->Add({float(x), float(y), float(base + u * df)}, ParticleKind::Reserve);
+                    out.p->vel.back() = MakeVec4(float(f.speed) * f.dir, 0.0f);
+                    out.p->dissolvedAt.back() = float(double(layer + 1) * f.period);
+                    out.voxelOf->push_back(-1);
+                }
+        }
+    }
 }
 
 /// The axes a periodic current runs along (forces.periodic, by the current's direction).
@@ -279,6 +345,7 @@ struct PeriodicAxes {
 PeriodicAxes PeriodicAxesOf(const SceneConfig& config) {
     const Vec3 dir = Direction(config.forces.currentDirection);
     PeriodicAxes a;
+    if (config.water.fill == "river") return a;  // the river leaves through its outflow
     a.x = config.forces.periodic && std::fabs(dir.x) > 0.5f;
     a.y = config.forces.periodic && std::fabs(dir.y) > 0.5f;
     return a;
@@ -342,7 +409,13 @@ void ConfigureEngine(SimulationConfig& sc, HostParticles& p, const SceneConfig& 
         sc.dissolution.faceFilter = MakeKernelConstants(float(config.sim.faceFilterRadius));
     // Water at rest under its own weight from the first step (not at rho0 and p = 0, which
     // free-falls for ~2H/c0 and rings): the lattice's top face is the still surface.
-    CompressToHydrostaticRest(p, sc.sph, float(L.zLow + f.fz * df), float(L.spacing));
+    // A river's water has no one still surface: it starts at the rest density and settles.
+    const bool river = config.water.fill == "river";
+    if (!river) CompressToHydrostaticRest(p, sc.sph, float(L.zLow + f.fz * df), float(L.spacing));
+    if (river) {
+        sc.forces.openRiver.enabled = true;
+        sc.forces.openRiver.drainBand = float(df);
+    }
     if (config.forces.waveAmplitude > 0) {
         sc.forces.waves.enabled = true;
         sc.forces.waves.region = domain;
@@ -350,7 +423,7 @@ void ConfigureEngine(SimulationConfig& sc, HostParticles& p, const SceneConfig& 
         sc.forces.waves.amplitude = float(config.forces.waveAmplitude);
         sc.forces.waves.period = float(config.forces.wavePeriod);
     }
-    if (config.forces.currentAcceleration > 0) {
+    if (config.forces.currentAcceleration > 0 && !river) {  // a river runs downhill
         const Vec3 dir = Direction(config.forces.currentDirection);
         sc.forces.current.enabled = true;
         sc.forces.current.region = domain;
@@ -376,11 +449,15 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     SampleOutput o{e, out ? &out->particles : nullptr,
                    out ? &out->lattice.voxelOfParticle : nullptr};
     SampleRock(c, strata, o);
-    const FluidLattice f = FluidLatticeOf(config, L);
-    SampleWater(L, f, o);
+    const FluidLattice f = FluidLatticeOf(config, c);
+    SampleWater(c, f, o);
     const PeriodicAxes periodic = PeriodicAxesOf(config);
     const Box domain = SimulationDomain(L, f);
-    SampleWalls(c, f.df, domain, periodic, o);
+    // A river has no walls: it leaves through its open faces, and its banks are rock.
+    if (c.river)
+        SampleReserve(config, c, f.df, o);
+    else
+        SampleWalls(c, f.df, domain, periodic, o);
     if (out) ConfigureEngine(out->sim, out->particles, config, L, f, domain, periodic);
     const size_t cells = EngineCells(L, f.df);
     e.bytes = EngineBytes(e.Total(), cells, ParsePressureSolver(config.sim.solver, "sim.solver"),

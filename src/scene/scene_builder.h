@@ -45,8 +45,9 @@ struct RockLattice {
 /// Counts before anything is allocated.
 struct SceneEstimate {
     size_t fluid = 0, solute = 0, shell = 0, boundary = 0;
-    size_t bytes = 0;  ///< particle core memory
-    size_t Total() const { return fluid + solute + shell + boundary; }
+    size_t reserve = 0;  ///< water.fill = river: inactive water its inflows emit during the run
+    size_t bytes = 0;    ///< particle core memory
+    size_t Total() const { return fluid + solute + shell + boundary + reserve; }
 };
 
 struct BuiltScene {

@@ -23,6 +23,27 @@ struct TerrainGenerator {
     double neck = 2.4;       ///< narrowest width of a headland (m)
 };
 
+/// One stretch of a river resolved on the input (ResolveRiver): its D8 path in local metres
+/// (x east, y north as SampleHeight has them) with the bed height of the depression-filled
+/// surface, downstream order, and its channel.
+struct RiverPath {
+    std::vector<std::array<double, 3>> points;  ///< x, y, bed z (m); at least 2
+    double discharge = 0.0;                     ///< m^3/s through this stretch
+    double width = 0.0, depth = 0.0;            ///< the channel's (m)
+    bool hasInflow = false;  ///< starts at a source: an inflow emits the discharge there
+};
+
+/// water.fill = "river": sources, discharge and the channel's cross-section.
+struct RiverSettings {
+    std::string source = "main";   ///< main (the main river) | area (every channel head)
+    double minArea = 10.0;         ///< km^2: contributing area where a channel begins
+    double discharge = 0.0;        ///< m^3/s entering at each source (required, > 0)
+    double width = 0.0;            ///< m; 0 = hydraulic geometry, RiverChannelWidth
+    double depth = 0.0;            ///< m; 0 = hydraulic geometry, RiverChannelDepth
+    double bankWidth = 0.0;        ///< m of bank each side of the channel; 0 = the width
+    std::vector<RiverPath> paths;  ///< set by ResolveRiver; without them "river" is refused
+};
+
 struct WaterSettings {
     double level = 4.0;         ///< m, local heights
     double splashHeight = 2.0;  ///< rock above level + splash is never reached: not simulated
@@ -35,6 +56,7 @@ struct WaterSettings {
     /// The seed in local metres (x east, y north of the terrain's first column and last row),
     /// set by ResolveLake; without it a "lake" fill is refused.
     std::optional<std::array<double, 2>> lakeXY;
+    RiverSettings river;  ///< water.fill = "river"
 };
 
 struct ForceSettings {

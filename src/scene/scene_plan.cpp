@@ -8,6 +8,7 @@
 
 #include "cuda/engine.h"
 #include "src/common/error.h"
+#include "src/scene/river_corridor.h"
 #include "src/scene/still_water_columns.h"
 
 namespace strata {
@@ -179,25 +180,43 @@ ScenePlanner::ScenePlanner(const SceneConfig& config, const TerrainProfile& prof
             fixedTop_[e] = float(t.closed[e] ? 1e30 : std::min(top, s));
         }
     // Still water as water.fill has it (the builder applies the same rule to its lattice).
-    std::optional<GridColumn> lake;
-    if (config.water.fill == "lake" && config.water.lakeXY)
-        lake = GridColumn{int(std::lround(((*config.water.lakeXY)[0] - t.originX) / t.stepX)),
-                          int(std::lround((t.originY - (*config.water.lakeXY)[1]) / t.stepY))};
-    wet_ = StillWaterColumns(t.height, t.nx, t.ny, config.water, lake);
+    std::vector<uint8_t> reachable;
+    river_ = config.water.fill == "river";
+    if (river_) {
+        const RiverCorridor r = RiverCorridorColumns(
+            config.water.river, ColumnGrid{t.nx, t.ny, t.originX, t.originY, t.stepX, -t.stepY});
+        wet_.assign(t.height.size(), 0);
+        for (size_t e = 0; e < t.height.size(); ++e)
+            wet_[e] = r.channel[e] && t.height[e] < r.waterTop[e];
+        waterTop_ = r.waterTop;
+        waterHigh_ = r.highestWater;
+        reachable = r.corridor;
+        exposedLow_ = 1e30;  // the lowest corridor column, below
+    } else {
+        std::optional<GridColumn> lake;
+        if (config.water.fill == "lake" && config.water.lakeXY)
+            lake = GridColumn{int(std::lround(((*config.water.lakeXY)[0] - t.originX) / t.stepX)),
+                              int(std::lround((t.originY - (*config.water.lakeXY)[1]) / t.stepY))};
+        wet_ = StillWaterColumns(t.height, t.nx, t.ny, config.water, lake);
+        waterTop_.assign(t.height.size(), float(config.water.level));
+        waterHigh_ = config.water.level;
+        // Rock as Classify keeps it: only near surfaces water can reach.
+        reachable = WaterReachableColumns(t.height, t.nx, t.ny, wet_,
+                                          config.water.level + config.water.splashHeight);
+        exposedLow_ = std::min(t.lo, config.water.level);
+    }
     double volume = 0.0;
     for (size_t e = 0; e < t.height.size(); ++e)
         if (wet_[e]) {
             wetArea_ += t.area[e];
-            volume += t.area[e] * (config.water.level - t.height[e]);
+            volume += t.area[e] * (waterTop_[e] - t.height[e]);
         }
     meanWaterDepth_ = wetArea_ > 0 ? volume / wetArea_ : 0.0;
-    // Rock as Classify keeps it: only near surfaces water can reach.
-    const double ceiling = config.water.level + config.water.splashHeight;
-    const std::vector<uint8_t> reachable =
-        WaterReachableColumns(t.height, t.nx, t.ny, wet_, ceiling);
     exposedHeight_.resize(t.height.size());
-    for (size_t e = 0; e < t.height.size(); ++e)
+    for (size_t e = 0; e < t.height.size(); ++e) {
         exposedHeight_[e] = reachable[e] ? t.height[e] : 1e30f;
+        if (river_ && reachable[e]) exposedLow_ = std::min(exposedLow_, double(t.height[e]));
+    }
 }
 
 double ScenePlanner::WallCount(double reach, double zLow, double slabTop, double d) const {
@@ -235,14 +254,14 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     // The lattice as Classify lays it out.
     p.columnsX = size_t(std::max(0.0, std::floor(t.sizeX / ds)));
     p.columnsY = size_t(std::max(0.0, std::floor(t.sizeY / ds)));
-    const double level = c.water.level, ceiling = level + c.water.splashHeight;
-    const double zLow = std::min(t.lo, level) - c.sim.erosionDepth - 3 * ds;
+    const double ceiling = waterHigh_ + c.water.splashHeight;
+    const double zLow = exposedLow_ - c.sim.erosionDepth - 3 * ds;
     p.simLayers = std::max(0, int(std::ceil((ceiling - zLow) / ds)));
     const double slabTop = zLow + p.simLayers * ds;
     const int erodeVoxels = int(std::ceil(c.sim.erosionDepth / ds - 1e-6));
     // Water as Sample fills it: lattice points below the still surface, (d + ds) / 2 clear of
     // rock centres (ds / 2 below the surface), so the lowest sits ~d / 2 above a flat bed.
-    const int fluidLayers = std::max(0, int(std::floor((level - zLow) / d)));
+    const int fluidLayers = std::max(0, int(std::floor((waterHigh_ - zLow) / d)));
     const double fluidTop = zLow + fluidLayers * d;
     double solute = 0, kept = 0, fluid = 0;
     const LowestNear nearSolute(t, exposedHeight_, erodeVoxels * ds),
@@ -259,16 +278,23 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
                  KeptVoxels(nearFixed.At(t, e), 2, ds, zLow, std::min(top, fixed), slabTop));
         if (wet_[e]) {
             const double clearance = 0.5 * d * std::sqrt(1.0 + g * g);
-            fluid +=
-                t.area[e] / (d * d) * std::max(0.0, fluidTop - std::max(zLow, s + clearance)) / d;
+            fluid += t.area[e] / (d * d) *
+                     std::max(0.0, std::min(fluidTop, double(waterTop_[e])) -
+                                       std::max(zLow, s + clearance)) /
+                     d;
         }
     }
     p.counts.solute = size_t(solute);
     p.counts.shell = size_t(std::max(0.0, kept - solute));
     p.counts.fluid = size_t(fluid);
     const double sizeX = double(p.columnsX) * ds, sizeY = double(p.columnsY) * ds;
-    p.counts.boundary =
-        size_t(WallCount(WaterReachBelowSurface(erodeVoxels, ds, d), zLow, slabTop, d));
+    // A river has no walls (it leaves through its open faces) but a reserve for its inflows.
+    if (river_)
+        p.counts.reserve = RiverReserveParticles(
+            RiverInflows(c.water.river, d, c.sim.dissolution ? c.sim.duration : 0.0));
+    else
+        p.counts.boundary =
+            size_t(WallCount(WaterReachBelowSurface(erodeVoxels, ds, d), zLow, slabTop, d));
     // The core's dense cell grid, as Sample sizes it.
     const double h = 2.0 * d;
     const double cells =
@@ -312,6 +338,11 @@ namespace {
 void RefuseDryTerrain(const SceneConfig& config, const TerrainProfile& profile,
                       const ScenePlanner& planner) {
     if (planner.WetArea() > 0.0) return;
+    if (config.water.fill == "river")
+        throw UsageError("water.river_depth",
+                         "the river's channel holds no water on the terrain (its surface, the "
+                         "D8 bed + the depth, lies below the terrain it crosses): deepen "
+                         "water.river_depth or widen water.river_width");
     const double level = config.water.level;
     std::ostringstream m;
     if (profile.WetArea(level) > 0.0) {
@@ -418,8 +449,10 @@ std::string DescribePlan(const ScenePlan& p, Backend backend) {
     std::ostringstream s;
     s << Count(double(p.counts.fluid)) << " fluid + " << Count(double(p.counts.solute))
       << " erodible rock + " << Count(double(p.counts.shell)) << " rock shell + "
-      << Count(double(p.counts.boundary)) << " wall particles, " << Mib(double(p.counts.bytes))
-      << " on " << BackendName(backend) << ", " << Mib(double(p.hostBytes)) << " host; ";
+      << Count(double(p.counts.boundary)) << " wall particles, ";
+    if (p.counts.reserve > 0) s << Count(double(p.counts.reserve)) << " river reserve, ";
+    s << Mib(double(p.counts.bytes)) << " on " << BackendName(backend) << ", "
+      << Mib(double(p.hostBytes)) << " host; ";
     s << Count(p.steps) << " steps of " << p.timeStep * 1e3 << " ms";
     return s.str();
 }

@@ -35,7 +35,10 @@ struct ScenePlan {
     size_t hostBytes = 0;     ///< host memory: particles and lattice (the CPU core: + bytes)
     double timeStep = 0.0;    ///< the time step at the expected largest speed (s)
     double steps = 0.0;       ///< time steps for sim.duration
-    double ParticleSteps() const { return double(counts.Total()) * steps; }
+    /// A river's reserve enters evenly over the run: on average half of it is active.
+    double ParticleSteps() const {
+        return (double(counts.Total()) - 0.5 * double(counts.reserve)) * steps;
+    }
     /// Expected wall time on the CPU backend with `threads` threads (s), from the measured cost.
     double CpuSeconds(int threads) const;
 };
@@ -84,6 +87,10 @@ class ScenePlanner {
     /// per entry: the terrain height where water can reach (WaterReachableColumns), else
     /// 1e30: rock is kept only within reach of these surfaces
     std::vector<float> exposedHeight_;
+    std::vector<float> waterTop_;  ///< per wet entry: the water's surface (level or river)
+    double waterHigh_ = 0.0;       ///< the highest water surface (m)
+    double exposedLow_ = 0.0;      ///< the lowest terrain the scene samples (m)
+    bool river_ = false;           ///< water.fill = river: corridor only, no walls, a reserve
     double wetArea_ = 0.0, meanWaterDepth_ = 0.0;
 };
 

@@ -1,0 +1,40 @@
+// water.fill = "river": the river's sources and D8 paths on the input raster, resolved into
+// the local-metre paths the scene builder and planner lay the channel along.
+#pragma once
+
+#include <string>
+
+#include "cuda/particles.h"
+#include "src/scene/scene_config.h"
+#include "src/terrain/heightfield.h"
+
+namespace strata {
+
+/// For water.fill = "river": fills the input's depressions (Priority-Flood), routes it by D8,
+/// finds the sources (water.river_source: the main river's head, or every channel head whose
+/// drainage area reaches water.river_min_area) and sets water.river.paths: one path per
+/// stretch of constant discharge (k sources upstream carry k times water.river_discharge),
+/// each with its channel's width and depth (given, or by hydraulic geometry from its
+/// discharge) and the bed heights of the filled surface. Returns what it found, for the run's
+/// messages; "" for the other fills. Throws UsageError naming the key at fault.
+std::string ResolveRiver(SceneConfig& config, const Heightfield& terrain);
+
+/// A river run's water volume balance, by particle counts of the fluid spacing d (each
+/// particle d^3 of water at rest density): in = out + the change of the water held.
+struct RiverBalance {
+    bool river = false;           ///< water.fill = river (else nothing to report)
+    double particleVolume = 0.0;  ///< d^3 (m^3)
+    size_t initial = 0;           ///< fluid particles at the start
+    size_t emitted = 0;           ///< reserve that the inflows emitted
+    size_t drained = 0;           ///< fluid that left through the open outflow
+    size_t held = 0;              ///< fluid particles at the end
+    size_t unaccounted = 0;       ///< initial + emitted - drained - held, in magnitude (0 expected)
+    std::string Text() const;     ///< one line for the run summary
+};
+
+/// The balance of `final` (the simulation's end state) against the scene's counts at the start
+/// (`initialFluid` fluid, `reserve` reserve particles) at fluid spacing `spacing`.
+RiverBalance MeasureRiverBalance(const HostParticles& final, size_t initialFluid, size_t reserve,
+                                 double spacing);
+
+}  // namespace strata
