@@ -16,8 +16,9 @@ double BankWidth(const RiverSettings& river, const RiverPath& path) {
     return river.bankWidth > 0 ? river.bankWidth : path.width;
 }
 
-/// Marks the columns within reach of one segment a -> b of `path`; `nearest` keeps, per
-/// column, the distance to the nearest channel segment seen so far.
+/// Marks the columns within reach of one segment a -> b of `path` (round ends, so the joints of
+/// a D8 path's segments are covered; the channel, not the banks, stops square at the path's
+/// start); `nearest` keeps, per column, the distance to the nearest channel segment seen so far.
 void MarkSegment(const RiverPath& path, size_t s, double bank, const ColumnGrid& g,
                  RiverCorridor& c, std::vector<float>& nearest) {
     const auto& a = path.points[s];
@@ -42,7 +43,9 @@ void MarkSegment(const RiverPath& path, size_t s, double bank, const ColumnGrid&
             if (dist > reach) continue;
             const size_t e = g.Index(i, j);
             c.corridor[e] = 1;
-            if (dist > half || !(dist < nearest[e])) continue;
+            // No water behind a path's start: upstream of a source it would run back out.
+            const bool behindStart = s == 0 && len2 > 0 && (x - a[0]) * ex + (y - a[1]) * ey < 0;
+            if (dist > half || behindStart || !(dist < nearest[e])) continue;
             nearest[e] = float(dist);
             c.channel[e] = 1;
             c.waterTop[e] = float(a[2] + t * (b[2] - a[2]) + path.depth);

@@ -1,4 +1,4 @@
-add_executable(strata_erode_tests erode_test.cpp preset_fit_test.cpp lake_test.cpp
+add_executable(strata_erode_tests erode_test.cpp preset_fit_test.cpp lake_test.cpp river_test.cpp
   scale_free_test.cpp)
 target_include_directories(strata_erode_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_erode_tests PRIVATE strata_erode GTest::gtest_main)
