@@ -25,10 +25,11 @@ constexpr size_t FieldCount() {
         return sizeof...(A);
 }
 
+/// Rows of a section ("water"), or of a key prefix ending in "_" ("water.river_").
 size_t RowsIn(std::string_view section) {
     size_t n = 0;
     for (const SceneParam& p : SceneParams())
-        if (p.key.starts_with(std::string(section) + ".")) ++n;
+        if (p.key.starts_with(std::string(section) + (section.ends_with('_') ? "" : "."))) ++n;
     return n;
 }
 
@@ -56,7 +57,10 @@ std::string OtherValue(const ParamRow<Record>& p) {
 // A field added to SceneConfig, one of its sections or LayerSpec without a table row fails here.
 TEST(ParamTable, CoversEveryField) {
     EXPECT_EQ(FieldCount<TerrainGenerator>(), RowsIn("terrain"));
-    EXPECT_EQ(FieldCount<WaterSettings>(), RowsIn("water") + 1);  // + lakeXY (ResolveLake's)
+    // water.river_* are RiverSettings' rows; + paths (ResolveRiver's)
+    EXPECT_EQ(FieldCount<RiverSettings>(), RowsIn("water.river_") + 1);
+    // + lakeXY (ResolveLake's) + river (its own rows above)
+    EXPECT_EQ(FieldCount<WaterSettings>(), RowsIn("water") - RowsIn("water.river_") + 2);
     EXPECT_EQ(FieldCount<ForceSettings>(), RowsIn("forces"));
     EXPECT_EQ(FieldCount<SimSettings>(), RowsIn("sim"));
     EXPECT_EQ(FieldCount<InputSettings>(), RowsIn("input"));
