@@ -184,7 +184,7 @@ void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
     summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing);
     if (scene.sim.forces.openRiver.enabled)
         summary.river = MeasureRiverBalance(run.final, scene.counts.fluid, scene.counts.reserve,
-                                            scene.sim.sph.spacing);
+                                           scene.sim.sph.spacing);
 }
 
 void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& p,
@@ -339,6 +339,9 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
     if (progress) progress({"exporting", 0.0, summary.steps.time, duration, summary.steps.steps});
     ReconstructErode(summary, scene, run);
     summary.config = config;
+    if (summary.river.river)  // the target: eroded cells within 3 cells of the D8 path
+        MeasureErosionAlongPath(summary.river, summary.eroded, config.water.river,
+                                3.0 * std::max(terrain.cellSizeX, terrain.cellSizeY));
     ExportErode(summary, o, paths, s, io, say);
     WriteRunRecord(summary, paths, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
     // The run is complete: its checkpoint would only resume what is done.

@@ -59,7 +59,7 @@ struct ErodeSummary {
     ErodedSurface eroded;
     ArchReport arch;
     DetachedRock detached;             ///< rock cut loose by the erosion (left in place)
-    RiverBalance river;                ///< water.fill = river: the volume balance
+    RiverReport river;                 ///< water.fill = river: the volume balance
     std::vector<std::string> written;  ///< every file written
     std::string Text() const;          ///< the run summary (also written beside the outputs)
 };

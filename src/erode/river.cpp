@@ -134,9 +134,9 @@ std::string ResolveRiver(SceneConfig& config, const Heightfield& terrain) {
     return s.str();
 }
 
-RiverBalance MeasureRiverBalance(const HostParticles& final, size_t initialFluid, size_t reserve,
-                                 double spacing) {
-    RiverBalance b;
+RiverReport MeasureRiverBalance(const HostParticles& final, size_t initialFluid, size_t reserve,
+                                double spacing) {
+    RiverReport b;
     b.river = true;
     b.particleVolume = spacing * spacing * spacing;
     b.initial = initialFluid;
@@ -154,7 +154,33 @@ RiverBalance MeasureRiverBalance(const HostParticles& final, size_t initialFluid
     return b;
 }
 
-std::string RiverBalance::Text() const {
+void MeasureErosionAlongPath(RiverReport& report, const ErodedSurface& eroded,
+                             const RiverSettings& river, double radius) {
+    report.nearPathRadius = radius;
+    report.erodedColumns = report.erodedNearPath = 0;
+    const double r2 = radius * radius;
+    for (int j = 0; j < eroded.ny; ++j)
+        for (int i = 0; i < eroded.nx; ++i) {
+            if (!(eroded.dissolvedThickness[size_t(j) * eroded.nx + i] > 0)) continue;
+            ++report.erodedColumns;
+            const double x = (i + 0.5) * eroded.spacing, y = (j + 0.5) * eroded.spacing;
+            bool near = false;
+            for (const RiverPath& path : river.paths)
+                for (size_t s = 0; s + 1 < path.points.size() && !near; ++s) {
+                    const auto& a = path.points[s];
+                    const auto& b = path.points[s + 1];
+                    const double ex = b[0] - a[0], ey = b[1] - a[1], len2 = ex * ex + ey * ey;
+                    const double t =
+                        len2 > 0 ? std::clamp(((x - a[0]) * ex + (y - a[1]) * ey) / len2, 0.0, 1.0)
+                                 : 0.0;
+                    const double dx = x - a[0] - t * ex, dy = y - a[1] - t * ey;
+                    near = dx * dx + dy * dy <= r2;
+                }
+            report.erodedNearPath += near;
+        }
+}
+
+std::string RiverReport::Text() const {
     std::ostringstream s;
     const double v = particleVolume;
     const double in = double(emitted) * v, out = double(drained) * v;

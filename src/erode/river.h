@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cuda/particles.h"
+#include "src/export/eroded_surface.h"
 #include "src/scene/scene_config.h"
 #include "src/terrain/heightfield.h"
 
@@ -19,9 +20,10 @@ namespace strata {
 /// messages; "" for the other fills. Throws UsageError naming the key at fault.
 std::string ResolveRiver(SceneConfig& config, const Heightfield& terrain);
 
-/// A river run's water volume balance, by particle counts of the fluid spacing d (each
-/// particle d^3 of water at rest density): in = out + the change of the water held.
-struct RiverBalance {
+/// A river run's report: the water volume balance, by particle counts of the fluid spacing d
+/// (each particle d^3 of water at rest density): in = out + the change of the water held; and
+/// how closely the erosion follows the river's D8 path.
+struct RiverReport {
     bool river = false;           ///< water.fill = river (else nothing to report)
     double particleVolume = 0.0;  ///< d^3 (m^3)
     size_t initial = 0;           ///< fluid particles at the start
@@ -29,12 +31,20 @@ struct RiverBalance {
     size_t drained = 0;           ///< fluid that left through the open outflow
     size_t held = 0;              ///< fluid particles at the end
     size_t unaccounted = 0;       ///< initial + emitted - drained - held, in magnitude (0 expected)
-    std::string Text() const;     ///< one line for the run summary
+    size_t erodedColumns = 0;     ///< rock lattice columns where rock dissolved
+    size_t erodedNearPath = 0;    ///< of them, within nearPathRadius of a D8 path
+    double nearPathRadius = 0.0;  ///< m: 3 input cells (the issue's target: >= 90 % within)
+    std::string Text() const;     ///< two lines for the run summary
 };
 
 /// The balance of `final` (the simulation's end state) against the scene's counts at the start
 /// (`initialFluid` fluid, `reserve` reserve particles) at fluid spacing `spacing`.
-RiverBalance MeasureRiverBalance(const HostParticles& final, size_t initialFluid, size_t reserve,
-                                 double spacing);
+RiverReport MeasureRiverBalance(const HostParticles& final, size_t initialFluid, size_t reserve,
+                                double spacing);
+
+/// Fills report.erodedColumns and erodedNearPath: the columns of `eroded` with dissolved rock,
+/// and those whose centre lies within `radius` m of a path of `river`.
+void MeasureErosionAlongPath(RiverReport& report, const ErodedSurface& eroded,
+                             const RiverSettings& river, double radius);
 
 }  // namespace strata

@@ -147,6 +147,25 @@ double DistanceToPath(const RiverPath& path, double x, double y) {
     return best;
 }
 
+TEST(River, ErosionAlongThePathIsCountedByColumn) {
+    RiverSettings r;
+    RiverPath p;
+    p.points = {{0.0, 5.0, 1.0}, {10.0, 5.0, 0.0}};
+    r.paths = {p};
+    ErodedSurface e;
+    e.nx = 10;
+    e.ny = 10;
+    e.spacing = 1.0;
+    e.dissolvedThickness.assign(100, 0.0f);
+    e.dissolvedThickness[5 * 10 + 3] = 0.5f;  // centre (3.5, 5.5): 0.5 m off the path
+    e.dissolvedThickness[7 * 10 + 3] = 0.5f;  // (3.5, 7.5): 2.5 m off
+    e.dissolvedThickness[9 * 10 + 3] = 0.5f;  // (3.5, 9.5): 4.5 m off
+    RiverReport report;
+    MeasureErosionAlongPath(report, e, r, 3.0);
+    EXPECT_EQ(report.erodedColumns, 3u);
+    EXPECT_EQ(report.erodedNearPath, 2u);
+}
+
 TEST(River, RefusesBadSettingsNamingTheKey) {
     auto message = [](SceneConfig c) {
         try {
@@ -222,8 +241,7 @@ TEST(River, VolumeBalancesOverAShortRun) {
     Simulation sim(s.sim, s.particles);
     sim.AdvanceTo(c.sim.duration);
     const HostParticles end = sim.Snapshot();
-    const RiverBalance b =
-        MeasureRiverBalance(end, s.counts.fluid, s.counts.reserve, c.sim.spacing);
+    const RiverReport b = MeasureRiverBalance(end, s.counts.fluid, s.counts.reserve, c.sim.spacing);
     std::printf("%s\n", b.Text().c_str());
     EXPECT_EQ(b.unaccounted, 0u);
     const RiverInflow f = RiverInflows(c.water.river, c.sim.spacing, c.sim.duration).at(0);
