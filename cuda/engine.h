@@ -100,6 +100,7 @@ struct EngineConfig {
     StepConstants constants;
     GridSpec grid;
     DissolutionParams dissolution;
+    std::vector<uint8_t> riverColumns;  ///< SimulationConfig::riverColumns
 };
 
 std::unique_ptr<StepEngine> MakeCpuEngine(const EngineConfig& config, const HostParticles& init);

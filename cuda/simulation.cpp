@@ -201,6 +201,7 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     ec.constants.forces = config_.forces;
     ec.grid = grid_;
     ec.dissolution = config_.dissolution;
+    ec.riverColumns = config_.riverColumns;
     engine_ = config_.backend == Backend::Cuda ? MakeCudaEngine(ec, particles)
                                                : MakeCpuEngine(ec, particles);
 }

@@ -13,6 +13,8 @@ struct SimulationConfig {
     SphParams sph;
     DissolutionParams dissolution;
     DrivingForces forces;
+    /// forces.openRiver's corridor: 1 per column inside it (row-major, columnsX x columnsY)
+    std::vector<uint8_t> riverColumns;
     Backend backend = Backend::Cpu;
     size_t memoryLimitBytes = 0;  ///< 0: the backend's free memory
 };

@@ -49,10 +49,15 @@ struct RiverRecycle {
 };
 
 /// A river's open boundaries (water.fill = river): reserve particles enter at their emission
-/// times, fluid within `drainBand` of the side faces or the floor leaves (RiverExchangeAt).
+/// times; fluid within `drainBand` of the side faces or the floor, or over a column outside the
+/// river's corridor (spilled over its banks into the unsampled terrain), leaves
+/// (RiverExchangeAt). The corridor is a columnsX x columnsY grid of `columnSize` columns from
+/// the domain's low corner (SimulationConfig::riverColumns); none = every column.
 struct RiverOpenBoundary {
     bool enabled = false;
     float drainBand = 0.0f;  ///< m
+    int columnsX = 0, columnsY = 0;
+    float columnSize = 0.0f;  ///< m
 };
 
 struct DrivingForces {

@@ -276,11 +276,12 @@ STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants&
 /// A river's open boundaries, after the step that ends at time t: reserve water whose emission
 /// time has come becomes fluid at its inflow (position and velocity set by the scene), and
 /// fluid within `drainBand` of the domain's side faces or floor (where the channel leaves the
-/// raster, or water spilled from the corridor into the unsampled void) is drained: kind
+/// raster) or over a column outside the corridor (`corridor`, null = none: water spilled over
+/// the banks into terrain that has no particles, which would fall through it) is drained: kind
 /// Drained, dissolvedAt = t. Each thread changes only its own particle, so the counts of
 /// emitted and drained water, taken from the kinds, are the same in any thread order.
-STRATA_HD inline void RiverExchangeAt(int i, const ParticleView& p, const StepConstants& c,
-                                      float t) {
+STRATA_HD inline void RiverExchangeAt(int i, const ParticleView& p, const StepConstants& c, float t,
+                                      const uint8_t* corridor) {
     const Vec4 x4 = p.pos[i];
     const int kind = KindOf(x4);
     if (kind == int(ParticleKind::Reserve)) {
@@ -291,9 +292,17 @@ STRATA_HD inline void RiverExchangeAt(int i, const ParticleView& p, const StepCo
     }
     if (kind != int(ParticleKind::Fluid)) return;
     const Box& d = c.domain;
-    const float band = c.forces.openRiver.drainBand;
-    const bool out = x4.x < d.lo.x + band || x4.x > d.hi.x - band || x4.y < d.lo.y + band ||
-                     x4.y > d.hi.y - band || x4.z < d.lo.z + band;
+    const RiverOpenBoundary& r = c.forces.openRiver;
+    const float band = r.drainBand;
+    bool out = x4.x < d.lo.x + band || x4.x > d.hi.x - band || x4.y < d.lo.y + band ||
+               x4.y > d.hi.y - band || x4.z < d.lo.z + band;
+    if (corridor && r.columnsX > 0 && r.columnsY > 0) {
+        int ci = int(floorf((x4.x - d.lo.x) / r.columnSize));
+        int cj = int(floorf((x4.y - d.lo.y) / r.columnSize));
+        ci = ci < 0 ? 0 : (ci >= r.columnsX ? r.columnsX - 1 : ci);
+        cj = cj < 0 ? 0 : (cj >= r.columnsY ? r.columnsY - 1 : cj);
+        out = out || corridor[size_t(cj) * size_t(r.columnsX) + size_t(ci)] == 0;
+    }
     if (!out) return;
     p.pos[i].w = float(int(ParticleKind::Drained));
     p.dissolvedAt[i] = t;

@@ -415,6 +415,10 @@ void ConfigureEngine(SimulationConfig& sc, HostParticles& p, const SceneConfig& 
     if (river) {
         sc.forces.openRiver.enabled = true;
         sc.forces.openRiver.drainBand = float(df);
+        sc.forces.openRiver.columnsX = L.nx;
+        sc.forces.openRiver.columnsY = L.ny;
+        sc.forces.openRiver.columnSize = float(L.spacing);
+        sc.riverColumns = L.reachable;  // the corridor: channel and banks
     }
     if (config.forces.waveAmplitude > 0) {
         sc.forces.waves.enabled = true;
