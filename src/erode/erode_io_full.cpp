@@ -66,7 +66,9 @@ class ErodeTimeLapse final : public ErodeFrames {
         view.height = 480;
         view.camera.azimuthDeg = 210.0;
         view.camera.elevationDeg = 30.0;
-        view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
+        // A river's water is not one level (water.level is unused): none is drawn.
+        if (s.config.water.fill != "river")
+            view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
         return view;
     }
 
@@ -167,7 +169,8 @@ class FullIo final : public ErodeIo {
         r.dissolvedThickness = ToInputGrid(s.terrain, eroded, eroded.dissolvedThickness, 0.0f);
         r.strataColour = StrataColour(s);
         r.vdbPath = vdbPath;
-        r.waterLevel = s.config.water.level - s.config.input.heightOffset;
+        if (s.config.water.fill != "river")
+            r.waterLevel = s.config.water.level - s.config.input.heightOffset;
         WriteErodeRenders(dir, r, written);
     }
 

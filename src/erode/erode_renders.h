@@ -1,6 +1,7 @@
 // The documented set of PNGs `strata erode --render DIR` writes (full build only).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ struct ErodeRenderInputs {
     std::vector<float> dissolvedThickness;  ///< per input cell: rock dissolved in the column (m)
     render::ColorFn strataColour;           ///< layer colour at a 3-D point
     std::string vdbPath;                    ///< eroded solid ("" = no solid render)
-    double waterLevel = 0.0;
+    std::optional<double> waterLevel;       ///< the still water drawn; none for a river
 };
 
 /// Writes DIR/after.png, before_after.png, hillshade.png, dissolved.png (rock dissolved per
