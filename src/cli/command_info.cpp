@@ -9,6 +9,7 @@
 #include "src/cli/option_checks.h"
 #include "src/common/error.h"
 #include "src/common/format_number.h"
+#include "src/erode/erode_io.h"
 #include "src/erode/erode_plan.h"
 #include "src/erode/erode_run.h"
 #include "src/erode/lake.h"
@@ -113,6 +114,7 @@ void RunInfo(const InfoOptions& opts, bool bandGiven, bool rangeGiven) {
     try {
         if (const std::string lake = ResolveLake(config, hf); !lake.empty())
             std::cout << lake << "\n";
+        ThisBuildsIo().ReadRiverMask(config, hf);
         if (const std::string river = ResolveRiver(config, hf); !river.empty())
             std::cout << river << "\n";
     } catch (const Error& e) {

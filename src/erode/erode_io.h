@@ -46,6 +46,9 @@ class ErodeIo {
 
     /// The input heightfield (a window of it with -srcwin / -projwin).
     virtual Heightfield ReadTerrain(const ErodeOptions& o, const SceneConfig& config) const = 0;
+    /// water.river_source = mask: reads water.river_mask (the terrain's size) into
+    /// water.river.maskSources, the cells > 0; nothing for other sources.
+    virtual void ReadRiverMask(SceneConfig& config, const Heightfield& terrain) const = 0;
     /// Loads `top_raster` layer tops on the terrain's grid ({} where the build reads none).
     virtual RasterTopLoader RasterTops(const SceneConfig& config,
                                        const Heightfield& terrain) const = 0;

@@ -18,6 +18,12 @@ class CoreOnlyIo final : public ErodeIo {
                          "this strata was built without GDAL (STRATA_CORE_ONLY): only the "
                          "built-in terrains of the presets can be read");
     }
+    void ReadRiverMask(SceneConfig& config, const Heightfield&) const override {
+        if (config.water.fill == "river" && config.water.river.source == "mask")
+            throw UsageError("water.river_mask",
+                             "this strata was built without GDAL (STRATA_CORE_ONLY): it reads "
+                             "no source mask");
+    }
     RasterTopLoader RasterTops(const SceneConfig&, const Heightfield&) const override { return {}; }
     void CheckHeightmapOutput(const ErodeOptions&, const std::string&) const override {}
 

@@ -95,6 +95,23 @@ class FullIo final : public ErodeIo {
         return ReadHeightfield(o.input, r);
     }
 
+    void ReadRiverMask(SceneConfig& config, const Heightfield& terrain) const override {
+        RiverSettings& r = config.water.river;
+        if (config.water.fill != "river" || r.source != "mask") return;
+        if (r.mask.empty())
+            throw UsageError("water.river_mask",
+                             "water.river_source = mask needs a raster of sources");
+        const Heightfield m = ReadHeightfield(r.mask);
+        if (m.width != terrain.width || m.height != terrain.height)
+            throw Error("water.river_mask", r.mask + " is " + std::to_string(m.width) + " x " +
+                                                std::to_string(m.height) + " but the terrain is " +
+                                                std::to_string(terrain.width) + " x " +
+                                                std::to_string(terrain.height));
+        r.maskSources.clear();
+        for (size_t i = 0; i < m.z.size(); ++i)
+            if (m.valid[i] && m.z[i] > 0) r.maskSources.push_back(uint32_t(i));
+    }
+
     RasterTopLoader RasterTops(const SceneConfig& config,
                                const Heightfield& terrain) const override {
         // A raster layer top is read like the terrain and must cover the same grid.

@@ -184,7 +184,7 @@ void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
     summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing);
     if (scene.sim.forces.openRiver.enabled)
         summary.river = MeasureRiverBalance(run.final, scene.counts.fluid, scene.counts.reserve,
-                                           scene.sim.sph.spacing);
+                                            scene.sim.sph.spacing);
 }
 
 void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths& p,
@@ -319,6 +319,7 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
     summary.device = DeviceDescription(backend);
 
     const Heightfield terrain = LoadErodeTerrain(o, config, io);
+    io.ReadRiverMask(config, terrain);
     PlanErodeRun(summary, config, o, paths.generated, terrain, backend, say);
     if (paths.generated) fs::create_directories(paths.outDir);
     const BuiltScene scene =

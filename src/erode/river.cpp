@@ -23,39 +23,59 @@ struct TracedRiver {
     size_t sources = 0;
 };
 
-TracedRiver Trace(const hydro::FlowField& flow, const RiverSettings& river) {
+/// One traced reach per source of `network` that starts a stretch of its own, each ending on
+/// its confluence's cell (so the channel is continuous).
+TracedRiver Reaches(const hydro::RiverNetwork& network) {
     TracedRiver t;
-    const double minArea = river.minArea * 1e6;
-    const hydro::RiverNetwork network = hydro::ChannelNetwork(flow, minArea);
+    for (const hydro::RiverReach& r : network.reaches) {
+        if (r.cells.empty()) continue;
+        std::vector<uint32_t> cells = r.cells;
+        if (r.joins >= 0) cells.push_back(r.entersAt);
+        t.reaches.push_back(std::move(cells));
+        t.startsAtSource.push_back(r.cells.front() == r.source);
+        ++t.sources;
+    }
+    return t;
+}
+
+void CheckSourceCount(size_t sources, const char* key, const std::string& what) {
+    if (sources > kMaxRiverSources)
+        throw UsageError(key, std::to_string(sources) + " " + what + ", more than " +
+                                  std::to_string(kMaxRiverSources) + " inflows");
+}
+
+/// Sources from flow accumulation: the main river's head, or every channel head.
+TracedRiver TraceFromArea(const hydro::FlowField& flow, const RiverSettings& river) {
+    const hydro::RiverNetwork network = hydro::ChannelNetwork(flow, river.minArea * 1e6);
     if (network.reaches.empty())
         throw UsageError("water.river_min_area",
                          "no channel drains " + FormatNumber(river.minArea, 6) +
                              " km^2 on this raster (its largest drainage area is smaller): "
                              "lower water.river_min_area");
     if (river.source == "main") {
-        std::vector<uint32_t> main = hydro::MainRiver(flow, network);
-        t.reaches.push_back(std::move(main));
+        TracedRiver t;
+        t.reaches.push_back(hydro::MainRiver(flow, network));
         t.startsAtSource.push_back(1);
         t.sources = 1;
         return t;
     }
-    if (river.source != "area")
-        throw UsageError("water.river_source", "expected main or area, got '" + river.source + "'");
-    if (network.reaches.size() > kMaxRiverSources)
-        throw UsageError("water.river_min_area",
-                         std::to_string(network.reaches.size()) + " channel heads drain " +
-                             FormatNumber(river.minArea, 6) + " km^2, more than " +
-                             std::to_string(kMaxRiverSources) +
-                             " inflows: raise water.river_min_area");
-    for (const hydro::RiverReach& r : network.reaches) {
-        if (r.cells.empty()) continue;
-        std::vector<uint32_t> cells = r.cells;
-        if (r.joins >= 0) cells.push_back(r.entersAt);  // the stretch reaches its confluence
-        t.reaches.push_back(std::move(cells));
-        t.startsAtSource.push_back(r.cells.front() == r.source);
-        ++t.sources;
-    }
-    return t;
+    CheckSourceCount(network.reaches.size(), "water.river_min_area",
+                     "channel heads drain " + FormatNumber(river.minArea, 6) +
+                         " km^2 (raise water.river_min_area)");
+    return Reaches(network);
+}
+
+TracedRiver Trace(const hydro::FlowField& flow, const RiverSettings& river) {
+    if (river.source == "main" || river.source == "area") return TraceFromArea(flow, river);
+    if (river.source != "mask")
+        throw UsageError("water.river_source",
+                         "expected main, area or mask, got '" + river.source + "'");
+    if (river.maskSources.empty())
+        throw UsageError("water.river_mask",
+                         river.mask.empty() ? "water.river_source = mask needs a raster of sources"
+                                            : river.mask + " has no cell > 0: no source");
+    CheckSourceCount(river.maskSources.size(), "water.river_mask", "source cells in " + river.mask);
+    return Reaches(hydro::TraceRivers(flow, river.maskSources));
 }
 
 }  // namespace

@@ -63,8 +63,13 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.water.lakeLevel; }, std::nullopt, false, true},
     {"water.river_source", "-",
      "River sources (water.fill = river): main (the head of the main river by drainage area) | "
-     "area (every channel head whose drainage area reaches water.river_min_area)",
+     "area (every channel head whose drainage area reaches water.river_min_area) | mask (the "
+     "cells > 0 of water.river_mask)",
      [](SceneConfig& c) -> ParamRef { return &c.water.river.source; }},
+    {"water.river_mask", "-",
+     "Raster of river sources (water.river_source = mask): the input's size (as read, after "
+     "-srcwin), cells > 0 are sources",
+     [](SceneConfig& c) -> ParamRef { return &c.water.river.mask; }},
     {"water.river_min_area", "km^2",
      "Drainage area where a channel begins (D8 flow accumulation on the depression-filled "
      "input); > 0, at least one input cell",

@@ -35,7 +35,11 @@ struct RiverPath {
 
 /// water.fill = "river": sources, discharge and the channel's cross-section.
 struct RiverSettings {
-    std::string source = "main";   ///< main (the main river) | area (every channel head)
+    /// main (the main river) | area (every channel head) | mask (cells > 0 of `mask`)
+    std::string source = "main";
+    std::string mask;  ///< raster of the input's size: its cells > 0 are sources (source = mask)
+    /// The cells of `mask` > 0 (row-major input indices), read by ErodeIo::ReadRiverMask
+    std::vector<uint32_t> maskSources;
     double minArea = 10.0;         ///< km^2: contributing area where a channel begins
     double discharge = 0.0;        ///< m^3/s entering at each source (required, > 0)
     double width = 0.0;            ///< m; 0 = hydraulic geometry, RiverChannelWidth

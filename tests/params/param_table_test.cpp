@@ -58,7 +58,7 @@ std::string OtherValue(const ParamRow<Record>& p) {
 TEST(ParamTable, CoversEveryField) {
     EXPECT_EQ(FieldCount<TerrainGenerator>(), RowsIn("terrain"));
     // water.river_* are RiverSettings' rows; + paths (ResolveRiver's)
-    EXPECT_EQ(FieldCount<RiverSettings>(), RowsIn("water.river_") + 1);
+    EXPECT_EQ(FieldCount<RiverSettings>(), RowsIn("water.river_") + 2);  // + maskSources
     // + lakeXY (ResolveLake's) + river (its own rows above)
     EXPECT_EQ(FieldCount<WaterSettings>(), RowsIn("water") - RowsIn("water.river_") + 2);
     EXPECT_EQ(FieldCount<ForceSettings>(), RowsIn("forces"));
