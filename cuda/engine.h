@@ -100,7 +100,8 @@ struct EngineConfig {
     StepConstants constants;
     GridSpec grid;
     DissolutionParams dissolution;
-    std::vector<uint8_t> riverColumns;  ///< SimulationConfig::riverColumns
+    std::vector<uint8_t> riverColumns;      ///< SimulationConfig::riverColumns
+    std::vector<Vec4> riverInflowVelocity;  ///< SimulationConfig::riverInflowVelocity
 };
 
 std::unique_ptr<StepEngine> MakeCpuEngine(const EngineConfig& config, const HostParticles& init);

@@ -95,8 +95,8 @@ void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, D
 }
 template <class Exec>
 void RunRiverExchange(Exec& ex, int n, ParticleView p, StepConstants c, float t,
-                      const uint8_t* corridor) {
-    ex.For(n, [=] STRATA_HD(int i) { RiverExchangeAt(i, p, c, t, corridor); });
+                      const uint8_t* corridor, const Vec4* inflowVelocity) {
+    ex.For(n, [=] STRATA_HD(int i) { RiverExchangeAt(i, p, c, t, corridor, inflowVelocity); });
 }
 template <class Exec>
 void RunIntegrate(Exec& ex, int n, ParticleView p, StepConstants c, float dt, int* clamped) {
@@ -196,6 +196,8 @@ class EngineImpl final : public StepEngine {
         scalars_ = DeviceBuffer<int>(b, 3);
         if (cfg_.constants.forces.openRiver.enabled && !cfg_.riverColumns.empty())
             riverColumns_ = DeviceBuffer<uint8_t>(b, cfg_.riverColumns);
+        if (cfg_.constants.forces.openRiver.enabled && !cfg_.riverInflowVelocity.empty())
+            riverInflows_ = DeviceBuffer<Vec4>(b, cfg_.riverInflowVelocity);
         if (FaceFilterBeyondKernel(cfg_.dissolution, cfg_.constants.kernel.h)) {
             cellFlow_ = DeviceBuffer<Vec4>(b, cfg_.grid.CellCount());
             cellMoment_ = DeviceBuffer<Vec4>(b, cfg_.grid.CellCount());
@@ -274,7 +276,8 @@ class EngineImpl final : public StepEngine {
         // Over all particles, not the active ones: the reserve lies beyond them.
         if (cfg_.constants.forces.openRiver.enabled)
             RunRiverExchange(ex_, n_, View(), cfg_.constants, time + dt,
-                             riverColumns_.size() > 0 ? riverColumns_.data() : nullptr);
+                             riverColumns_.size() > 0 ? riverColumns_.data() : nullptr,
+                             riverInflows_.size() > 0 ? riverInflows_.data() : nullptr);
         int counters[2];  // one read for both: the dissolved flag and the clamp count
         ex_.ReadInts(dissolvedFlag, counters, 2);
         out.dissolvedAny = counters[0] != 0;
@@ -528,6 +531,7 @@ class EngineImpl final : public StepEngine {
     DeviceBuffer<uint32_t> keys_, keysSorted_, order_, orderSorted_, cellStart_, cellEnd_;
     DeviceBuffer<Vec4> cellFlow_, cellMoment_;  ///< face filter only: CellFlowAt's sums
     DeviceBuffer<uint8_t> riverColumns_;        ///< a river's corridor (RiverExchangeAt)
+    DeviceBuffer<Vec4> riverInflows_;           ///< its inflows' velocities
     /// [0] active count, [1] "something dissolved" flag, [2] particles clamped at the domain
     DeviceBuffer<int> scalars_;
     // DFSPH only (empty for WCSPH): 1 / a_i, k_i of the current iteration, per-particle residual.

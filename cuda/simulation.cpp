@@ -202,6 +202,7 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     ec.grid = grid_;
     ec.dissolution = config_.dissolution;
     ec.riverColumns = config_.riverColumns;
+    ec.riverInflowVelocity = config_.riverInflowVelocity;
     engine_ = config_.backend == Backend::Cuda ? MakeCudaEngine(ec, particles)
                                                : MakeCpuEngine(ec, particles);
 }

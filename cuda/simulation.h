@@ -13,8 +13,10 @@ struct SimulationConfig {
     SphParams sph;
     DissolutionParams dissolution;
     DrivingForces forces;
-    /// forces.openRiver's corridor: 1 per column inside it (row-major, columnsX x columnsY)
+    /// forces.openRiver's corridor per column (row-major, columnsX x columnsY): 0 outside, 1
+    /// inside, 2 + k in inflow k's buffer
     std::vector<uint8_t> riverColumns;
+    std::vector<Vec4> riverInflowVelocity;  ///< per inflow k: its velocity (m/s; w unused)
     Backend backend = Backend::Cpu;
     size_t memoryLimitBytes = 0;  ///< 0: the backend's free memory
 };

@@ -52,7 +52,8 @@ struct RiverRecycle {
 /// times; fluid within `drainBand` of the side faces or the floor, or over a column outside the
 /// river's corridor (spilled over its banks into the unsampled terrain), leaves
 /// (RiverExchangeAt). The corridor is a columnsX x columnsY grid of `columnSize` columns from
-/// the domain's low corner (SimulationConfig::riverColumns); none = every column.
+/// the domain's low corner (SimulationConfig::riverColumns: 0 outside, 1 inside, 2 + k in
+/// inflow k's buffer, where water moves at the inflow's velocity); none = every column.
 struct RiverOpenBoundary {
     bool enabled = false;
     float drainBand = 0.0f;  ///< m

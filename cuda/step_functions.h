@@ -281,7 +281,7 @@ STRATA_HD inline void DriftAt(int i, const ParticleView& p, const StepConstants&
 /// Drained, dissolvedAt = t. Each thread changes only its own particle, so the counts of
 /// emitted and drained water, taken from the kinds, are the same in any thread order.
 STRATA_HD inline void RiverExchangeAt(int i, const ParticleView& p, const StepConstants& c, float t,
-                                      const uint8_t* corridor) {
+                                      const uint8_t* corridor, const Vec4* inflowVelocity) {
     const Vec4 x4 = p.pos[i];
     const int kind = KindOf(x4);
     if (kind == int(ParticleKind::Reserve)) {
@@ -301,7 +301,11 @@ STRATA_HD inline void RiverExchangeAt(int i, const ParticleView& p, const StepCo
         int cj = int(floorf((x4.y - d.lo.y) / r.columnSize));
         ci = ci < 0 ? 0 : (ci >= r.columnsX ? r.columnsX - 1 : ci);
         cj = cj < 0 ? 0 : (cj >= r.columnsY ? r.columnsY - 1 : cj);
-        out = out || corridor[size_t(cj) * size_t(r.columnsX) + size_t(ci)] == 0;
+        const int code = corridor[size_t(cj) * size_t(r.columnsX) + size_t(ci)];
+        out = out || code == 0;
+        // The inflow's buffer moves at the inflow's velocity (a velocity inlet), so the slot
+        // the next layer enters is clear of the one before, whatever the water downstream does.
+        if (!out && code >= 2 && inflowVelocity) p.vel[i] = inflowVelocity[code - 2];
     }
     if (!out) return;
     p.pos[i].w = float(int(ParticleKind::Drained));

@@ -384,6 +384,32 @@ void SampleWalls(const Classified& c, double df, const Box& domain, PeriodicAxes
     }
 }
 
+/// Each inflow's buffer in the river's column codes (2 + k): the columns from half a spacing
+/// behind its slots to 1.5 spacings ahead, across its width, with its velocity. At most 253
+/// inflows fit the byte codes (ResolveRiver allows 64).
+void MarkInflowBuffers(SimulationConfig& sc, const SceneConfig& config, const RockLattice& L,
+                       double df) {
+    const std::vector<RiverInflow> inflows =
+        RiverInflows(config.water.river, df, config.sim.dissolution ? config.sim.duration : 0.0);
+    for (size_t k = 0; k < inflows.size() && k < 253; ++k) {
+        const RiverInflow& f = inflows[k];
+        sc.riverInflowVelocity.push_back(MakeVec4(float(f.speed) * f.dir, 0.0f));
+        const double half = 0.5 * f.across * df, reach = 1.5 * df + half;
+        const int i0 = std::max(0, int(std::floor((f.x - reach) / L.spacing)));
+        const int i1 = std::min(L.nx - 1, int(std::floor((f.x + reach) / L.spacing)));
+        const int j0 = std::max(0, int(std::floor((f.y - reach) / L.spacing)));
+        const int j1 = std::min(L.ny - 1, int(std::floor((f.y + reach) / L.spacing)));
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) {
+                const double dx = L.X(i) - f.x, dy = L.Y(j) - f.y;
+                const double along = dx * f.dir.x + dy * f.dir.y;
+                const double across = -dx * f.dir.y + dy * f.dir.x;
+                if (along < -0.5 * df || along > 1.5 * df || std::fabs(across) > half) continue;
+                sc.riverColumns[L.Column(i, j)] = uint8_t(2 + k);
+            }
+    }
+}
+
 /// The core's settings for the sampled particles `p`: SPH and dissolution from the preset,
 /// the water's hydrostatic start, and the preset's forces mapped onto the driving forces.
 void ConfigureEngine(SimulationConfig& sc, HostParticles& p, const SceneConfig& config,
@@ -419,6 +445,7 @@ void ConfigureEngine(SimulationConfig& sc, HostParticles& p, const SceneConfig& 
         sc.forces.openRiver.columnsY = L.ny;
         sc.forces.openRiver.columnSize = float(L.spacing);
         sc.riverColumns = L.reachable;  // the corridor: channel and banks
+        MarkInflowBuffers(sc, config, L, df);
     }
     if (config.forces.waveAmplitude > 0) {
         sc.forces.waves.enabled = true;
