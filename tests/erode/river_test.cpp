@@ -134,6 +134,22 @@ TEST(River, FollowsTheValleyFloorDownToTheEdge) {
     EXPECT_DOUBLE_EQ(p.points.back()[0], kCols - 1);  // leaves at the east edge
 }
 
+TEST(River, MaskSourcesAreTracedToTheirOutlet) {
+    SceneConfig c = ValleyRiver();
+    c.water.river.source = "mask";
+    c.water.river.mask = "springs.tif";
+    EXPECT_THROW(ResolveRiver(c, Valley()), UsageError);             // no cell > 0 read
+    c.water.river.maskSources = {uint32_t(kFloorRow * kCols + 10)};  // (col 10, floor row)
+    const std::string said = ResolveRiver(c, Valley());
+    EXPECT_NE(said.find("1 source"), std::string::npos) << said;
+    ASSERT_EQ(c.water.river.paths.size(), 1u);
+    const RiverPath& p = c.water.river.paths[0];
+    EXPECT_TRUE(p.hasInflow);
+    EXPECT_DOUBLE_EQ(p.points.front()[0], 10.0);
+    EXPECT_EQ(p.points.size(), size_t(kCols - 10));  // down the floor to the east edge
+    EXPECT_DOUBLE_EQ(p.points.back()[0], kCols - 1);
+}
+
 /// Horizontal distance from (x, y) to the polyline of `path`.
 double DistanceToPath(const RiverPath& path, double x, double y) {
     double best = 1e30;
