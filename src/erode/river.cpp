@@ -209,6 +209,12 @@ std::string RiverReport::Text() const {
       << FormatNumber(out, 6) << " m^3 (" << drained << ") + stored " << FormatNumber(stored, 6)
       << " m^3 (" << held << " held - " << initial << " at the start); unaccounted " << unaccounted
       << " particles (each " << FormatNumber(v, 6) << " m^3 at rest density)";
+    s << "\nriver erosion: " << erodedNearPath << " of " << erodedColumns
+      << " eroded lattice columns within " << FormatNumber(nearPathRadius, 4)
+      << " m (3 input cells) of the D8 path";
+    if (erodedColumns > 0)
+        s << " (" << FormatNumber(100.0 * double(erodedNearPath) / double(erodedColumns), 4)
+          << " %)";
     return s.str();
 }
 
