@@ -266,8 +266,9 @@ std::string ErodeSummary::Text() const {
     s.precision(3);
     s << "strata erode: preset " << config.name << " on " << device << "\n";
     s << "particles: " << counts.fluid << " fluid, " << counts.solute << " rock (erodible), "
-      << counts.shell << " rock shell, " << counts.boundary << " walls, " << counts.reserve
-      << " river reserve; " << double(counts.bytes) / (1 << 20) << " MiB\n";
+      << counts.shell << " rock shell, " << counts.boundary << " walls";
+    if (counts.reserve > 0) s << ", " << counts.reserve << " river reserve";
+    s << "; " << double(counts.bytes) / (1 << 20) << " MiB\n";
     if (fit.applied) s << fit.Text() << "\n";
     s << plan.choice.why << "\n";
     s << "simulated " << steps.time << " s in " << steps.steps << " steps (dt " << steps.dtMin
