@@ -71,7 +71,9 @@ class ErodeTimeLapse final : public ErodeFrames {
         view.height = 480;
         view.camera.azimuthDeg = 210.0;
         view.camera.elevationDeg = 30.0;
-        view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
+        // A river's water is not one level (water.level is unused): none is drawn.
+        if (s.config.water.fill != "river")
+            view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
         return view;
     }
 
@@ -96,6 +98,23 @@ class FullIo final : public ErodeIo {
         if (config.input.verticalMax > config.input.verticalMin)
             r.verticalRange = std::make_pair(config.input.verticalMin, config.input.verticalMax);
         return ReadHeightfield(o.input, r);
+    }
+
+    void ReadRiverMask(SceneConfig& config, const Heightfield& terrain) const override {
+        RiverSettings& r = config.water.river;
+        if (config.water.fill != "river" || r.source != "mask") return;
+        if (r.mask.empty())
+            throw UsageError("water.river_mask",
+                             "water.river_source = mask needs a raster of sources");
+        const Heightfield m = ReadHeightfield(r.mask);
+        if (m.width != terrain.width || m.height != terrain.height)
+            throw Error("water.river_mask", r.mask + " is " + std::to_string(m.width) + " x " +
+                                                std::to_string(m.height) + " but the terrain is " +
+                                                std::to_string(terrain.width) + " x " +
+                                                std::to_string(terrain.height));
+        r.maskSources.clear();
+        for (size_t i = 0; i < m.z.size(); ++i)
+            if (m.valid[i] && m.z[i] > 0) r.maskSources.push_back(uint32_t(i));
     }
 
     RasterTopLoader RasterTops(const SceneConfig& config,
@@ -170,7 +189,8 @@ class FullIo final : public ErodeIo {
         r.dissolvedThickness = ToInputGrid(s.terrain, eroded, eroded.dissolvedThickness, 0.0f);
         r.strataColour = StrataColour(s);
         if (solid) r.solid = solid->levelSet;
-        r.waterLevel = s.config.water.level - s.config.input.heightOffset;
+        if (s.config.water.fill != "river")
+            r.waterLevel = s.config.water.level - s.config.input.heightOffset;
         WriteErodeRenders(dir, r, written);
     }
 

@@ -3,6 +3,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ struct ErodeRenderInputs {
     std::vector<float> dissolvedThickness;  ///< per input cell: rock dissolved in the column (m)
     render::ColorFn strataColour;           ///< layer colour at a 3-D point
     openvdb::FloatGrid::ConstPtr solid;     ///< the eroded solid's level set (null: no render)
-    double waterLevel = 0.0;
+    std::optional<double> waterLevel;       ///< the still water drawn; none for a river
 };
 
 /// Writes DIR/after.png, before_after.png, hillshade.png, dissolved.png (rock dissolved per

@@ -18,6 +18,7 @@
 #include "src/erode/erode_io.h"
 #include "src/erode/erode_plan.h"
 #include "src/erode/lake.h"
+#include "src/erode/river.h"
 #include "src/params/preset_io.h"
 #include "src/scene/scene_builder.h"
 #include "src/scene/terrain_generators.h"
@@ -181,6 +182,9 @@ void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
     summary.eroded = ComputeErodedSurface(scene, run.final);
     summary.arch = FindArch(summary.eroded.solid);
     summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing);
+    if (scene.sim.forces.openRiver.enabled)
+        summary.river = MeasureRiverBalance(run.final, scene.counts.fluid, scene.counts.reserve,
+                                            scene.sim.sph.spacing);
 }
 
 namespace {
@@ -261,6 +265,7 @@ void PlanErodeRun(ErodeSummary& summary, SceneConfig& config, const ErodeOptions
         say(summary.fit.Text());
     }
     if (const std::string lake = ResolveLake(config, terrain); !lake.empty()) say(lake);
+    if (const std::string river = ResolveRiver(config, terrain); !river.empty()) say(river);
     UseAutoSpacingOnInput(config, o.preset, o.overrides, !generated);
     summary.plan = PlanErode(config, terrain, backend, o.maxMemory);
     say(summary.plan.Text());
@@ -296,8 +301,9 @@ std::string ErodeSummary::Text() const {
     s.precision(3);
     s << "strata erode: preset " << config.name << " on " << device << "\n";
     s << "particles: " << counts.fluid << " fluid, " << counts.solute << " rock (erodible), "
-      << counts.shell << " rock shell, " << counts.boundary << " walls; "
-      << double(counts.bytes) / (1 << 20) << " MiB\n";
+      << counts.shell << " rock shell, " << counts.boundary << " walls";
+    if (counts.reserve > 0) s << ", " << counts.reserve << " river reserve";
+    s << "; " << double(counts.bytes) / (1 << 20) << " MiB\n";
     if (fit.applied) s << fit.Text() << "\n";
     s << plan.choice.why << "\n";
     s << "simulated " << steps.time << " s in " << steps.steps << " steps (dt " << steps.dtMin
@@ -315,6 +321,7 @@ std::string ErodeSummary::Text() const {
     if (steps.clampedAtDomain > 0)
         s << "water held at the domain's faces: " << steps.clampedAtDomain
           << " particle-steps (it would have left the simulated box; none was lost)\n";
+    if (river.river) s << river.Text() << "\n";
     s << "dissolved particles: " << eroded.dissolvedParticles << "\n";
     s << "layer                  sampled_m3  dissolved_m3  fraction\n";
     for (const LayerTally& t : eroded.layers) {
@@ -348,6 +355,7 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
     summary.device = DeviceDescription(backend);
 
     const Heightfield terrain = LoadErodeTerrain(o, config, io);
+    io.ReadRiverMask(config, terrain);
     PlanErodeRun(summary, config, o, paths.generated, terrain, backend, say);
     if (paths.generated) fs::create_directories(paths.outDir);
     const BuiltScene scene =
@@ -372,6 +380,9 @@ ErodeSummary RunErode(const ErodeOptions& given, const ProgressFn& progress,
     exporting(0.0);
     ReconstructErode(summary, scene, run);
     summary.config = config;
+    if (summary.river.river)  // the target: eroded cells within 3 cells of the D8 path
+        MeasureErosionAlongPath(summary.river, summary.eroded, config.water.river,
+                                3.0 * std::max(terrain.cellSizeX, terrain.cellSizeY));
     ExportErode(summary, o, paths, s, io, say, exporting);
     WriteRunRecord(summary, paths, resume ? WallSecondsOf(*resume) : 0.0, wallStart);
     // The run is complete: its checkpoint would only resume what is done.
@@ -387,7 +398,9 @@ std::string DescribeBuiltScene(const BuiltScene& scene, const SceneConfig& confi
     std::ostringstream m;
     m << "scene " << config.name << ": " << scene.counts.fluid << " fluid + " << scene.counts.solute
       << " erodible rock + " << scene.counts.shell << " rock shell + " << scene.counts.boundary
-      << " wall particles, " << scene.counts.bytes / (1 << 20) << " MiB on " << device;
+      << " wall particles";
+    if (scene.counts.reserve > 0) m << " + " << scene.counts.reserve << " river reserve";
+    m << ", " << scene.counts.bytes / (1 << 20) << " MiB on " << device;
     return m.str();
 }
 
