@@ -11,6 +11,7 @@
 // every E0 and resolution (8, 16, 24): the rate follows the water's local energy, highest at
 // the cube's edges and lowest in the grooves between the spikes.
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "src/calibrate/calibration.h"
@@ -175,30 +176,38 @@ ValidationResult RunShapes(const ValidationOptions& options) {
 }
 
 namespace {
-/// The same calibration at kEarlyFraction, where an exact area law predicts the plate (T S / f
-/// agrees across the four shapes within 2.5 %; at 95 % it cannot: the plate's T S is 32 % below
-/// the sphere's, see kEarlyFraction): fit, inversion for the plate's E0 and the plate simulated
-/// there. Writes its lines and returns the relative error of the plate's T20.
-double WriteEarlyCalibration(std::ostream& t, const ValidationOptions& options, int res, int k,
-                             double surface) {
-    const std::vector<DissolutionSample> early = MeasureDissolutionTimes(
+/// Eq. 7 fitted on the sweep's three shapes at the time to `fraction` dissolved, inverted for
+/// the E0 that should make the plate dissolve in the sweep's geometric-mean time (the centre of
+/// the calibrated range), and the plate simulated at that E0.
+struct PlatePrediction {
+    std::vector<DissolutionSample> samples;
+    DissolutionFit fit;
+    double target = 0.0;  ///< s
+    float e0 = 0.0f;      ///< m^2/s^2
+    std::optional<Ensemble> plate;
+    Estimate simulated;
+    double err = 1.0;  ///< |simulated - target| / target; 1 where the sweep did not finish
+};
+
+PlatePrediction PredictPlate(const ValidationOptions& options, int res, int k, double fraction) {
+    PlatePrediction p;
+    p.samples = MeasureDissolutionTimes(
         ShapeRunsOf(options), {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube},
-        SweepActivations(), res, options.backend, k, kShapeSweepStirring, kEarlyFraction);
+        SweepActivations(), res, options.backend, k, kShapeSweepStirring, fraction);
     double meanLog = 0.0;
-    for (const DissolutionSample& s : early) meanLog += std::log(s.time) / double(early.size());
-    const DissolutionFit fit = FitDissolutionTime(early);
-    const double target = std::exp(meanLog);
-    const float e0 = float(fit.Activation(target, surface));
-    const Ensemble plate = SimulateEnsemble(
+    for (const DissolutionSample& s : p.samples)
+        meanLog += std::log(s.time) / double(p.samples.size());
+    if (!std::isfinite(meanLog)) return p;
+    p.fit = FitDissolutionTime(p.samples);
+    p.target = std::exp(meanLog);
+    p.e0 = float(p.fit.Activation(p.target, UnitSurfaceArea(RockShape::Plate)));
+    p.plate = SimulateEnsemble(
         ShapeRunsOf(options),
-        {RockShape::Plate, e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
-    const Estimate simulated = plate.TimeToFraction(kEarlyFraction);
-    const double err = std::fabs(simulated.mean - target) / target;
-    t << "  at " << 100 * kEarlyFraction
-      << " % dissolved (the area-law regime): beta = " << fit.beta << ", target T = " << target
-      << " s -> E0 = " << e0 << " m^2/s^2, simulated T = " << simulated.Format()
-      << " s, rel_error = " << err << "\n";
-    return std::isfinite(err) ? err : 1.0;
+        {RockShape::Plate, p.e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
+    p.simulated = p.plate->TimeToFraction(fraction);
+    const double err = std::fabs(p.simulated.mean - p.target) / p.target;
+    p.err = std::isfinite(err) ? err : 1.0;
+    return p;
 }
 }  // namespace
 
@@ -210,50 +219,46 @@ double WriteEarlyCalibration(std::ostream& t, const ValidationOptions& options, 
 ValidationResult RunCalibrate(const ValidationOptions& options) {
     const int res = SceneResolution(options, "calibrate");
     const int k = SceneRealizations(options, "calibrate");
-    const std::vector<DissolutionSample> samples = MeasureDissolutionTimes(
-        ShapeRunsOf(options), {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube},
-        SweepActivations(), res, options.backend, k, kShapeSweepStirring);
+    const PlatePrediction p = PredictPlate(options, res, k, kDissolvedFraction);
     ValidationResult r;
     r.name = "calibrate";
     r.metric = "rel_error";
     r.target = "<=0.15";
-    double meanLog = 0.0;
-    for (const DissolutionSample& s : samples) meanLog += std::log(s.time) / double(samples.size());
-    if (!std::isfinite(meanLog)) {
+    if (!p.plate) {
         r.table = "calibrate: a rock of the sweep did not dissolve within the run\n";
         return r;
     }
-    const DissolutionFit fit = FitDissolutionTime(samples);
-    const double target = std::exp(meanLog);
-    const double surface = UnitSurfaceArea(RockShape::Plate);
-    const float e0 = float(fit.Activation(target, surface));
-    const Ensemble plate = SimulateEnsemble(
-        ShapeRunsOf(options),
-        {RockShape::Plate, e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
-    const Estimate simulated = plate.TimeToFraction(kDissolvedFraction);
-    const double err = std::fabs(simulated.mean - target) / target;
-
     std::ostringstream t;
     t.precision(4);
-    t << "calibrate: Eq. 7 fitted on sphere, cube and spiky cube (" << samples.size() << " cases x "
-      << k << " realizations, L/d = " << res << "), device " << DeviceDescription(options.backend)
-      << "\n";
-    t << "  fit: alpha = " << fit.alpha << " s^2/m^2, beta = " << fit.beta
-      << ", theta = " << fit.theta << " 1/s, R^2 of log T = " << fit.r2 << "\n";
-    t << "  held-out plate: S = " << surface << ", target T = " << target
-      << " s -> E0 = ln(T theta S^beta) / alpha = " << e0 << " m^2/s^2\n";
-    t << "  simulated T = " << simulated.Format() << " s, rel_error = " << err;
-    if (std::isfinite(simulated.standardError)) t << " +- " << simulated.standardError / target;
+    t << "calibrate: Eq. 7 fitted on sphere, cube and spiky cube (" << p.samples.size()
+      << " cases x " << k << " realizations, L/d = " << res << "), device "
+      << DeviceDescription(options.backend) << "\n";
+    t << "  fit: alpha = " << p.fit.alpha << " s^2/m^2, beta = " << p.fit.beta
+      << ", theta = " << p.fit.theta << " 1/s, R^2 of log T = " << p.fit.r2 << "\n";
+    t << "  held-out plate: S = " << UnitSurfaceArea(RockShape::Plate)
+      << ", target T = " << p.target << " s -> E0 = ln(T theta S^beta) / alpha = " << p.e0
+      << " m^2/s^2\n";
+    t << "  simulated T = " << p.simulated.Format() << " s, rel_error = " << p.err;
+    if (std::isfinite(p.simulated.standardError))
+        t << " +- " << p.simulated.standardError / p.target;
     t << "\n";
-    t << "  plate: " << plate.run(0).Describe() << "\n";
-    const double earlyErr = WriteEarlyCalibration(t, options, res, k, surface);
+    t << "  plate: " << p.plate->run(0).Describe() << "\n";
+    // The same at kEarlyFraction, where an exact area law predicts the plate (T S / f agrees
+    // across the four shapes within 2.5 %; at 95 % it cannot: the plate's T S is 32 % below the
+    // sphere's, see kEarlyFraction).
+    const PlatePrediction early = PredictPlate(options, res, k, kEarlyFraction);
+    t << "  at " << 100 * kEarlyFraction
+      << " % dissolved (the area-law regime): beta = " << early.fit.beta
+      << ", target T = " << early.target << " s -> E0 = " << early.e0
+      << " m^2/s^2, simulated T = " << early.simulated.Format() << " s, rel_error = " << early.err
+      << "\n";
     r.table = t.str();
-    r.figures = {{"rel_error_early", earlyErr}};
-    r.value = std::isfinite(err) ? err : 1.0;
-    r.pass = err <= 0.15;
+    r.figures = {{"rel_error_early", early.err}};
+    r.value = p.err;
+    r.pass = p.err <= 0.15;
     if (!options.csvPath.empty()) {
         WriteCsv(options.csvPath, "t,mean_dissolved_fraction,standard_error",
-                 plate.FractionSeries(101));
+                 p.plate->FractionSeries(101));
     }
     return r;
 }
