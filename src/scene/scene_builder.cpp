@@ -273,9 +273,14 @@ FluidLattice FluidLatticeOf(const SceneConfig& config, const Classified& c) {
     FluidLattice f;
     f.df = config.sim.spacing;
     const double sizeX = L.nx * L.spacing, sizeY = L.ny * L.spacing;
-    f.fx = int(std::floor(sizeX / f.df));
-    f.fy = int(std::floor(sizeY / f.df));
-    f.fz = std::max(0, int(std::floor((c.waterHigh - L.zLow) / f.df)));
+    // Whole fluid cells across the rock lattice and up to the water's surface. At df = ds the
+    // extent is nx ds exactly and nx ds / df may round to nx - 1e-14: floor() then dropped a
+    // whole strip of water (432 particles, 4 % of a Jacksboro window's sea, when the auto
+    // spacing moved by 2e-7). A cell within 1e-6 of fitting is one.
+    constexpr double kCellTolerance = 1e-6;
+    f.fx = int(std::floor(sizeX / f.df + kCellTolerance));
+    f.fy = int(std::floor(sizeY / f.df + kCellTolerance));
+    f.fz = std::max(0, int(std::floor((c.waterHigh - L.zLow) / f.df + kCellTolerance)));
     return f;
 }
 

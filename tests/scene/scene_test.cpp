@@ -183,6 +183,32 @@ TEST(Scene, WaterFillsToItsLevelOnly) {
         }
 }
 
+// The fluid lattice covers the rock lattice to its last column even where the spacing makes
+// nx d / d round below nx (117 d / d = 116.99999999999999 at this spacing, the auto spacing a
+// Jacksboro window gave): floor() dropped the whole last strip of water.
+TEST(Scene, WaterReachesTheLastColumnWhateverTheRounding) {
+    const double d = 19.686747782769814;
+    ASSERT_LT(117.0 * d / d, 117.0);  // the rounding this test is about
+    Heightfield hf;
+    hf.width = 118;
+    hf.height = 8;
+    hf.cellSizeX = hf.cellSizeY = 1.0001 * d;
+    hf.z.assign(hf.CellCount(), 0.0f);
+    hf.valid.assign(hf.CellCount(), 1);
+    SceneConfig c;
+    c.sim.spacing = d;
+    c.water.level = 3.2 * d;
+    c.water.splashHeight = d;
+    c.layers = ThreeLayers();
+    const BuiltScene s = BuildScene(c, hf, Backend::Cpu);
+    ASSERT_EQ(s.lattice.nx, 117);
+    float farthest = 0.0f;
+    for (size_t i = 0; i < s.particles.size(); ++i)
+        if (KindOf(s.particles.pos[i]) == int(ParticleKind::Fluid))
+            farthest = std::max(farthest, s.particles.pos[i].x);
+    EXPECT_GT(farthest, (s.lattice.nx - 1) * d) << "no water over the last rock column";
+}
+
 TEST(Scene, ImpossibleSceneIsRefusedBeforeAllocating) {
     const SceneConfig c = Headland();
     try {
