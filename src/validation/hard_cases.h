@@ -176,13 +176,12 @@ HardCaseReport MeasureHardUtm(const ValidationOptions& options);
 HardCaseReport MeasureHardTerrain(const ValidationOptions& options);
 HardCaseReport MeasureHardLongRun(const ValidationOptions& options);
 HardCaseReport MeasureHardCflEdge(const ValidationOptions& options);
-ValidationResult RunHardWaves(const ValidationOptions& options);
-ValidationResult RunHardImpact(const ValidationOptions& options);
-ValidationResult RunHardStrata(const ValidationOptions& options);
-ValidationResult RunHardUtm(const ValidationOptions& options);
-ValidationResult RunHardTerrain(const ValidationOptions& options);
-ValidationResult RunHardLongRun(const ValidationOptions& options);
-ValidationResult RunHardCflEdge(const ValidationOptions& options);
+
+/// A hard case as a validation scene (its checks as the verdict): RunHardCase<&MeasureHardWaves>.
+template <HardCaseReport (*Measure)(const ValidationOptions&)>
+ValidationResult RunHardCase(const ValidationOptions& options) {
+    return Measure(options).ToResult(options);
+}
 
 /// Measures the named hard case on the CPU at its CI resolution (ValidationScenes()), as the
 /// test suite does; throws strata::UsageError for a name that is not a hard case.

@@ -270,26 +270,6 @@ std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, dou
     return v;
 }
 
-ValidationResult RunHardWaves(const ValidationOptions& o) {
-    return MeasureHardWaves(o).ToResult(o);
-}
-ValidationResult RunHardImpact(const ValidationOptions& o) {
-    return MeasureHardImpact(o).ToResult(o);
-}
-ValidationResult RunHardStrata(const ValidationOptions& o) {
-    return MeasureHardStrata(o).ToResult(o);
-}
-ValidationResult RunHardUtm(const ValidationOptions& o) { return MeasureHardUtm(o).ToResult(o); }
-ValidationResult RunHardTerrain(const ValidationOptions& o) {
-    return MeasureHardTerrain(o).ToResult(o);
-}
-ValidationResult RunHardLongRun(const ValidationOptions& o) {
-    return MeasureHardLongRun(o).ToResult(o);
-}
-ValidationResult RunHardCflEdge(const ValidationOptions& o) {
-    return MeasureHardCflEdge(o).ToResult(o);
-}
-
 HardCaseReport MeasureHardCaseAtCiSize(const std::string& name) {
     static const struct {
         const char* name;
