@@ -66,7 +66,7 @@ TEST(Validation, RigidFallComesToRest) {
 /// 2 d; a 3 d cube). A guard, not the target: the raft floats upright but 0.21 d high, a 10.7 %
 /// draft error against the 5 % target (measured; the coupling's lift is 4 % above rho g V_sub
 /// for a raft held at its draft, a resolution-bound boundary error: README, `buoyancy`).
-TEST(Validation, BuoyancyRaftFloatsCubeSinks) {
+TEST(Validation, BuoyancyRaftFloatsCubeSinksRegressionGuard) {
     const ValidationResult r = RunValidationAtCiSize("buoyancy");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_LT(r.Figure("draft_error"), 0.15);   // guard; measured 0.107

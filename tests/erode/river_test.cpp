@@ -202,7 +202,7 @@ TEST(River, RefusesBadSettingsNamingTheKey) {
     EXPECT_NE(message(c).find("water.river_min_area"), std::string::npos);
 }
 
-TEST(River, PlanEstimatesTheBuiltCounts) {
+TEST(River, PlanEstimatesTheBuiltCountsRegressionGuard) {
     SceneConfig c = ValleyRiver();
     const Heightfield terrain = Valley();
     ResolveRiver(c, terrain);
