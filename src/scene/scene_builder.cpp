@@ -150,19 +150,20 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     if (lo > hi) throw Error(terrain.sourcePath, "the terrain has no valid heights to sample");
     L.closed = CloseInvalidHeights(L.surface, L.nx, L.ny);
     c.river = config.water.fill == "river";
-    double ceiling = 0.0;
+    std::optional<GridColumn> lake;
+    if (config.water.fill == "lake" && config.water.lakeXY)  // the column holding the seed
+        lake = GridColumn{int(std::floor((*config.water.lakeXY)[0] / d)),  // X(i) = (i + 1/2) d
+                          int(std::floor((*config.water.lakeXY)[1] / d))};
+    // A river: only the channel and its banks, the slab's top a splash height above the
+    // highest water; still water: every column it reaches.
+    WaterColumns w =
+        SceneWaterColumns(config, L.surface, ColumnGrid{L.nx, L.ny, 0.5 * d, 0.5 * d, d, d}, lake);
+    L.wet = std::move(w.wet);
+    L.reachable = std::move(w.reachable);
+    c.waterTop = std::move(w.top);
+    c.waterHigh = w.highest;
+    const double ceiling = w.highest + config.water.splashHeight;
     if (c.river) {
-        // Only the channel and its banks: water in the channel up to its surface, rock under
-        // and beside both, the slab's top a splash height above the highest water.
-        const RiverCorridor r = RiverCorridorColumns(
-            config.water.river, ColumnGrid{L.nx, L.ny, 0.5 * d, 0.5 * d, d, d});
-        L.wet.assign(L.surface.size(), 0);
-        for (size_t e = 0; e < L.surface.size(); ++e)
-            L.wet[e] = r.channel[e] && L.surface[e] < r.waterTop[e];
-        L.reachable = r.corridor;
-        c.waterTop = r.waterTop;
-        c.waterHigh = r.highestWater;
-        ceiling = r.highestWater + config.water.splashHeight;
         lo = 1e30;
         for (size_t e = 0; e < L.surface.size(); ++e)
             if (L.reachable[e]) lo = std::min(lo, double(L.surface[e]));
@@ -171,15 +172,6 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
                         "the river's corridor covers no column of the "
                         "rock lattice: widen it or refine sim.spacing");
     } else {
-        std::optional<GridColumn> lake;
-        if (config.water.fill == "lake" && config.water.lakeXY)  // the column holding the seed
-            lake = GridColumn{int(std::floor((*config.water.lakeXY)[0] / d)),  // X(i) = (i + 1/2) d
-                              int(std::floor((*config.water.lakeXY)[1] / d))};
-        L.wet = StillWaterColumns(L.surface, L.nx, L.ny, config.water, lake);
-        ceiling = config.water.level + config.water.splashHeight;
-        L.reachable = WaterReachableColumns(L.surface, L.nx, L.ny, L.wet, ceiling);
-        c.waterTop.assign(L.surface.size(), float(config.water.level));
-        c.waterHigh = config.water.level;
         lo = std::min(lo, config.water.level);
     }
     L.zLow = lo - config.sim.erosionDepth - 3 * d;

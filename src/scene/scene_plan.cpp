@@ -180,31 +180,19 @@ ScenePlanner::ScenePlanner(const SceneConfig& config, const TerrainProfile& prof
             fixedTop_[e] = float(t.closed[e] ? 1e30 : std::min(top, s));
         }
     // Still water as water.fill has it (the builder applies the same rule to its lattice).
-    std::vector<uint8_t> reachable;
     river_ = config.water.fill == "river";
-    if (river_) {
-        const RiverCorridor r = RiverCorridorColumns(
-            config.water.river, ColumnGrid{t.nx, t.ny, t.originX, t.originY, t.stepX, -t.stepY});
-        wet_.assign(t.height.size(), 0);
-        for (size_t e = 0; e < t.height.size(); ++e)
-            wet_[e] = r.channel[e] && t.height[e] < r.waterTop[e];
-        waterTop_ = r.waterTop;
-        waterHigh_ = r.highestWater;
-        reachable = r.corridor;
-        exposedLow_ = 1e30;  // the lowest corridor column, below
-    } else {
-        std::optional<GridColumn> lake;
-        if (config.water.fill == "lake" && config.water.lakeXY)
-            lake = GridColumn{int(std::lround(((*config.water.lakeXY)[0] - t.originX) / t.stepX)),
-                              int(std::lround((t.originY - (*config.water.lakeXY)[1]) / t.stepY))};
-        wet_ = StillWaterColumns(t.height, t.nx, t.ny, config.water, lake);
-        waterTop_.assign(t.height.size(), float(config.water.level));
-        waterHigh_ = config.water.level;
-        // Rock as Classify keeps it: only near surfaces water can reach.
-        reachable = WaterReachableColumns(t.height, t.nx, t.ny, wet_,
-                                          config.water.level + config.water.splashHeight);
-        exposedLow_ = std::min(t.lo, config.water.level);
-    }
+    std::optional<GridColumn> lake;
+    if (config.water.fill == "lake" && config.water.lakeXY)
+        lake = GridColumn{int(std::lround(((*config.water.lakeXY)[0] - t.originX) / t.stepX)),
+                          int(std::lround((t.originY - (*config.water.lakeXY)[1]) / t.stepY))};
+    WaterColumns w = SceneWaterColumns(
+        config, t.height, ColumnGrid{t.nx, t.ny, t.originX, t.originY, t.stepX, -t.stepY}, lake);
+    wet_ = std::move(w.wet);
+    waterTop_ = std::move(w.top);
+    waterHigh_ = w.highest;
+    const std::vector<uint8_t> reachable = std::move(w.reachable);
+    // The lowest terrain sampled: a river's lowest corridor column (below), else as Classify.
+    exposedLow_ = river_ ? 1e30 : std::min(t.lo, config.water.level);
     double volume = 0.0;
     for (size_t e = 0; e < t.height.size(); ++e)
         if (wet_[e]) {

@@ -60,4 +60,25 @@ std::vector<uint8_t> WaterReachableColumns(const std::vector<float>& heights, in
     return reach;
 }
 
+WaterColumns SceneWaterColumns(const SceneConfig& config, const std::vector<float>& heights,
+                               const ColumnGrid& grid, std::optional<GridColumn> lakeSeed) {
+    WaterColumns w;
+    if (config.water.fill == "river") {
+        RiverCorridor r = RiverCorridorColumns(config.water.river, grid);
+        w.wet.assign(heights.size(), 0);
+        for (size_t e = 0; e < heights.size(); ++e)
+            w.wet[e] = r.channel[e] && heights[e] < r.waterTop[e];
+        w.reachable = std::move(r.corridor);
+        w.top = std::move(r.waterTop);
+        w.highest = r.highestWater;
+        return w;
+    }
+    w.wet = StillWaterColumns(heights, grid.nx, grid.ny, config.water, lakeSeed);
+    w.reachable = WaterReachableColumns(heights, grid.nx, grid.ny, w.wet,
+                                        config.water.level + config.water.splashHeight);
+    w.top.assign(heights.size(), float(config.water.level));
+    w.highest = config.water.level;
+    return w;
+}
+
 }  // namespace strata

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "src/scene/river_corridor.h"
 #include "src/scene/scene_config.h"
 
 namespace strata {
@@ -30,5 +31,20 @@ std::vector<uint8_t> StillWaterColumns(const std::vector<float>& heights, int nx
 /// these, so a dry valley that no water can enter costs no particles. O(N).
 std::vector<uint8_t> WaterReachableColumns(const std::vector<float>& heights, int nx, int ny,
                                            const std::vector<uint8_t>& wet, double ceiling);
+
+/// Where a scene's water is on a grid of columns, as the builder and the planner both lay it.
+struct WaterColumns {
+    std::vector<uint8_t> wet;        ///< columns holding water
+    std::vector<uint8_t> reachable;  ///< columns water can reach: rock is sampled beside them
+    std::vector<float> top;          ///< per column: the water's surface (m)
+    double highest = 0.0;            ///< the highest water surface (m)
+};
+
+/// water.fill = river: the channel up to its surface and the corridor (RiverCorridorColumns);
+/// otherwise still water to water.level (StillWaterColumns) and the columns it reaches below
+/// level + splash height (WaterReachableColumns). `grid` places the columns in metres (the
+/// river's paths are), `lakeSeed` is the grid column of water.lakeXY.
+WaterColumns SceneWaterColumns(const SceneConfig& config, const std::vector<float>& heights,
+                               const ColumnGrid& grid, std::optional<GridColumn> lakeSeed);
 
 }  // namespace strata
