@@ -314,9 +314,9 @@ class EngineImpl final : public StepEngine {
     }
 
     EngineState SaveState() const override {
-        if (labelled_ || bodies_ > 0)
-            throw Error("checkpoint",
-                        "the engine's rock labels and rigid bodies cannot be saved yet");
+        // The labeler's bonds are not state: without bodies no rock moved, so a restored run's
+        // first labelling bonds the rock left exactly as the bonds found here hold it.
+        if (bodies_ > 0) throw Error("checkpoint", "rigid bodies cannot be saved yet");
         EngineState s;
         const size_t n = size_t(n_);
         s.pos = cur_.pos.Download(n);

@@ -289,7 +289,9 @@ void Simulation::AttachBodies(const std::vector<int32_t>& bodyById,
         throw Error("rigid bodies",
                     "bodies in the water need the wcsph solver: DFSPH's pressure "
                     "solves do not yet return their impulses to the bodies");
-    if (bodyCount_ > 0) throw Error("rigid bodies", "bodies are already attached");
+    if (bodies < bodyCount_)
+        throw Error("rigid bodies", std::to_string(bodies) + " bodies cannot replace the " +
+                                        std::to_string(bodyCount_) + " attached");
     const size_t n = totalCount();
     if (bodyById.size() != n || offsetById.size() != n)
         throw Error("rigid bodies", "one body index and one offset per particle are needed (" +

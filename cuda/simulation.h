@@ -57,8 +57,8 @@ class Simulation {
     /// false to stop early.
     void AdvanceTo(double time, const std::function<bool(const Simulation&)>& onStep = {});
 
-    /// The state between steps. Throws strata::Error once rock was labelled or bodies attached
-    /// (not saved yet; `strata erode` labels only after its last step and attaches none).
+    /// The state between steps. Throws strata::Error once bodies are attached (not saved yet);
+    /// rock labels are not saved: a restored run labels the rock afresh.
     SimulationState SaveState() const;
     /// Continues from `state`, saved by a Simulation built from the same config and particles
     /// (call before the first step): later steps give the bits the saved run would have.
@@ -87,7 +87,9 @@ class Simulation {
     /// Rigid bodies moving in the water (issue 16; cuda/body_coupling.h). bodyById[id] is the
     /// body (0 .. bodies - 1) of the particle of creation id `id`, -1 for none; offsetById[id]
     /// its offset in the body frame. Body particles must be solid. Each step then also computes
-    /// the fluid's force on every body, read with BodyLoads. Throws strata::Error for DFSPH
+    /// the fluid's force on every body, read with BodyLoads. Call again, with every body, when
+    /// more come (rock cut loose during a run); bodies are never taken away. Throws
+    /// strata::Error for fewer bodies than attached, for DFSPH
     /// (its solves' pressure impulses are not yet returned to the bodies) and for malformed
     /// input. Scenes that never call this run no body pass and hold no body array.
     void AttachBodies(const std::vector<int32_t>& bodyById, const std::vector<Vec4>& offsetById,

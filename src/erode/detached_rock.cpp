@@ -5,8 +5,10 @@
 
 namespace strata {
 
-DetachedRock DescribeDetachedRock(const RockComponents& rock, double soluteSpacing) {
+DetachedRock DescribeDetachedRock(const RockComponents& rock, double soluteSpacing,
+                                  const std::string& leftInPlace) {
     DetachedRock d;
+    d.leftInPlace = leftInPlace;
     d.pieces = int(rock.bodies.size());
     for (const RockBody& b : rock.bodies) d.particles += b.particles;
     d.volume = double(d.particles) * soluteSpacing * soluteSpacing * soluteSpacing;
@@ -16,8 +18,8 @@ DetachedRock DescribeDetachedRock(const RockComponents& rock, double soluteSpaci
 std::string DetachedRock::Summary() const {
     if (pieces == 0) return "none";
     std::ostringstream s;
-    s << pieces << " piece(s), " << volume
-      << " m^3, cut loose from the terrain and left in place (no rigid-body motion yet)";
+    s << pieces << " piece(s), " << volume << " m^3, cut loose from the terrain";
+    if (!leftInPlace.empty()) s << " and left in place (" << leftInPlace << ")";
     return s.str();
 }
 

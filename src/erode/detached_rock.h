@@ -8,17 +8,19 @@
 namespace strata {
 
 /// Rock cut loose: the bodies of the rock's components at the end of the run (face-connected
-/// erodible rock joined to neither the fixed rock nor the walls, cuda/rock_components.h). Such
-/// pieces would fall or be carried off; strata leaves them where they are (no rigid-body motion
-/// yet), so a run reports them.
+/// erodible rock joined to neither the fixed rock nor the walls, cuda/rock_components.h). With
+/// sim.rigid_bodies they fell and moved as rigid bodies (src/erode/loose_rock.h); otherwise
+/// they stayed where they came loose, and `leftInPlace` says why.
 struct DetachedRock {
     int pieces = 0;               ///< bodies
     long long particles = 0;      ///< rock particles in them
     double volume = 0.0;          ///< m^3 (particles * rock spacing^3)
+    std::string leftInPlace;      ///< why the pieces did not move (empty: they could)
     std::string Summary() const;  ///< one line for a person
 };
 
 /// The bodies of `rock`, rock particles of spacing `soluteSpacing` (m).
-DetachedRock DescribeDetachedRock(const RockComponents& rock, double soluteSpacing);
+DetachedRock DescribeDetachedRock(const RockComponents& rock, double soluteSpacing,
+                                  const std::string& leftInPlace);
 
 }  // namespace strata

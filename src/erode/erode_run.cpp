@@ -47,7 +47,10 @@ const char* SignalName(int signal) {
     m << "interrupted by " << SignalName(signal) << " at step " << sim.stats().steps
       << " (t = " << sim.time() << " s); nothing was written"
       << (frames ? " but time-lapse frames" : "");
-    if (checkpoints) {
+    if (checkpoints && sim.bodyCount() > 0) {
+        m << "; rigid bodies cannot be checkpointed yet: " << o.checkpointDir
+          << " keeps the last checkpoint from before rock came loose, if one was written";
+    } else if (checkpoints) {
         checkpoints->Write(sim);
         m << (frames ? " and" : " but") << " the checkpoint " << checkpoints->file()
           << ": continue with strata erode --resume " << o.checkpointDir;
@@ -100,7 +103,8 @@ SimulationOutcome SimulateWithCheckpoints(const ErodeOptions& o, const ErodeScen
             if (const int signal = o.interrupted ? o.interrupted() : 0; signal != 0)
                 StopRun(signal, sim, checkpoints ? &*checkpoints : nullptr, frameWriter != nullptr,
                         o);
-            if (checkpoints && checkpoints->Due()) checkpoints->Write(sim);
+            // Rigid bodies are not saved yet: the last checkpoint before rock came loose stays.
+            if (checkpoints && sim.bodyCount() == 0 && checkpoints->Due()) checkpoints->Write(sim);
         },
         progress, resume ? &resume->state : nullptr);
 }
@@ -167,21 +171,44 @@ SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& conf
     Simulation sim(scene.sim, scene.particles);
     if (resume) sim.RestoreState(*resume);
     const double duration = config.sim.dissolution ? config.sim.duration : 0.0;
-    sim.AdvanceTo(duration, [&](const Simulation& s) {
-        if (observe) observe(s);
-        if (!progress) return true;
-        return progress({"simulating", duration > 0 ? s.time() / duration : 1.0, s.time(), duration,
-                         s.stats().steps});
-    });
+    SimulationOutcome out;
+    if (!config.sim.rigidBodies)
+        out.bodiesOff = "sim.rigid_bodies = false";
+    else if (scene.sim.sph.solver == PressureSolver::Dfsph)
+        out.bodiesOff = "dfsph does not move rigid bodies yet";
+    std::optional<LooseRock> loose;
+    if (out.bodiesOff.empty() && duration > 0)
+        loose.emplace(sim, scene, config.sim.rockDensity, kRockFriction);
+    while (sim.time() < duration - 1e-9) {
+        if (loose)
+            loose->Step(duration);
+        else
+            sim.Step(duration);
+        if (observe) observe(sim);
+        if (progress && !progress({"simulating", sim.time() / duration, sim.time(), duration,
+                                   sim.stats().steps}))
+            break;
+    }
     sim.LabelRock();
-    return {sim.stats(), sim.Snapshot(), sim.RockLabels()};
+    out.stats = sim.stats();
+    out.final = sim.Snapshot();
+    out.rock = sim.RockLabels();
+    if (loose) {
+        out.bodies = loose->Bodies(out.final);
+        out.bodySeconds = loose->bodySeconds();
+        out.labelSeconds = loose->labelSeconds();
+    }
+    return out;
 }
 
 void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
                       const SimulationOutcome& run) {
     summary.eroded = ComputeErodedSurface(scene, run.final);
     summary.arch = FindArch(summary.eroded.solid);
-    summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing);
+    summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing, run.bodiesOff);
+    summary.bodies = run.bodies;
+    summary.bodySeconds = run.bodySeconds;
+    summary.labelSeconds = run.labelSeconds;
     if (scene.sim.forces.openRiver.enabled)
         summary.river = MeasureRiverBalance(run.final, scene.counts.fluid, scene.counts.reserve,
                                             scene.sim.sph.spacing);
@@ -332,6 +359,10 @@ std::string ErodeSummary::Text() const {
     }
     s << "arch: " << (arch.found ? "FOUND" : "none") << " (" << arch.summary << ")\n";
     s << "detached rock: " << detached.Summary() << "\n";
+    if (!bodies.empty())
+        s << LooseBodiesText(bodies, steps.time) << "  their cost: " << bodySeconds
+          << " s wall for their motion and coupling, " << labelSeconds
+          << " s for labelling the rock and the ground\n";
     for (const std::string& w : written) s << "wrote " << w << "\n";
     return s.str();
 }

@@ -11,6 +11,7 @@
 
 #include "src/erode/detached_rock.h"
 #include "src/erode/erode_plan.h"
+#include "src/erode/loose_rock.h"
 #include "src/erode/preset_fit.h"
 #include "src/erode/progress.h"
 #include "src/erode/river.h"
@@ -58,7 +59,11 @@ struct ErodeSummary {
     std::string device;
     ErodedSurface eroded;
     ArchReport arch;
-    DetachedRock detached;             ///< rock cut loose by the erosion (left in place)
+    DetachedRock detached;             ///< rock cut loose by the erosion, as it ended
+    std::vector<LooseBody> bodies;     ///< the loose pieces that moved (sim.rigid_bodies)
+    std::string bodiesOff;             ///< why loose rock did not move (empty: it could)
+    double bodySeconds = 0.0;          ///< wall s of the bodies' motion and coupling
+    double labelSeconds = 0.0;         ///< wall s of labelling the rock as it dissolved
     RiverReport river;                 ///< water.fill = river: the volume balance
     std::vector<std::string> written;  ///< every file written
     std::string Text() const;          ///< the run summary (also written beside the outputs)
@@ -79,6 +84,12 @@ struct SimulationOutcome {
     TimeStepStats stats;
     HostParticles final;
     RockComponents rock;  ///< the rock's connected components at the end
+    /// The pieces that came loose and moved as rigid bodies (sim.rigid_bodies), in order.
+    std::vector<LooseBody> bodies;
+    /// Why loose rock stayed where it came loose (empty: it moved, or none came loose).
+    std::string bodiesOff;
+    /// Wall seconds of the bodies' motion and coupling, and of labelling the rock (LooseRock).
+    double bodySeconds = 0.0, labelSeconds = 0.0;
 };
 
 // The job's stages, in order (RunErode calls them; tests may call any).

@@ -23,7 +23,8 @@ Relief MeasureRelief(const Heightfield& terrain, double heightOffset);
 
 /// The power of the length scale s by which a quantity of this unit scales under Froude
 /// similarity (gravity unchanged: velocity ~ s^1/2, time ~ s^1/2, acceleration ~ s^0):
-/// "m" 1, "s" and "m/s" 1/2, "m/s^2" 0, "m^2/s" 3/2, "m^2/s^2" 1, "degrees" and "-" 0.
+/// "m" 1, "s" and "m/s" 1/2, "m/s^2" 0, "m^2/s" 3/2, "m^2/s^2" 1, "degrees", "-" and "kg/m^3"
+/// (the rock stays rock) 0.
 /// Throws std::logic_error for a unit it does not know (a new key must be classified).
 double FroudeExponent(std::string_view unit);
 

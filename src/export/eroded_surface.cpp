@@ -15,7 +15,10 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
     e.spacing = L.spacing;
     const size_t columns = size_t(L.nx) * L.ny;
     const size_t voxels = columns * size_t(L.nz);
-    std::vector<uint8_t> dissolved(voxels, 0);
+    // Per voxel: what became of the rock sampled there, and the layer of moved rock in it now.
+    enum : uint8_t { kInPlace = 0, kDissolved = 1, kMovedAway = 2 };
+    std::vector<uint8_t> fate(voxels, kInPlace);
+    std::vector<int32_t> deposit(voxels, -1);
     e.layers.resize(size_t(strata.count()));
     for (int i = 0; i < strata.count(); ++i)
         e.layers[size_t(i)].name = strata.layers()[size_t(i)].name;
@@ -26,10 +29,24 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
         const int layer = final.layer[n];
         if (final.activation[n] < 3e38f) e.layers[size_t(layer)].sampledVolume += cell;
         if (final.dissolvedAt[n] >= 0.0f) {
-            dissolved[size_t(voxel)] = 1;
+            fate[size_t(voxel)] = kDissolved;
             e.layers[size_t(layer)].dissolvedVolume += cell;
             ++e.dissolvedParticles;
+            continue;
         }
+        // Still rock: moved, when it lies more than d / 4 from its lattice point.
+        const int vi = voxel % L.nx, vj = (voxel / L.nx) % L.ny, vk = voxel / (L.nx * L.ny);
+        const Vec4& x = final.pos[n];
+        const double dx = x.x - L.X(vi), dy = x.y - L.Y(vj), dz = x.z - L.Z(vk);
+        if (dx * dx + dy * dy + dz * dz <= 0.0625 * L.spacing * L.spacing) continue;
+        fate[size_t(voxel)] = kMovedAway;
+        ++e.movedParticles;
+        const int i = int(std::floor(x.x / L.spacing)), j = int(std::floor(x.y / L.spacing));
+        const int k = int(std::floor((x.z - L.zLow) / L.spacing));
+        if (i < 0 || j < 0 || k < 0 || i >= L.nx || j >= L.ny || k >= L.nz)
+            ++e.movedOutside;
+        else
+            deposit[L.Voxel(i, j, k)] = layer;
     }
     e.surfaceLowering.assign(columns, 0.0f);
     e.dissolvedThickness.assign(columns, 0.0f);
@@ -52,30 +69,36 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
             const float s = L.surface[col];
             if (L.closed[col]) continue;  // nodata: stays nodata, its closure is not terrain
             int top = -1;
-            bool loweredTop = false;
             for (int k = 0; k < L.nz; ++k) {
-                if (!L.Rock(i, j, k)) break;
                 const size_t v = L.Voxel(i, j, k);
-                if (dissolved[v]) {
+                bool solid = deposit[v] >= 0;
+                if (L.Rock(i, j, k) && fate[v] == kDissolved) {
                     e.dissolvedThickness[col] += float(L.spacing);
                     const int layer = strata.LayerAt(L.X(i), L.Y(j), L.Z(k), s);
                     e.dissolvedPerLayer[size_t(layer)][col] += float(L.spacing);
-                    continue;
+                } else if (L.Rock(i, j, k) && fate[v] == kInPlace) {
+                    solid = true;
                 }
+                if (!solid) continue;
                 g.solid[g.Index(i + 1, j + 1, k + 1)] = 1;
                 top = k;
             }
-            // The column's top voxel holds the surface; if it went, the surface drops to the
-            // top of the highest rock voxel left.
+            // The column's top voxel holds the surface; if its rock went, the surface drops to
+            // the top of the highest rock voxel left; rock come to rest above it raises it.
             const int surfaceVoxel = int(std::floor((s - L.zLow) / L.spacing));
-            if (surfaceVoxel >= 0 && surfaceVoxel < L.nz && dissolved[L.Voxel(i, j, surfaceVoxel)])
-                loweredTop = true;
-            if (loweredTop) {
-                const double newTop = top >= 0 ? L.zLow + (top + 1) * L.spacing : L.zLow;
+            const bool loweredTop = surfaceVoxel >= 0 && surfaceVoxel < L.nz &&
+                                    fate[L.Voxel(i, j, surfaceVoxel)] != kInPlace;
+            const double newTop = top >= 0 ? L.zLow + (top + 1) * L.spacing : L.zLow;
+            const bool raised = top > surfaceVoxel;
+            if (raised)
+                e.surfaceLowering[col] = float(s - newTop);
+            else if (loweredTop)
                 e.surfaceLowering[col] = float(std::max(0.0, s - newTop));
-            }
-            const double probe = loweredTop ? (top >= 0 ? L.Z(top) : L.zLow) : s - 1e-3;
-            e.exposedLayer[col] = float(strata.LayerAt(L.X(i), L.Y(j), probe, s));
+            if (top >= 0 && deposit[L.Voxel(i, j, top)] >= 0 && (raised || loweredTop))
+                e.exposedLayer[col] = float(deposit[L.Voxel(i, j, top)]);
+            else
+                e.exposedLayer[col] = float(strata.LayerAt(
+                    L.X(i), L.Y(j), loweredTop ? (top >= 0 ? L.Z(top) : L.zLow) : s - 1e-3, s));
         }
     return e;
 }
@@ -99,7 +122,7 @@ Heightfield ErodedHeightfield(const Heightfield& input, const ErodedSurface& e) 
     Heightfield out = input;
     const std::vector<float> lowering = ToInputGrid(input, e, e.surfaceLowering, 0.0f);
     for (size_t c = 0; c < out.CellCount(); ++c)
-        if (out.valid[c] && lowering[c] > 0.0f) out.z[c] = input.z[c] - lowering[c];
+        if (out.valid[c] && lowering[c] != 0.0f) out.z[c] = input.z[c] - lowering[c];
     return out;
 }
 

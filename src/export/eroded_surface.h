@@ -23,20 +23,28 @@ struct LayerTally {
 struct ErodedSurface {
     int nx = 0, ny = 0;
     double spacing = 0.0;
-    std::vector<float> surfaceLowering;     ///< m the top surface went down (0 where untouched)
+    /// m the top surface went down (0 where untouched; negative where a loose piece of rock
+    /// came to rest above it)
+    std::vector<float> surfaceLowering;
     std::vector<float> dissolvedThickness;  ///< m of rock dissolved in the column (undercuts too)
     std::vector<float> exposedLayer;        ///< layer id at the new surface (NaN: no terrain)
     std::vector<std::vector<float>> dissolvedPerLayer;  ///< per layer: m dissolved per column
     std::vector<LayerTally> layers;
     OccupancyGrid solid;  ///< the eroded solid, from the lowest sampled rock to the terrain top
     size_t dissolvedParticles = 0;
+    /// Rock particles of loose pieces away from where they were sampled: their voxels there
+    /// are empty, and they fill the voxels they lie in now.
+    size_t movedParticles = 0;
+    size_t movedOutside = 0;  ///< of them, lying outside the lattice (left out of the solid)
 };
 
-/// Reads which rock voxels dissolved from the final particles (by creation id).
+/// Reads which rock voxels dissolved from the final particles (by creation id), and where rock
+/// that moved (a loose piece, more than a quarter spacing from its lattice point) lies now.
 ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles& final);
 
 /// The eroded heightmap on the input's own grid: original height minus the surface lowering,
-/// interpolated from the rock lattice; cells with no lowering keep their original bits.
+/// interpolated from the rock lattice (a loose piece resting on it raises it); cells with no
+/// change keep their original bits.
 Heightfield ErodedHeightfield(const Heightfield& input, const ErodedSurface& e);
 
 /// A per-column lattice quantity carried to the input's grid (nearest column), NaN-free:

@@ -23,8 +23,8 @@ constexpr SceneParam kSceneParams[] = {
     {"seed", "-", "Seed of the layer-top noise (same seed, same strata)",
      [](SceneConfig& c) -> ParamRef { return &c.seed; }},
     {"terrain.generator", "-",
-     "Built-in terrain: \"\" (the input heightfield) | headland | sea-stacks | mesa | canyon | "
-     "river-bed",
+     "Built-in terrain: \"\" (the input heightfield) | headland | sea-stacks | stack-arch | mesa | "
+     "canyon | river-bed",
      [](SceneConfig& c) -> ParamRef { return &c.terrain.kind; }},
     {"terrain.size_x", "m", "Generated terrain extent along x",
      [](SceneConfig& c) -> ParamRef { return &c.terrain.sizeX; }},
@@ -161,6 +161,12 @@ constexpr SceneParam kSceneParams[] = {
      "kernel's, 2 sim.spacing); a fixed length measures the flow at the same distance from the "
      "rock at every spacing",
      [](SceneConfig& c) -> ParamRef { return &c.sim.faceFilterRadius; }},
+    {"sim.rigid_bodies", "-",
+     "Rock cut loose (joined to neither the fixed rock nor the walls) falls and moves as rigid "
+     "bodies in the water (wcsph; false or dfsph: it stays where it came loose)",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.rigidBodies; }},
+    {"sim.rock_density", "kg/m^3", "Density of the rock's loose pieces",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.rockDensity; }},
     {"input.band", "-", "Band of the input raster (1-based)",
      [](SceneConfig& c) -> ParamRef { return &c.input.band; }},
     {"input.vertical_min", "m", "Height of value 0 in PNG / integer rasters (min = max = 0: unset)",

@@ -28,19 +28,24 @@ double StableContactStep(const ContactParams& c, double particleMass) {
     return 0.5 * 2.0 * (std::sqrt(zeta * zeta + 1.0) - zeta) / omega;
 }
 
-Wrench ContactWrench(const RigidBody& body, const ContactSurface& ground, const ContactParams& c,
-                     ContactState& state, double dt, ContactReport* report) {
-    if (state.shear.size() != body.size())
-        throw Error("rigid contact", "one tangential spring per particle expected");
+namespace {
+/// The contact of surface particles [first, last) of `body`: their wrench, their springs
+/// advanced, and what they saw.
+Wrench ContactOf(const RigidBody& body, const ContactSurface& ground, const ContactParams& c,
+                 ContactState& state, double dt, size_t first, size_t last, ContactReport& r) {
     const double half = 0.5 * body.spacing();
     const Eigen::Vector3d v = body.Velocity(), omega = body.AngularVelocity();
-    ContactReport r;
+    const std::vector<uint32_t>& surface = body.surfaceParticles();
     Wrench w;
-    for (size_t i = 0; i < body.size(); ++i) {
+    // Interior particles lie a spacing inside the surface: they never touch (every penetration
+    // stays below d / 2, and their springs stay zero).
+    for (size_t s = first; s < last; ++s) {
+        const uint32_t i = surface[s];
         Eigen::Vector3d& xi = state.shear[i];
         const Eigen::Vector3d x = body.ParticlePosition(i);
-        const Eigen::Vector3d n = ground.Normal(x.x(), x.y());
-        const double delta = half - (x.z() - ground.Height(x.x(), x.y())) * n.z();
+        const GroundContact touch = ground.Touch(x, half);
+        const Eigen::Vector3d& n = touch.normal;
+        const double delta = touch.penetration;
         if (!(delta > 0.0)) {
             xi.setZero();
             continue;
@@ -68,6 +73,16 @@ Wrench ContactWrench(const RigidBody& body, const ContactSurface& ground, const 
         w.force += f;
         w.torque += (p - body.centre).cross(f);
     }
+    return w;
+}
+}  // namespace
+
+Wrench ContactWrench(const RigidBody& body, const ContactSurface& ground, const ContactParams& c,
+                     ContactState& state, double dt, ContactReport* report) {
+    if (state.shear.size() != body.size())
+        throw Error("rigid contact", "one tangential spring per particle expected");
+    ContactReport r;
+    const Wrench w = ContactOf(body, ground, c, state, dt, 0, body.surfaceParticles().size(), r);
     if (report) *report = r;
     return w;
 }

@@ -58,9 +58,9 @@ struct ContactReport {
 };
 
 /// The contact wrench on `body` at its current state, and the tangential springs advanced over
-/// the step dt about to be taken. Each particle is a cube of side d, its face d / 2 below its
-/// centre; at height phi = (z - h(x, y)) n_z above the surface's tangent plane it penetrates
-/// delta = d / 2 - phi, and where delta > 0 the surface pushes at p = x - (d / 2) n with
+/// the step dt about to be taken. Each particle is a cube of side d; it penetrates the ground
+/// by delta along n (ContactSurface::Touch: on a heightfield, its face d / 2 below its centre
+/// against the tangent plane), and where delta > 0 the ground pushes at p = x - (d / 2) n with
 ///   f_n = max(0, k delta - c v_n),  f_t = -k_t xi - c v_t, capped at |f_t| <= mu f_n,
 /// v_n, v_t the normal and tangential parts of the body's velocity at p and xi the particle's
 /// tangential spring: kept in the tangent plane, stretched by v_t dt, and where friction slips

@@ -6,6 +6,13 @@
 
 namespace strata {
 
+/// What a body particle (a cube of side 2 `half`) at x touches: how deep it is in, and the unit
+/// normal the ground pushes it along.
+struct GroundContact {
+    double penetration = 0.0;  ///< > 0 while it touches (m)
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
 /// A surface z = h(x, y) with rock below it.
 class ContactSurface {
   public:
@@ -13,6 +20,12 @@ class ContactSurface {
     virtual double Height(double x, double y) const = 0;
     /// Upward unit normal (-dh/dx, -dh/dy, 1) / |...|.
     virtual Eigen::Vector3d Normal(double x, double y) const = 0;
+    /// The particle's face half below its centre against the surface's tangent plane: at height
+    /// phi = (z - h(x, y)) n_z above it, penetration half - phi along n.
+    virtual GroundContact Touch(const Eigen::Vector3d& x, double half) const {
+        const Eigen::Vector3d n = Normal(x.x(), x.y());
+        return {half - (x.z() - Height(x.x(), x.y())) * n.z(), n};
+    }
 };
 
 /// The horizontal plane z = height.

@@ -1,6 +1,7 @@
 // FluidCoupling: the water's loads into wrenches, the bodies' poses back to their particles.
 #include "src/rigid/fluid_coupling.h"
 
+#include <chrono>
 #include <string>
 
 #include "src/common/error.h"
@@ -25,29 +26,37 @@ BodyPose MakeBodyPose(const RigidBody& body) {
 
 FluidCoupling::FluidCoupling(Simulation& sim, RigidWorld& world,
                              const std::vector<std::vector<uint32_t>>& particleIds)
-    : sim_(sim), world_(world), fluid_(world.size()) {
-    if (particleIds.size() != world_.size())
-        throw Error("fluid coupling", std::to_string(particleIds.size()) + " particle lists for " +
-                                          std::to_string(world_.size()) + " bodies");
-    const size_t n = sim_.totalCount();
-    std::vector<int32_t> bodyById(n, -1);
-    std::vector<Vec4> offsetById(n, Vec4{0.0f, 0.0f, 0.0f, 0.0f});
-    for (size_t b = 0; b < particleIds.size(); ++b) {
+    : sim_(sim),
+      world_(world),
+      bodyById_(sim.totalCount(), -1),
+      offsetById_(sim.totalCount(), Vec4{0.0f, 0.0f, 0.0f, 0.0f}) {
+    if (world_.size() > 0 || !particleIds.empty()) Attach(particleIds);
+}
+
+void FluidCoupling::Attach(const std::vector<std::vector<uint32_t>>& newIds) {
+    const size_t first = fluid_.size();
+    if (first + newIds.size() != world_.size())
+        throw Error("fluid coupling", std::to_string(newIds.size()) + " particle lists for " +
+                                          std::to_string(world_.size() - first) + " new bodies");
+    const size_t n = bodyById_.size();
+    for (size_t k = 0; k < newIds.size(); ++k) {
+        const size_t b = first + k;
         const RigidBody& body = world_.body(b);
-        if (particleIds[b].size() != body.size())
+        if (newIds[k].size() != body.size())
             throw Error("fluid coupling", "body " + std::to_string(b) + " has " +
                                               std::to_string(body.size()) + " particles but " +
-                                              std::to_string(particleIds[b].size()) + " ids");
-        for (size_t k = 0; k < body.size(); ++k) {
-            const uint32_t id = particleIds[b][k];
-            if (id >= n || bodyById[id] >= 0)
+                                              std::to_string(newIds[k].size()) + " ids");
+        for (size_t p = 0; p < body.size(); ++p) {
+            const uint32_t id = newIds[k][p];
+            if (id >= n || bodyById_[id] >= 0)
                 throw Error("fluid coupling", "particle id " + std::to_string(id) +
                                                   " is out of range or in two bodies");
-            bodyById[id] = int32_t(b);
-            offsetById[id] = MakeVec4(ToVec3(body.offsets()[k]), 0.0f);
+            bodyById_[id] = int32_t(b);
+            offsetById_[id] = MakeVec4(ToVec3(body.offsets()[p]), 0.0f);
         }
     }
-    sim_.AttachBodies(bodyById, offsetById, int(world_.size()));
+    sim_.AttachBodies(bodyById_, offsetById_, int(world_.size()));
+    fluid_.resize(world_.size());
     UploadPoses();
 }
 
@@ -60,6 +69,8 @@ void FluidCoupling::UploadPoses() {
 
 void FluidCoupling::Step(double timeLimit) {
     sim_.Step(timeLimit);
+    if (fluid_.empty()) return;  // no body yet
+    const auto start = std::chrono::steady_clock::now();
     const std::vector<BodyLoad> loads = sim_.BodyLoads();
     for (size_t b = 0; b < loads.size(); ++b) {
         fluid_[b].force = {loads[b].force[0], loads[b].force[1], loads[b].force[2]};
@@ -67,6 +78,7 @@ void FluidCoupling::Step(double timeLimit) {
     }
     world_.Advance(double(sim_.stats().lastDt), fluid_);
     UploadPoses();
+    bodySeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void FluidCoupling::AdvanceTo(double time, const std::function<bool()>& onStep) {

@@ -19,16 +19,22 @@ class FluidCoupling {
   public:
     /// particleIds[b][k]: creation id in `sim` of particle k of world body b, in the order of
     /// the points the body was built from (its offsets()). Attaches the bodies to `sim` and
-    /// places their particles at the bodies' poses. Both references must outlive this.
+    /// places their particles at the bodies' poses. Both references must outlive this. A world
+    /// without bodies yet is coupled too (no ids): bodies come later through Attach.
     /// Throws strata::Error as Simulation::AttachBodies does, or for ids that do not match.
     FluidCoupling(Simulation& sim, RigidWorld& world,
                   const std::vector<std::vector<uint32_t>>& particleIds);
+    /// Attaches the bodies added to the world since the last attachment: newIds[k] holds the
+    /// creation ids of the first of them plus k, as in the constructor. Throws as it does.
+    void Attach(const std::vector<std::vector<uint32_t>>& newIds);
     /// One water step, then the bodies over the same dt.
     void Step(double timeLimit = 1e30);
     /// Steps until `time`; `onStep` (may be empty) is called after each and may return false.
     void AdvanceTo(double time, const std::function<bool()>& onStep = {});
     /// The water's wrench on each body in the last step (about its centre then).
     const std::vector<Wrench>& fluidWrenches() const { return fluid_; }
+    /// Wall-clock seconds spent on the bodies so far: their loads, their motion, their poses.
+    double bodySeconds() const { return bodySeconds_; }
 
   private:
     void UploadPoses();
@@ -36,6 +42,9 @@ class FluidCoupling {
     Simulation& sim_;
     RigidWorld& world_;
     std::vector<Wrench> fluid_;
+    double bodySeconds_ = 0.0;
+    std::vector<int32_t> bodyById_;  ///< by creation id: the world body, -1 for none
+    std::vector<Vec4> offsetById_;   ///< by creation id: the offset in its body's frame
 };
 
 /// A body's pose for the particle core: its centre, rotation, velocity and angular velocity.

@@ -3,6 +3,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 
 #include "src/rigid/mass_properties.h"
 
@@ -24,6 +27,30 @@ RigidBody::RigidBody(const std::vector<Eigen::Vector3d>& points, double spacing,
     for (const Eigen::Vector3d& x : points) {
         offsets_.push_back(toBody * (x - centre));
         radius_ = std::max(radius_, offsets_.back().norm());
+    }
+    // The surface: particles with fewer than 6 face neighbours (at one spacing, whatever the
+    // lattice's orientation), found through cells of one spacing.
+    std::map<std::array<long long, 3>, std::vector<uint32_t>> cells;
+    auto cell = [&](const Eigen::Vector3d& x) {
+        return std::array<long long, 3>{std::llround(std::floor(x.x() / spacing)),
+                                        std::llround(std::floor(x.y() / spacing)),
+                                        std::llround(std::floor(x.z() / spacing))};
+    };
+    for (size_t i = 0; i < points.size(); ++i) cells[cell(points[i])].push_back(uint32_t(i));
+    for (size_t i = 0; i < points.size(); ++i) {
+        const std::array<long long, 3> c = cell(points[i]);
+        int neighbours = 0;
+        for (long long a = -1; a <= 1; ++a)
+            for (long long b = -1; b <= 1; ++b)
+                for (long long e = -1; e <= 1; ++e) {
+                    const auto it = cells.find({c[0] + a, c[1] + b, c[2] + e});
+                    if (it == cells.end()) continue;
+                    for (uint32_t j : it->second) {
+                        const double r = (points[j] - points[i]).norm();
+                        neighbours += r > 0.5 * spacing && r < 1.2 * spacing ? 1 : 0;
+                    }
+                }
+        if (neighbours < 6) surface_.push_back(uint32_t(i));
     }
 }
 

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <vector>
 
 namespace strata {
@@ -28,6 +29,9 @@ class RigidBody {
     const std::vector<Eigen::Vector3d>& offsets() const { return offsets_; }
     /// Largest distance of a particle centre from the centre of mass (m).
     double radius() const { return radius_; }
+    /// The particles on the body's surface (fewer than 6 face neighbours on its lattice), in
+    /// order: only they can touch the ground while no contact is deeper than d / 2.
+    const std::vector<uint32_t>& surfaceParticles() const { return surface_; }
 
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
@@ -53,6 +57,7 @@ class RigidBody {
     double mass_ = 0.0, spacing_ = 0.0, radius_ = 0.0;
     Eigen::Vector3d moments_ = Eigen::Vector3d::Zero();
     std::vector<Eigen::Vector3d> offsets_;
+    std::vector<uint32_t> surface_;
 };
 
 }  // namespace strata

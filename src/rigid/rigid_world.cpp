@@ -12,6 +12,11 @@ RigidWorld::RigidWorld(std::unique_ptr<ContactSurface> ground, const Eigen::Vect
     if (!ground_) throw Error("rigid world", "no ground");
 }
 
+void RigidWorld::SetGround(std::unique_ptr<ContactSurface> ground) {
+    if (!ground) throw Error("rigid world", "no ground");
+    ground_ = std::move(ground);
+}
+
 size_t RigidWorld::Add(RigidBody body, const ContactParams& contact) {
     const double step = StableContactStep(contact, body.particleMass());
     ContactState state{std::vector<Eigen::Vector3d>(body.size(), Eigen::Vector3d::Zero())};
@@ -22,6 +27,10 @@ size_t RigidWorld::Add(RigidBody body, const ContactParams& contact) {
 void RigidWorld::Advance(double dt, const std::vector<Wrench>& external) {
     if (!external.empty() && external.size() != bodies_.size())
         throw Error("rigid world", "one external wrench per body, or none");
+    // Bodies do not touch each other: each is advanced whole by one thread, so the result does
+    // not depend on the thread count.
+    long substeps = 0;
+#pragma omp parallel for schedule(dynamic) reduction(+ : substeps) if (bodies_.size() > 1)
     for (size_t b = 0; b < bodies_.size(); ++b) {
         Entry& e = bodies_[b];
         for (double done = 0.0; done < dt;) {
@@ -38,9 +47,10 @@ void RigidWorld::Advance(double dt, const std::vector<Wrench>& external) {
             if (!external.empty()) w += external[b];
             StepRigidBody(e.body, w, h);
             done += h;
-            ++substeps_;
+            ++substeps;
         }
     }
+    substeps_ += substeps;
 }
 
 }  // namespace strata

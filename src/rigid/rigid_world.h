@@ -27,6 +27,9 @@ class RigidWorld {
     /// The deepest penetration of body b at any sub-step since it was added (m).
     double deepestPenetration(size_t b) const { return bodies_[b].deepest; }
     const ContactSurface& ground() const { return *ground_; }
+    /// Replaces the ground (the terrain as it is when more rock comes loose); the bodies keep
+    /// their state. Throws strata::Error for none.
+    void SetGround(std::unique_ptr<ContactSurface> ground);
     /// Sub-steps taken so far, over all bodies.
     long substeps() const { return substeps_; }
 

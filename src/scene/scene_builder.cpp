@@ -120,6 +120,8 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     if (!(config.sim.cfl > 0 && config.sim.cfl <= 1))
         throw UsageError("sim.cfl", "the CFL number must be in (0, 1]");
     if (!(config.sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
+    if (!(config.sim.rockDensity > 0) || std::isinf(config.sim.rockDensity))
+        throw UsageError("sim.rock_density", "must be a positive density in kg/m^3");
     if (!(config.sim.checkpointInterval >= 0) || std::isinf(config.sim.checkpointInterval))
         throw UsageError("sim.checkpoint_interval", "must be a finite number of seconds >= 0");
     ParsePressureSolver(config.sim.solver, "sim.solver");

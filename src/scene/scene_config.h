@@ -13,9 +13,10 @@ namespace strata {
 
 /// A built-in terrain, so presets run with no input file.
 struct TerrainGenerator {
-    std::string kind;     ///< "" (input file) | headland | sea-stacks | mesa | canyon | river-bed
-    double sizeX = 24.0;  ///< m
-    double sizeY = 16.0;  ///< m
+    /// "" (input file) | headland | sea-stacks | stack-arch | mesa | canyon | river-bed
+    std::string kind;
+    double sizeX = 24.0;     ///< m
+    double sizeY = 16.0;     ///< m
     double cellSize = 0.25;  ///< m
     double base = 1.0;       ///< seabed / valley floor height (m)
     double height = 8.0;     ///< land / feature top height (m)
@@ -92,6 +93,8 @@ struct SimSettings {
     std::string dissolutionModel = "surface";  ///< surface | paper
     double dissolutionRate = 0.3;              ///< surface model's Z (m/s)
     double faceFilterRadius = 0.0;  ///< surface model: radius of the face-velocity filter (m)
+    bool rigidBodies = true;      ///< rock cut loose moves as rigid bodies (src/erode/loose_rock.h)
+    double rockDensity = 2500.0;  ///< density of the rock's loose pieces (kg/m^3)
 };
 
 struct InputSettings {

@@ -60,6 +60,20 @@ double SeaStacks(const TerrainGenerator& g, double x, double y) {
     return h;
 }
 
+/// A stack arch: two round stacks of diameter `width` standing in the sea along y, joined at
+/// full height by a ridge of width `neck`. The waves cut through the ridge's waist first, which
+/// leaves an arch between the stacks; once they cut through both stacks' waists too, the arch
+/// stands on nothing and falls.
+double StackArch(const TerrainGenerator& g, double x, double y) {
+    const double cx = 0.5 * g.sizeX;
+    const double y1 = 0.3 * g.sizeY, y2 = 0.7 * g.sizeY;
+    double h = std::max(Plateau(std::hypot(x - cx, y - y1), 0.5 * g.width, 0.4, g.base, g.height),
+                        Plateau(std::hypot(x - cx, y - y2), 0.5 * g.width, 0.4, g.base, g.height));
+    if (y > y1 && y < y2)
+        h = std::max(h, Plateau(std::fabs(x - cx), 0.5 * g.neck, 0.4, g.base, g.height));
+    return h;
+}
+
 /// A mesa: a round flat-topped hill with steep sides in the middle of a flat floor.
 double Mesa(const TerrainGenerator& g, double x, double y) {
     const double r = std::hypot(x - 0.5 * g.sizeX, y - 0.5 * g.sizeY);
@@ -85,16 +99,14 @@ struct Kind {
     const char* name;
     Shape shape;
 };
-constexpr Kind kKinds[] = {{"headland", Headland},
-                           {"sea-stacks", SeaStacks},
-                           {"mesa", Mesa},
-                           {"canyon", Canyon},
-                           {"river-bed", RiverBed}};
+constexpr Kind kKinds[] = {{"headland", Headland},    {"sea-stacks", SeaStacks},
+                           {"stack-arch", StackArch}, {"mesa", Mesa},
+                           {"canyon", Canyon},        {"river-bed", RiverBed}};
 
 }  // namespace
 
 const char* const* TerrainGeneratorKinds() {
-    static const char* const names[] = {"headland", "sea-stacks", "mesa",
+    static const char* const names[] = {"headland", "sea-stacks", "stack-arch", "mesa",
                                         "canyon",   "river-bed",  nullptr};
     return names;
 }

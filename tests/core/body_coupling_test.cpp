@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cuda/sph_kernels.h"
+#include "src/common/error.h"
 #include "src/rigid/fluid_coupling.h"
 #include "src/validation/body_tank_scene.h"
 #include "tests/common/expect_error.h"
@@ -168,6 +169,58 @@ TEST(BodyCoupling, HeavyCubeSinksToTheFloorAndStays) {
     EXPECT_LT(landed, 1.0);
     EXPECT_LT(highestAfter, 0.25 * d);  // stays down
     EXPECT_LT(world.deepestPenetration(0), 0.5 * d);
+}
+
+/// Bodies may come later (rock cut loose during a run): a coupling made with no body runs the
+/// water alone, to the bit; a cube attached through Attach before the first step moves exactly
+/// as one attached by the constructor; and a second body attached after steps were taken
+/// leaves the first one's attachment whole (it goes on sinking) and starts moving itself.
+TEST(BodyCoupling, BodiesAttachedLaterMoveAsThoseAttachedAtTheStart) {
+    const BodyTankScene s =
+        MakeBodyTankScene(0.5f, 0.5f, 0.5f, 8,
+                          {Box{{0.0625f, 0.1875f, 0.1875f}, {0.1875f, 0.3125f, 0.3125f}},
+                           Box{{0.3125f, 0.1875f, 0.1875f}, {0.4375f, 0.3125f, 0.3125f}}},
+                          Backend::Cpu);
+    auto body = [&](size_t k) {
+        std::vector<Eigen::Vector3d> points;
+        for (uint32_t id : s.boxIds[k]) {
+            const Vec4& x = s.particles.pos[id];
+            points.emplace_back(x.x, x.y, x.z);
+        }
+        return RigidBody(points, s.spacing, 2500.0);
+    };
+    auto world = [] {
+        return RigidWorld(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
+    };
+    constexpr int kSteps = 40;
+    // The constructor's way, the first cube only.
+    RigidWorld w0 = world();
+    w0.Add(body(0), DesignContact(body(0), 1.0, 9.81, 0.6));
+    Simulation s0(s.config, s.particles);
+    FluidCoupling c0(s0, w0, {s.boxIds[0]});
+    for (int k = 0; k < kSteps; ++k) c0.Step();
+    // Attached later, before the first step.
+    RigidWorld w1 = world();
+    Simulation s1(s.config, s.particles);
+    FluidCoupling c1(s1, w1, {});
+    EXPECT_EQ(s1.bodyCount(), 0);
+    w1.Add(body(0), DesignContact(body(0), 1.0, 9.81, 0.6));
+    c1.Attach({s.boxIds[0]});
+    for (int k = 0; k < kSteps; ++k) c1.Step();
+    EXPECT_EQ(w1.body(0).centre, w0.body(0).centre);
+    EXPECT_EQ(s1.Snapshot().pos[s.boxIds[0][0]].z, s0.Snapshot().pos[s.boxIds[0][0]].z);
+    // A second body after kSteps steps: the first goes on as before.
+    const double zBefore = w1.body(0).centre.z();
+    w1.Add(body(1), DesignContact(body(1), 1.0, 9.81, 0.6));
+    c1.Attach({s.boxIds[1]});
+    EXPECT_EQ(s1.bodyCount(), 2);
+    EXPECT_THROW(c1.Attach({s.boxIds[1]}), Error);  // no new body in the world
+    for (int k = 0; k < kSteps; ++k) c1.Step();
+    EXPECT_LT(w1.body(0).centre.z(), zBefore);
+    EXPECT_LT(w1.body(1).centre.z(), body(1).centre.z() - 0.1 * s.spacing);
+    const HostParticles h = s1.Snapshot();
+    EXPECT_NEAR(h.pos[s.boxIds[1][0]].z, w1.body(1).ParticlePosition(0).z(),
+                1e-5);  // its particles follow it
 }
 
 /// The dissolution models measure the water against the body's material (SolidVelocityAt): a

@@ -83,12 +83,12 @@ TEST(Erode, EveryBuiltinPresetRuns) {
 TEST(DetachedRock, SummaryCountsTheBodiesAndTheirVolume) {
     RockComponents rock;
     rock.bodies = {{7, 8}, {40, 1}};
-    const DetachedRock d = DescribeDetachedRock(rock, 0.5);
+    const DetachedRock d = DescribeDetachedRock(rock, 0.5, "");
     EXPECT_EQ(d.pieces, 2);
     EXPECT_EQ(d.particles, 9);
     EXPECT_DOUBLE_EQ(d.volume, 9 * 0.125);
     EXPECT_NE(d.Summary().find("2 piece(s), 1.125 m^3"), std::string::npos) << d.Summary();
-    EXPECT_EQ(DescribeDetachedRock({}, 0.5).Summary(), "none");
+    EXPECT_EQ(DescribeDetachedRock({}, 0.5, "").Summary(), "none");
 }
 
 /// The README's demo, unchanged: the default coastal-arch preset on the CPU.

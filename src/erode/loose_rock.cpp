@@ -1,0 +1,178 @@
+// LooseRock: labelling the rock as it dissolves, the pieces cut loose into rigid bodies.
+#include "src/erode/loose_rock.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "cuda/rock_components.h"
+
+namespace strata {
+
+namespace {
+Eigen::Vector3d At(const Vec4& p) { return {p.x, p.y, p.z}; }
+
+/// Rock that is still there: solid, not dissolved.
+bool Solid(const HostParticles& p, size_t id) {
+    return KindOf(p.pos[id]) == int(ParticleKind::Solute) && p.dissolvedAt[id] < 0.0f;
+}
+}  // namespace
+
+std::string LooseBodiesText(const std::vector<LooseBody>& bodies, double end) {
+    std::vector<size_t> order(bodies.size());
+    for (size_t b = 0; b < order.size(); ++b) order[b] = b;
+    // The largest first, ties in the order they came loose.
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return bodies[a].particles > bodies[b].particles; });
+    constexpr size_t kListed = 20;
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    double volume = 0.0, fallen = 0.0;
+    for (const LooseBody& b : bodies) {
+        volume += b.volume;
+        fallen = std::max(fallen, b.start.z() - b.centre.z());
+    }
+    s.precision(3);
+    s << "rigid bodies: " << bodies.size() << " piece(s) moved, " << volume
+      << " m^3; the farthest fell " << fallen << " m\n";
+    for (size_t k = 0; k < std::min(order.size(), kListed); ++k) {
+        const LooseBody& b = bodies[order[k]];
+        const Eigen::Vector3d move = b.centre - b.start;
+        s.precision(3);
+        s << "  body " << order[k] + 1 << ": " << b.volume << " m^3 (" << b.particles
+          << " particles, " << b.remaining << " left), loose at t = " << b.releasedAt
+          << " s; centre (" << b.start.x() << ", " << b.start.y() << ", " << b.start.z() << ") -> ("
+          << b.centre.x() << ", " << b.centre.y() << ", " << b.centre.z() << ") m: fell "
+          << -move.z() << " m, moved " << move.head<2>().norm() << " m across, turned "
+          << b.rotation * 180.0 / M_PI << " deg; speed " << b.speed << " m/s, ";
+        if (b.restingSince < end - 1e-9)
+            s << "at rest since t = " << b.restingSince << " s\n";
+        else
+            s << "still moving\n";
+    }
+    if (order.size() > kListed) s << "  (" << order.size() - kListed << " smaller not listed)\n";
+    return s.str();
+}
+
+std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& L, const HostParticles& now,
+                                           const std::vector<int32_t>& bodyOf) {
+    std::vector<uint8_t> solid(size_t(L.nx) * L.ny * L.nz, 0);
+    for (int k = 0; k < L.nz; ++k)
+        for (int j = 0; j < L.ny; ++j)
+            for (int i = 0; i < L.nx; ++i) solid[L.Voxel(i, j, k)] = L.Rock(i, j, k) ? 1 : 0;
+    for (size_t id = 0; id < now.size() && id < L.voxelOfParticle.size(); ++id) {
+        const int v = L.voxelOfParticle[id];
+        if (v >= 0 && (!Solid(now, id) || (id < bodyOf.size() && bodyOf[id] >= 0)))
+            solid[size_t(v)] = 0;
+    }
+    return std::make_unique<VoxelGround>(L.nx, L.ny, L.nz, 0.0, 0.0, L.zLow, L.spacing,
+                                         std::move(solid));
+}
+
+LooseRock::LooseRock(Simulation& sim, const BuiltScene& scene, double density, double friction)
+    : sim_(sim),
+      scene_(scene),
+      density_(density),
+      friction_(friction),
+      world_(std::make_unique<FloorPlane>(scene.lattice.zLow),
+             Eigen::Vector3d(sim.config().sph.gravity.x, sim.config().sph.gravity.y,
+                             sim.config().sph.gravity.z)),
+      coupling_(sim, world_, {}),
+      bodyOf_(sim.totalCount(), -1) {}
+
+void LooseRock::Step(double timeLimit) {
+    coupling_.Step(timeLimit);
+    for (size_t b = 0; b < world_.size(); ++b) {
+        const RigidBody& body = world_.body(b);
+        const double fastest =
+            body.Velocity().norm() + body.AngularVelocity().norm() * body.radius();
+        if (fastest > kRestSpeed) movingAt_[b] = sim_.time();
+    }
+    // By the run's step count, so a run resumed from a checkpoint labels at the same steps.
+    if (sim_.stats().steps % kLabelEvery != 0 || !sim_.RockDissolvedSinceLabel()) return;
+    const auto start = std::chrono::steady_clock::now();
+    const RockComponentCounts counts = sim_.LabelRock();
+    // A piece comes loose only where the bodies grew in number (a body dissolving in two also
+    // adds one: then nothing is new); the ground changes whenever rock dissolved.
+    const bool more = counts.bodies > bodyLabels_;
+    bodyLabels_ = counts.bodies;
+    if (more || world_.size() > 0) Update(more);
+    labelSeconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void LooseRock::Update(bool newPieces) {
+    const HostParticles now = sim_.Snapshot();
+    // Pieces none of whose particles is a body's yet, in label order (deterministic).
+    std::map<uint32_t, std::vector<uint32_t>> pieces;
+    if (newPieces) {
+        const RockComponents rock = sim_.RockLabels();
+        for (size_t id = 0; id < rock.labelById.size(); ++id)
+            if (rock.labelById[id] < kTerrainLabel && bodyOf_[id] < 0 && Solid(now, id))
+                pieces[rock.labelById[id]].push_back(uint32_t(id));
+    }
+    int32_t next = int32_t(world_.size());
+    for (const auto& [label, ids] : pieces) {
+        for (uint32_t id : ids) bodyOf_[id] = next;
+        ++next;
+    }
+    std::unique_ptr<VoxelGround> ground = TerrainGround(scene_.lattice, now, bodyOf_);
+    const RockLattice& L = scene_.lattice;
+    double lowest = INFINITY;  // the lowest ground any piece could fall to
+    if (!pieces.empty())
+        for (int j = 0; j < L.ny; ++j)
+            for (int i = 0; i < L.nx; ++i)
+                lowest = std::min(lowest, ground->Height(L.X(i), L.Y(j)));
+    world_.SetGround(std::move(ground));
+    if (pieces.empty()) return;
+    const SphParams& sph = sim_.config().sph;
+    const double g =
+        std::sqrt(double(sph.gravity.x) * sph.gravity.x + double(sph.gravity.y) * sph.gravity.y +
+                  double(sph.gravity.z) * sph.gravity.z);
+    const double d = scene_.lattice.spacing;
+    std::vector<std::vector<uint32_t>> newIds;
+    for (const auto& [label, ids] : pieces) {
+        std::vector<Eigen::Vector3d> points;
+        points.reserve(ids.size());
+        for (uint32_t id : ids) points.push_back(At(now.pos[id]));
+        RigidBody body(points, d, density_);
+        // The fastest a piece lands at: a free fall from its bottom to the lowest ground, or the
+        // water's largest expected speed (c0 / 10), whichever is larger (DesignContact stops it
+        // within d / 4).
+        double bottom = INFINITY;
+        for (const Eigen::Vector3d& x : points) bottom = std::min(bottom, x.z() - 0.5 * d);
+        const double fall = std::sqrt(2.0 * g * std::max(bottom - lowest, d));
+        const double impact = std::max(fall, 0.1 * double(sph.soundSpeed));
+        const ContactParams contact = DesignContact(body, impact, g, friction_);
+        LooseBody record;
+        record.releasedAt = sim_.time();
+        record.particles = ids.size();
+        record.volume = double(ids.size()) * d * d * d;
+        record.start = body.centre;
+        released_.push_back(record);
+        startOrientation_.push_back(body.orientation);
+        movingAt_.push_back(sim_.time());
+        world_.Add(std::move(body), contact);
+        newIds.push_back(ids);
+    }
+    coupling_.Attach(newIds);
+}
+
+std::vector<LooseBody> LooseRock::Bodies(const HostParticles& now) const {
+    std::vector<LooseBody> out = released_;
+    for (size_t id = 0; id < bodyOf_.size() && id < now.size(); ++id)
+        if (bodyOf_[id] >= 0 && Solid(now, id)) ++out[size_t(bodyOf_[id])].remaining;
+    for (size_t b = 0; b < out.size(); ++b) {
+        const RigidBody& body = world_.body(b);
+        out[b].centre = body.centre;
+        out[b].rotation = body.orientation.angularDistance(startOrientation_[b]);
+        out[b].speed = body.Velocity().norm();
+        out[b].deepest = world_.deepestPenetration(b);
+        out[b].restingSince = movingAt_[b];
+    }
+    return out;
+}
+
+}  // namespace strata

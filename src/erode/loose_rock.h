@@ -1,0 +1,91 @@
+// LooseRock: rock an erode run cuts loose, moved as rigid bodies in its water (issue 16).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cuda/simulation.h"
+#include "src/rigid/contact_surface.h"
+#include "src/rigid/fluid_coupling.h"
+#include "src/rigid/rigid_world.h"
+#include "src/rigid/voxel_ground.h"
+#include "src/scene/scene_builder.h"
+
+namespace strata {
+
+/// Coulomb friction of a loose piece on the terrain: rock on rock (Byerlee 1978 gives 0.6-0.85
+/// for rough faces; rigid-fall's 0.6).
+constexpr double kRockFriction = 0.6;
+/// A body is at rest while none of its points moves faster than this (m/s).
+constexpr double kRestSpeed = 0.05;
+
+/// One piece of rock that came loose, as it ended.
+struct LooseBody {
+    double releasedAt = 0.0;                           ///< simulated time it came loose (s)
+    size_t particles = 0;                              ///< rock particles it came loose with
+    size_t remaining = 0;                              ///< of them, not dissolved since
+    double volume = 0.0;                               ///< their volume (m^3)
+    Eigen::Vector3d start = Eigen::Vector3d::Zero();   ///< centre of mass when it came loose
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< centre of mass now (local m)
+    double rotation = 0.0;                             ///< angle turned since (rad)
+    double speed = 0.0;                                ///< speed of its centre now (m/s)
+    /// Since when its every point has moved slower than kRestSpeed (s; the end of the run, or
+    /// later, when it is still moving).
+    double restingSince = 0.0;
+    double deepest = 0.0;  ///< deepest penetration into the ground at any sub-step (m)
+};
+
+/// The run summary's lines on the bodies: one per body (when it came loose, its volume, where
+/// it started and ended, how far it fell and turned, its speed at the end of the run at time
+/// `end` and since when it has been at rest), the largest 20 when there are more, and a total.
+std::string LooseBodiesText(const std::vector<LooseBody>& bodies, double end);
+
+/// The rock the loose pieces land on and lean against, as voxels of the rock lattice: every
+/// voxel below the terrain surface (sampled or not: rock out of the water's reach stays, still)
+/// but those whose particle dissolved or belongs to a body (`bodyOf` >= 0, by creation id).
+/// Beside the lattice and below it the VoxelGround is solid: no piece leaves the domain.
+std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& lattice, const HostParticles& now,
+                                           const std::vector<int32_t>& bodyOf);
+
+/// Couples an erode run's Simulation to a rigid world of the rock it cuts loose. Every
+/// kLabelEvery steps in which rock dissolved, the rock's components are labelled
+/// (Simulation::LabelRock); each piece joined to neither the fixed rock nor the walls that is
+/// not a body yet becomes one (density `density`, Coulomb friction `friction` on the ground),
+/// on TerrainGround, which is brought up to date at every such labelling while bodies exist. A
+/// body keeps the particles it came loose with and keeps dissolving; a body that dissolves in
+/// two stays one body.
+class LooseRock {
+  public:
+    static constexpr int kLabelEvery = 10;
+    /// `sim` was built from `scene`; both must outlive this.
+    LooseRock(Simulation& sim, const BuiltScene& scene, double density, double friction);
+    /// One water step, the bodies over the same dt, and the look for new pieces when due.
+    void Step(double timeLimit);
+    size_t bodyCount() const { return world_.size(); }
+    /// Every body as it is in `now` (the simulation's Snapshot), in the order they came loose.
+    std::vector<LooseBody> Bodies(const HostParticles& now) const;
+    /// Wall-clock seconds the bodies cost: their motion and coupling, and the labelling of the
+    /// rock with the ground's updates.
+    double bodySeconds() const { return coupling_.bodySeconds(); }
+    double labelSeconds() const { return labelSeconds_; }
+
+  private:
+    /// New pieces into bodies (`rock` just labelled), and the ground as it is now.
+    void Update(bool newPieces);
+
+    Simulation& sim_;
+    const BuiltScene& scene_;
+    double density_, friction_;
+    RigidWorld world_;
+    FluidCoupling coupling_;
+    std::vector<int32_t> bodyOf_;  ///< by creation id: the body of a particle, -1 for none
+    std::vector<LooseBody> released_;
+    std::vector<Eigen::Quaterniond> startOrientation_;
+    std::vector<double> movingAt_;  ///< per body: the last time it moved faster than kRestSpeed
+    int bodyLabels_ = 0;            ///< bodies the last labelling found
+    double labelSeconds_ = 0.0;
+};
+
+}  // namespace strata

@@ -1,0 +1,77 @@
+// VoxelGround: the summed sphere overlaps of a body particle with the rock voxels around it.
+#include "src/rigid/voxel_ground.h"
+
+#include <cmath>
+
+#include "src/common/error.h"
+
+namespace strata {
+
+VoxelGround::VoxelGround(int nx, int ny, int nz, double x0, double y0, double z0, double voxel,
+                         std::vector<uint8_t> solid)
+    : nx_(nx),
+      ny_(ny),
+      nz_(nz),
+      x0_(x0),
+      y0_(y0),
+      z0_(z0),
+      voxel_(voxel),
+      solid_(std::move(solid)) {
+    if (nx < 1 || ny < 1 || nz < 1 || !(voxel > 0.0))
+        throw Error("voxel ground", "needs at least one voxel of positive size");
+    if (solid_.size() != size_t(nx) * size_t(ny) * size_t(nz))
+        throw Error("voxel ground", "solid flags do not match the grid");
+    near_.assign(solid_.size(), 0);
+    for (int k = 0; k < nz_; ++k)
+        for (int j = 0; j < ny_; ++j)
+            for (int i = 0; i < nx_; ++i) {
+                bool any = false;
+                for (int c = k - 1; c <= k + 1 && !any; ++c)
+                    for (int b = j - 1; b <= j + 1 && !any; ++b)
+                        for (int a = i - 1; a <= i + 1 && !any; ++a) any = Solid(a, b, c);
+                near_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)] = any;
+            }
+}
+
+bool VoxelGround::Solid(int i, int j, int k) const {
+    if (i < 0 || j < 0 || i >= nx_ || j >= ny_ || k < 0) return true;  // the domain's sides, floor
+    if (k >= nz_) return false;
+    return solid_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)] != 0;
+}
+
+double VoxelGround::Height(double x, double y) const {
+    const int i = int(std::floor((x - x0_) / voxel_)), j = int(std::floor((y - y0_) / voxel_));
+    for (int k = nz_ - 1; k >= 0; --k)
+        if (Solid(i, j, k)) return z0_ + (k + 1) * voxel_;
+    return z0_;
+}
+
+GroundContact VoxelGround::Touch(const Eigen::Vector3d& x, double half) const {
+    const int i = int(std::floor((x.x() - x0_) / voxel_));
+    const int j = int(std::floor((x.y() - y0_) / voxel_));
+    const int k = int(std::floor((x.z() - z0_) / voxel_));
+    const bool inside = i >= 0 && j >= 0 && k >= 0 && i < nx_ && j < ny_ && k < nz_;
+    if (inside && !near_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)])
+        return {-1.0, Eigen::Vector3d::UnitZ()};
+    if (k >= nz_ + 1) return {-1.0, Eigen::Vector3d::UnitZ()};  // above everything
+    const double reach = half + 0.5 * voxel_;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int c = k - 1; c <= k + 1; ++c)
+        for (int b = j - 1; b <= j + 1; ++b)
+            for (int a = i - 1; a <= i + 1; ++a) {
+                if (!Solid(a, b, c)) continue;
+                const Eigen::Vector3d centre(x0_ + (a + 0.5) * voxel_, y0_ + (b + 0.5) * voxel_,
+                                             z0_ + (c + 0.5) * voxel_);
+                const Eigen::Vector3d r = x - centre;
+                const double distance = r.norm();
+                if (distance >= reach) continue;
+                // A particle at a voxel's very centre is pushed up, out of the rock.
+                sum += distance > 1e-12 ? (reach - distance) / distance * r
+                                        : Eigen::Vector3d(0.0, 0.0, reach);
+            }
+    const double depth = sum.norm();
+    if (!(depth > 0.0)) return {-1.0, Eigen::Vector3d::UnitZ()};
+    return {depth, sum / depth};
+}
+
+}  // namespace strata

@@ -1,0 +1,40 @@
+// VoxelGround: rock voxels a body rests on and leans against (overhangs, pillars, cliffs).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "src/rigid/contact_surface.h"
+
+namespace strata {
+
+/// Solid voxels of side `voxel` on a grid (x fastest; voxel (i, j, k) centred at origin +
+/// (i + 1/2, j + 1/2, k + 1/2) voxel). Beside the grid and below it everything is solid (the
+/// domain's sides and floor), above it nothing. A body particle touches the rock as a sphere of
+/// diameter d = 2 half touches each solid voxel's sphere of diameter `voxel`: with r_v the
+/// distance to voxel v's centre, overlap delta_v = half + voxel / 2 - r_v along the unit
+/// vector from v to the particle. The particle's contact is the sum s = sum_v delta_v n_v over
+/// the 27 voxels around it: penetration |s| along s / |s|. On a flat face of voxels the voxel
+/// below alone overlaps, so a particle on it rests as on a plane at the face; in a corner the
+/// ground pushes it out of the corner; against a wall, sideways.
+class VoxelGround final : public ContactSurface {
+  public:
+    /// Throws strata::Error for an empty grid, a non-positive voxel or a size mismatch.
+    VoxelGround(int nx, int ny, int nz, double x0, double y0, double z0, double voxel,
+                std::vector<uint8_t> solid);
+    /// The top of the highest solid voxel of the column holding (x, y) (the grid's bottom for
+    /// none; beside the grid, its top).
+    double Height(double x, double y) const override;
+    Eigen::Vector3d Normal(double, double) const override { return Eigen::Vector3d::UnitZ(); }
+    GroundContact Touch(const Eigen::Vector3d& x, double half) const override;
+    bool Solid(int i, int j, int k) const;
+
+  private:
+    int nx_, ny_, nz_;
+    double x0_, y0_, z0_, voxel_;
+    std::vector<uint8_t> solid_;
+    /// Per voxel: some voxel of its 3 x 3 x 3 block is solid (else nothing in it can touch).
+    std::vector<uint8_t> near_;
+};
+
+}  // namespace strata
