@@ -1,6 +1,7 @@
 #include "src/scene/river_corridor.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "src/common/error.h"
@@ -10,10 +11,31 @@ namespace strata {
 double RiverChannelWidth(double discharge) { return 4.0 * std::pow(discharge, 0.5); }
 double RiverChannelDepth(double discharge) { return 0.3 * std::pow(discharge, 0.4); }
 
+double RiverMeanSpeed(const RiverPath& path) {
+    return path.width > 0 && path.depth > 0 ? path.discharge / (path.width * path.depth) : 0.0;
+}
+
 namespace {
 
 double BankWidth(const RiverSettings& river, const RiverPath& path) {
     return river.bankWidth > 0 ? river.bankWidth : path.width;
+}
+
+/// The downstream direction (horizontal unit vector) at segment s of `path`: from the first
+/// point half a channel width upstream of its start to the first half a width downstream (D8
+/// steps turn by 45 degrees; a width smooths them), clamped to the path's ends.
+std::array<double, 2> DownstreamAt(const RiverPath& path, size_t s) {
+    const auto& p = path.points;
+    const double half = 0.5 * path.width;
+    auto away = [&](size_t k, size_t from) {
+        return std::hypot(p[k][0] - p[from][0], p[k][1] - p[from][1]) >= half;
+    };
+    size_t up = s, down = s + 1;
+    while (up > 0 && !away(up, s)) --up;
+    while (down + 1 < p.size() && !away(down, s + 1)) ++down;
+    const double ex = p[down][0] - p[up][0], ey = p[down][1] - p[up][1];
+    const double len = std::max(std::hypot(ex, ey), 1e-12);
+    return {ex / len, ey / len};
 }
 
 /// Marks the columns within reach of one segment a -> b of `path` (round ends, so the joints of
@@ -21,6 +43,8 @@ double BankWidth(const RiverSettings& river, const RiverPath& path) {
 /// start); `nearest` keeps, per column, the distance to the nearest channel segment seen so far.
 void MarkSegment(const RiverPath& path, size_t s, double bank, const ColumnGrid& g,
                  RiverCorridor& c, std::vector<float>& nearest) {
+    const std::array<double, 2> flow = DownstreamAt(path, s);
+    const double speed = RiverMeanSpeed(path);
     const auto& a = path.points[s];
     const auto& b = path.points[s + 1];
     const double half = 0.5 * path.width, reach = half + bank;
@@ -44,11 +68,26 @@ void MarkSegment(const RiverPath& path, size_t s, double bank, const ColumnGrid&
             const size_t e = g.Index(i, j);
             c.corridor[e] = 1;
             // No water behind a path's start: upstream of a source it would run back out.
-            const bool behindStart = s == 0 && len2 > 0 && (x - a[0]) * ex + (y - a[1]) * ey < 0;
+            const double along = (x - a[0]) * ex + (y - a[1]) * ey;
+            const bool behindStart = s == 0 && len2 > 0 && along < 0;
+            // Outside the channel: beyond its side, or behind its square start (the distance
+            // to the start's edge: back along the path, and across beyond the half width).
+            double outside = dist - half;
+            if (behindStart) {
+                const double len = std::sqrt(len2);
+                const double across = std::fabs((x - a[0]) * ey - (y - a[1]) * ex) / len;
+                outside = std::hypot(along / len, std::max(0.0, across - half));
+            }
+            const float surface = float(a[2] + t * (b[2] - a[2]) + path.depth);
+            if (float(outside) < c.banks.outside[e]) {
+                c.banks.outside[e] = float(outside);
+                c.banks.water[e] = surface;
+            }
             if (dist > half || behindStart || !(dist < nearest[e])) continue;
             nearest[e] = float(dist);
             c.channel[e] = 1;
-            c.waterTop[e] = float(a[2] + t * (b[2] - a[2]) + path.depth);
+            c.waterTop[e] = surface;
+            c.flow[e] = {float(speed * flow[0]), float(speed * flow[1])};
         }
 }
 
@@ -64,6 +103,9 @@ RiverCorridor RiverCorridorColumns(const RiverSettings& river, const ColumnGrid&
     c.channel.assign(n, 0);
     c.corridor.assign(n, 0);
     c.waterTop.assign(n, -1e30f);
+    c.flow.assign(n, {0.0f, 0.0f});
+    c.banks.outside.assign(n, 1e30f);
+    c.banks.water.assign(n, -1e30f);
     std::vector<float> nearest(n, 1e30f);
     for (const RiverPath& path : river.paths) {
         for (const auto& p : path.points) {

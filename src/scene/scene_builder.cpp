@@ -3,6 +3,7 @@
 #include "src/scene/scene_builder.h"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <deque>
@@ -51,6 +52,10 @@ struct Classified {
     std::vector<float> waterTop;
     double waterHigh = 0.0;
     bool river = false;  ///< water.fill = river
+    /// Per column: the top of a river's levee (RiverBanks::LeveeTop, two fluid spacings thick,
+    /// the splash height above the water beside it), -1e30 where none stands.
+    std::vector<float> leveeTop;
+    std::vector<std::array<float, 2>> flow;  ///< a river's starting velocity per column
 };
 
 /// Multi-source BFS from the open (non-rock) simulated voxels into the rock, `maxLevel` deep:
@@ -162,8 +167,15 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     L.reachable = std::move(w.reachable);
     c.waterTop = std::move(w.top);
     c.waterHigh = w.highest;
+    c.flow = std::move(w.flow);
     const double ceiling = w.highest + config.water.splashHeight;
     if (c.river) {
+        c.leveeTop.resize(L.surface.size());
+        for (size_t e = 0; e < L.surface.size(); ++e)
+            c.leveeTop[e] =
+                w.banks.LeveeShare(e, RiverLeveeThickness(config.sim.spacing), 0.0) > 0
+                    ? float(w.banks.LeveeTop(e, L.surface[e], config.water.splashHeight))
+                    : -1e30f;
         lo = 1e30;
         for (size_t e = 0; e < L.surface.size(); ++e)
             if (L.reachable[e]) lo = std::min(lo, double(L.surface[e]));
@@ -301,6 +313,38 @@ void SampleWater(const Classified& c, const FluidLattice& f, SampleOutput& out) 
                 out.e.fluid += 1;
                 if (!out.p) continue;
                 out.p->Add(x, ParticleKind::Fluid);
+                if (c.river) {  // a river starts running (RiverMeanSpeed)
+                    const std::array<float, 2>& v = c.flow[L.Column(ci, cj)];
+                    out.p->vel.back() = MakeVec4({v[0], v[1], 0.0f}, 0.0f);
+                }
+                out.voxelOf->push_back(-1);
+            }
+}
+
+/// The simulated box's top: simTopK rock-lattice layers above the lattice floor.
+double Ceiling(const RockLattice& L) { return L.zLow + L.simTopK * L.spacing; }
+
+/// A river's levees: wall particles on the fluid lattice's points of the levee columns, from
+/// the terrain ((df + ds) / 2 clear of rock, as SampleWater keeps water) up to the levee's top,
+/// so the channel holds water deeper than its natural banks (RiverBanks).
+void SampleLevees(const Classified& c, const FluidLattice& f, SampleOutput& out) {
+    const RockLattice& L = c.lattice;
+    const double df = f.df;
+    const double clearance = 0.5 * (df + L.spacing);
+    const int fz = int(std::floor((Ceiling(L) - L.zLow) / df));
+    for (int k = 0; k < fz; ++k)
+        for (int j = 0; j < f.fy; ++j)
+            for (int i = 0; i < f.fx; ++i) {
+                const Vec3 x{float((i + 0.5) * df), float((j + 0.5) * df),
+                             float(L.zLow + (k + 0.5) * df)};
+                const size_t col = L.Column(std::min(int(x.x / L.spacing), L.nx - 1),
+                                            std::min(int(x.y / L.spacing), L.ny - 1));
+                if (!(x.z < c.leveeTop[col]) || x.z < L.surface[col] ||
+                    !ClearOfRock(L, x, clearance))
+                    continue;
+                out.e.boundary += 1;
+                if (!out.p) continue;
+                out.p->Add(x, ParticleKind::Boundary);
                 out.voxelOf->push_back(-1);
             }
 }
@@ -347,9 +391,6 @@ PeriodicAxes PeriodicAxesOf(const SceneConfig& config) {
     a.y = config.forces.periodic && std::fabs(dir.y) > 0.5f;
     return a;
 }
-
-/// The simulated box's top: simTopK rock-lattice layers above the lattice floor.
-double Ceiling(const RockLattice& L) { return L.zLow + L.simTopK * L.spacing; }
 
 /// The simulated box: the fluid lattice's extent, from the lattice floor to the ceiling.
 Box SimulationDomain(const RockLattice& L, const FluidLattice& f) {
@@ -481,11 +522,14 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     SampleWater(c, f, o);
     const PeriodicAxes periodic = PeriodicAxesOf(config);
     const Box domain = SimulationDomain(L, f);
-    // A river has no walls: it leaves through its open faces, and its banks are rock.
-    if (c.river)
+    // A river has no box walls: it leaves through its open faces; its banks are rock, raised
+    // by levee walls where they lie below its water.
+    if (c.river) {
+        SampleLevees(c, f, o);
         SampleReserve(config, c, f.df, o);
-    else
+    } else {
         SampleWalls(c, f.df, domain, periodic, o);
+    }
     if (out) ConfigureEngine(out->sim, out->particles, config, L, f, domain, periodic);
     const size_t cells = EngineCells(L, f.df);
     e.bytes = EngineBytes(e.Total(), cells, ParsePressureSolver(config.sim.solver, "sim.solver"),

@@ -190,6 +190,7 @@ ScenePlanner::ScenePlanner(const SceneConfig& config, const TerrainProfile& prof
     wet_ = std::move(w.wet);
     waterTop_ = std::move(w.top);
     waterHigh_ = w.highest;
+    banks_ = std::move(w.banks);
     const std::vector<uint8_t> reachable = std::move(w.reachable);
     // The lowest terrain sampled: a river's lowest corridor column (below), else as Classify.
     exposedLow_ = river_ ? 1e30 : std::min(t.lo, config.water.level);
@@ -251,7 +252,7 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     // rock centres (ds / 2 below the surface), so the lowest sits ~d / 2 above a flat bed.
     const int fluidLayers = std::max(0, int(std::floor((waterHigh_ - zLow) / d)));
     const double fluidTop = zLow + fluidLayers * d;
-    double solute = 0, kept = 0, fluid = 0;
+    double solute = 0, kept = 0, fluid = 0, levees = 0;
     const LowestNear nearSolute(t, exposedHeight_, erodeVoxels * ds),
         nearShell(t, exposedHeight_, (erodeVoxels + 2) * ds), nearFixed(t, exposedHeight_, 2 * ds);
     for (size_t e = 0; e < t.height.size(); ++e) {
@@ -264,8 +265,15 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
         kept += columns *
                 (KeptVoxels(nearShell.At(t, e), erodeVoxels + 2, ds, erodibleBottom, top, slabTop) +
                  KeptVoxels(nearFixed.At(t, e), 2, ds, zLow, std::min(top, fixed), slabTop));
+        const double clearance = 0.5 * d * std::sqrt(1.0 + g * g);
+        if (river_) {  // a levee's wall from the terrain's clearance to its top, as SampleLevees
+            const double share =
+                banks_.LeveeShare(e, RiverLeveeThickness(d), std::min(t.stepX, t.stepY));
+            const double top = std::min(slabTop, banks_.LeveeTop(e, s, c.water.splashHeight));
+            levees += share * t.area[e] / (d * d) *
+                      std::max(0.0, top - std::max(zLow, s + clearance)) / d;
+        }
         if (wet_[e]) {
-            const double clearance = 0.5 * d * std::sqrt(1.0 + g * g);
             fluid += t.area[e] / (d * d) *
                      std::max(0.0, std::min(fluidTop, double(waterTop_[e])) -
                                        std::max(zLow, s + clearance)) /
@@ -276,13 +284,16 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     p.counts.shell = size_t(std::max(0.0, kept - solute));
     p.counts.fluid = size_t(fluid);
     const double sizeX = double(p.columnsX) * ds, sizeY = double(p.columnsY) * ds;
-    // A river has no walls (it leaves through its open faces) but a reserve for its inflows.
-    if (river_)
+    // A river has no box walls (it leaves through its open faces), but levees and a reserve
+    // for its inflows.
+    if (river_) {
+        p.counts.boundary = size_t(levees);
         p.counts.reserve = RiverReserveParticles(
             RiverInflows(c.water.river, d, c.sim.dissolution ? c.sim.duration : 0.0));
-    else
+    } else {
         p.counts.boundary =
             size_t(WallCount(WaterReachBelowSurface(erodeVoxels, ds, d), zLow, slabTop, d));
+    }
     // The core's dense cell grid, as Sample sizes it.
     const double h = 2.0 * d;
     const double cells =

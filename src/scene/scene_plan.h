@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cuda/platform.h"
+#include "src/scene/river_corridor.h"
 #include "src/scene/scene_builder.h"
 #include "src/scene/scene_config.h"
 #include "src/scene/terrain_profile.h"
@@ -88,6 +89,7 @@ class ScenePlanner {
     /// 1e30: rock is kept only within reach of these surfaces
     std::vector<float> exposedHeight_;
     std::vector<float> waterTop_;  ///< per wet entry: the water's surface (level or river)
+    RiverBanks banks_;             ///< a river's banks, where its levees stand
     double waterHigh_ = 0.0;       ///< the highest water surface (m)
     double exposedLow_ = 0.0;      ///< the lowest terrain the scene samples (m)
     bool river_ = false;           ///< water.fill = river: corridor only, no walls, a reserve

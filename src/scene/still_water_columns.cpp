@@ -71,6 +71,8 @@ WaterColumns SceneWaterColumns(const SceneConfig& config, const std::vector<floa
         w.reachable = std::move(r.corridor);
         w.top = std::move(r.waterTop);
         w.highest = r.highestWater;
+        w.banks = std::move(r.banks);
+        w.flow = std::move(r.flow);
         return w;
     }
     w.wet = StillWaterColumns(heights, grid.nx, grid.ny, config.water, lakeSeed);

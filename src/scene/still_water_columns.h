@@ -1,6 +1,7 @@
 // Which columns of a height grid lie under still water: water.fill's rule on the scene's grid.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -38,9 +39,12 @@ struct WaterColumns {
     std::vector<uint8_t> reachable;  ///< columns water can reach: rock is sampled beside them
     std::vector<float> top;          ///< per column: the water's surface (m)
     double highest = 0.0;            ///< the highest water surface (m)
+    RiverBanks banks;                ///< a river's banks, for its levees (else empty)
+    std::vector<std::array<float, 2>> flow;  ///< a river's starting velocity (else empty)
 };
 
-/// water.fill = river: the channel up to its surface and the corridor (RiverCorridorColumns);
+/// water.fill = river: the channel up to its surface, the corridor and its banks
+/// (RiverCorridorColumns);
 /// otherwise still water to water.level (StillWaterColumns) and the columns it reaches below
 /// level + splash height (WaterReachableColumns). `grid` places the columns in metres (the
 /// river's paths are), `lakeSeed` is the grid column of water.lakeXY.

@@ -35,15 +35,17 @@ TEST(CliInfo, FitsTheDefaultPresetToARealDemsRelief) {
 TEST(CliInfo, PlansARiverDownTheMainStreamOfTheWholeTile) {
     const RunResult r = RunStrata("info '" STRATA_TERRAINS_DIR
                                   "/jacksboro_fault_tn_srtm3.tif' --preset river-bed "
-                                  "--set water.fill=river --set water.river_width=1500 "
+                                  "--set water.fill=river --set water.river_width=400 "
                                   "--set water.river_depth=300 --set water.river_discharge=1e7 "
-                                  "--set water.river_bank_width=300 --set sim.erosion_depth=150 "
+                                  "--set water.river_bank_width=150 --set sim.erosion_depth=150 "
                                   "--set water.splash_height=100 --set sim.duration=120 "
                                   "--set sim.max_particles=100000");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("river: 1 source (the main river's head"), std::string::npos)
         << r.output;
-    EXPECT_NE(r.output.find("0 wall particles, 2793 river reserve"), std::string::npos) << r.output;
+    // Levees along the banks lower than the water (RiverBanks), and the inflow's reserve.
+    EXPECT_NE(r.output.find("9419 wall particles, 5700 river reserve"), std::string::npos)
+        << r.output;
     EXPECT_EQ(r.output.find("plan: refused"), std::string::npos) << r.output;
 }
 

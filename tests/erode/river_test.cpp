@@ -92,6 +92,49 @@ TEST(RiverCorridor, ChannelWithinHalfTheWidthBanksBeyondWaterOnTheBed) {
     EXPECT_THROW(RiverCorridorColumns(RiverSettings{}, g), UsageError);
 }
 
+// The banks: how far each corridor column lies outside the channel (beside it, or behind its
+// square start) and the water beside it; the levee stands in the band along the channel's edge
+// where the bank is lower than that water + the freeboard; the channel's water starts running
+// downstream at Q / (w d).
+TEST(RiverCorridor, BanksGiveTheLeveeItsBandAndTopAndTheWaterItsFlow) {
+    RiverSettings r;
+    r.bankWidth = 2.0;
+    RiverPath p;
+    p.points = {{2.0, 5.0, 10.0}, {20.0, 5.0, 8.2}};
+    p.width = 4.0;
+    p.depth = 1.5;
+    p.discharge = 12.0;
+    r.paths = {p};
+    const ColumnGrid g{26, 12, 0.5, 0.5, 1.0, 1.0};
+    const RiverCorridor c = RiverCorridorColumns(r, g);
+    const RiverBanks& b = c.banks;
+    const double water = 10.0 - 1.8 * (10.5 - 2.0) / 18.0 + 1.5;  // at x = 10.5
+    for (int j = 0; j < 12; ++j) {
+        const size_t e = g.Index(10, j);
+        const double dy = std::fabs(j + 0.5 - 5.0);
+        if (dy > 4.0) {
+            EXPECT_FALSE(b.outside[e] < 1e30f) << j;  // outside the corridor
+            EXPECT_EQ(b.LeveeTop(e, 0.0, 1.0), -1e30) << j;
+            continue;
+        }
+        EXPECT_NEAR(b.outside[e], dy - 2.0, 1e-5) << j;
+        EXPECT_NEAR(b.water[e], water, 1e-5) << j;
+        EXPECT_EQ(b.LeveeShare(e, 1.0, 0.0), dy > 2.0 && dy <= 3.0 ? 1.0 : 0.0) << j;
+        // The channel's water: RiverMeanSpeed = 12 / (4 x 1.5) = 2 m/s along +x.
+        EXPECT_FLOAT_EQ(c.flow[e][0], dy <= 2.0 ? 2.0f : 0.0f) << j;
+        EXPECT_FLOAT_EQ(c.flow[e][1], 0.0f) << j;
+    }
+    // 0.5 m behind the start, on the path's line: 0.5 m outside the channel's square end.
+    EXPECT_NEAR(b.outside[g.Index(1, 5)], 0.5, 1e-5);
+    // A planner's entry 1 m across centred 0.5 m outside: half of it lies in a 0.5 m band.
+    EXPECT_NEAR(b.LeveeShare(g.Index(10, 7), 0.5, 1.0), 0.5, 1e-9);
+    // The levee rises 1 m (the freeboard) above the water where the bank lies below that.
+    const size_t bank = g.Index(10, 7);
+    EXPECT_NEAR(b.LeveeTop(bank, water - 0.3, 1.0), water + 1.0, 1e-5);
+    EXPECT_NEAR(b.LeveeTop(bank, water + 0.9, 1.0), water + 1.0, 1e-5);
+    EXPECT_EQ(b.LeveeTop(bank, water + 1.1, 1.0), -1e30);  // a bank high enough: no levee
+}
+
 TEST(RiverCorridor, InflowsEmitTheDischargeLayerByLayer) {
     RiverSettings r;
     RiverPath p;
@@ -213,12 +256,15 @@ TEST(River, PlanEstimatesTheBuiltCountsRegressionGuard) {
                 exact.fluid, e.solute + e.shell, exact.solute + exact.shell, e.reserve,
                 exact.reserve, e.boundary, exact.boundary);
     EXPECT_EQ(e.reserve, exact.reserve);  // the same inflows, counted exactly
-    EXPECT_EQ(exact.boundary, 0u);        // no walls: the river leaves through open faces
-    EXPECT_EQ(e.boundary, 0u);
+    // No box walls (the river leaves through open faces), only the levees along the valley's
+    // low banks (LeveesWallTheChannelWhereItsBanksAreLow).
+    EXPECT_GT(exact.boundary, 0u);
     // A guard, not the 15 % the planner meets on the built-in presets: the corridor is laid on
     // the input's 1 m cells here but on the 0.4 m lattice in the builder, and the water in the
-    // valley's V is a few particles thick (measured: fluid -30 %, rock +26 %, total +21 %).
+    // valley's V is a few particles thick (measured: fluid -28 %, rock +25 %, levee walls -38 %
+    // (an entry's terrain at its centre, not across the 0.8 m band), total +19 %).
     auto relative = [](double a, double b) { return std::fabs(a - b) / b; };
+    EXPECT_LT(relative(double(e.boundary), double(exact.boundary)), 0.45);
     EXPECT_LT(relative(double(e.fluid), double(exact.fluid)), 0.35);
     EXPECT_LT(relative(double(e.solute + e.shell), double(exact.solute + exact.shell)), 0.35);
     EXPECT_LT(relative(double(e.Total()), double(exact.Total())), 0.35);
@@ -245,6 +291,45 @@ TEST(River, OnlyTheCorridorIsSampled) {
     }
     EXPECT_GT(s.counts.fluid, 0u);
     EXPECT_EQ(s.particles.Count(ParticleKind::Reserve), s.counts.reserve);
+}
+
+// The valley's sides rise 0.5 m a row, so its banks 2 m off the floor stand 1 m over it,
+// below the 1.2 m deep water: levees wall the channel there, two fluid spacings (0.8 m) thick
+// along its edge, up to the splash height (0.5 m) over the water beside them.
+TEST(River, LeveesWallTheChannelWhereItsBanksAreLow) {
+    SceneConfig c = ValleyRiver();
+    const Heightfield terrain = Valley();
+    ResolveRiver(c, terrain);
+    const BuiltScene s = BuildScene(c, terrain, Backend::Cpu);
+    const RiverPath& path = c.water.river.paths.at(0);
+    const double floorY = kRows - 1 - kFloorRow, d = c.sim.spacing;
+    size_t north = 0, south = 0;
+    for (size_t i = 0; i < s.particles.size(); ++i) {
+        if (KindOf(s.particles.pos[i]) != int(ParticleKind::Boundary)) continue;
+        const Vec4 x = s.particles.pos[i];
+        const double off = DistanceToPath(path, x.x, x.y);
+        // Outside the channel: beside it, or behind its square start (closing it upstream).
+        const auto& a = path.points[0];
+        const auto& b = path.points[1];
+        const bool behind = (x.x - a[0]) * (b[0] - a[0]) + (x.y - a[1]) * (b[1] - a[1]) < 0;
+        EXPECT_TRUE(off > 2.0 - 1e-4 || behind) << i << " " << off;
+        EXPECT_LE(off, 2.0 + 2 * d + 0.5 * d * std::sqrt(2.0) + 1e-4) << i;  // within the band
+        // Below the top: the highest water (the head's bed + 1.2 m) + the splash height.
+        EXPECT_LT(x.z, path.points.front()[2] + 1.2 + 0.5) << i;
+        (x.y > floorY ? north : south) += 1;
+    }
+    EXPECT_GT(north, 0u);
+    EXPECT_EQ(north, south);  // the valley is symmetric about its floor
+    EXPECT_EQ(s.counts.boundary, north + south);
+    // The water starts running down the valley at Q / (w d) = 6 / (4 x 1.2) = 1.25 m/s.
+    size_t fluid = 0;
+    for (size_t i = 0; i < s.particles.size(); ++i) {
+        if (KindOf(s.particles.pos[i]) != int(ParticleKind::Fluid)) continue;
+        ++fluid;
+        EXPECT_NEAR(std::hypot(s.particles.vel[i].x, s.particles.vel[i].y), 1.25, 1e-5) << i;
+        EXPECT_GT(s.particles.vel[i].x, 0.8f) << i;  // downstream: east
+    }
+    EXPECT_GT(fluid, 0u);
 }
 
 // A short CPU run: the inflow emits the discharge layer by layer, the open outflow drains water
