@@ -92,7 +92,7 @@ class ScenePlanner {
     RiverBanks banks_;             ///< a river's banks, where its levees stand
     double waterHigh_ = 0.0;       ///< the highest water surface (m)
     double exposedLow_ = 0.0;      ///< the lowest terrain the scene samples (m)
-    bool river_ = false;           ///< water.fill = river: corridor only, no walls, a reserve
+    bool river_ = false;  ///< water.fill = river: corridor only, levees, no box walls, a reserve
     double wetArea_ = 0.0, meanWaterDepth_ = 0.0;
 };
 
