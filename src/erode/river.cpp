@@ -178,15 +178,16 @@ void MeasureErosionAlongPath(RiverReport& report, const ErodedSurface& eroded,
                              const RiverSettings& river, double radius) {
     report.nearPathRadius = radius;
     report.erodedColumns = report.erodedNearPath = 0;
-    const double r2 = radius * radius;
+    report.erodedByCells = {};
+    const double cell = radius / 3.0;
     for (int j = 0; j < eroded.ny; ++j)
         for (int i = 0; i < eroded.nx; ++i) {
             if (!(eroded.dissolvedThickness[size_t(j) * eroded.nx + i] > 0)) continue;
             ++report.erodedColumns;
             const double x = (i + 0.5) * eroded.spacing, y = (j + 0.5) * eroded.spacing;
-            bool near = false;
+            double nearest2 = 1e300;
             for (const RiverPath& path : river.paths)
-                for (size_t s = 0; s + 1 < path.points.size() && !near; ++s) {
+                for (size_t s = 0; s + 1 < path.points.size(); ++s) {
                     const auto& a = path.points[s];
                     const auto& b = path.points[s + 1];
                     const double ex = b[0] - a[0], ey = b[1] - a[1], len2 = ex * ex + ey * ey;
@@ -194,9 +195,12 @@ void MeasureErosionAlongPath(RiverReport& report, const ErodedSurface& eroded,
                         len2 > 0 ? std::clamp(((x - a[0]) * ex + (y - a[1]) * ey) / len2, 0.0, 1.0)
                                  : 0.0;
                     const double dx = x - a[0] - t * ex, dy = y - a[1] - t * ey;
-                    near = dx * dx + dy * dy <= r2;
+                    nearest2 = std::min(nearest2, dx * dx + dy * dy);
                 }
-            report.erodedNearPath += near;
+            report.erodedNearPath += nearest2 <= radius * radius;
+            size_t bin = 0;
+            while (bin < 3 && nearest2 > (bin + 1) * (bin + 1) * cell * cell) ++bin;
+            ++report.erodedByCells[bin];
         }
 }
 
@@ -214,7 +218,8 @@ std::string RiverReport::Text() const {
       << " m (3 input cells) of the D8 path";
     if (erodedColumns > 0)
         s << " (" << FormatNumber(100.0 * double(erodedNearPath) / double(erodedColumns), 4)
-          << " %)";
+          << " %); within 1, 2, 3 cells and beyond: " << erodedByCells[0] << ", "
+          << erodedByCells[1] << ", " << erodedByCells[2] << ", " << erodedByCells[3];
     return s.str();
 }
 

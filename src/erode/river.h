@@ -2,6 +2,7 @@
 // the local-metre paths the scene builder and planner lay the channel along.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "cuda/particles.h"
@@ -34,7 +35,10 @@ struct RiverReport {
     size_t erodedColumns = 0;     ///< rock lattice columns where rock dissolved
     size_t erodedNearPath = 0;    ///< of them, within nearPathRadius of a D8 path
     double nearPathRadius = 0.0;  ///< m: 3 input cells (the issue's target: >= 90 % within)
-    std::string Text() const;     ///< two lines for the run summary
+    /// Eroded columns by distance from the path: within 1, 2, 3 thirds of nearPathRadius (input
+    /// cells), and beyond: where the erosion off the path lies.
+    std::array<size_t, 4> erodedByCells{};
+    std::string Text() const;  ///< two lines for the run summary
 };
 
 /// The balance of `final` (the simulation's end state) against the scene's counts at the start
@@ -42,8 +46,9 @@ struct RiverReport {
 RiverReport MeasureRiverBalance(const HostParticles& final, size_t initialFluid, size_t reserve,
                                 double spacing);
 
-/// Fills report.erodedColumns and erodedNearPath: the columns of `eroded` with dissolved rock,
-/// and those whose centre lies within `radius` m of a path of `river`.
+/// Fills report.erodedColumns, erodedNearPath and erodedByCells: the columns of `eroded` with
+/// dissolved rock, those whose centre lies within `radius` m of a path of `river`, and all of
+/// them by distance in thirds of `radius`.
 void MeasureErosionAlongPath(RiverReport& report, const ErodedSurface& eroded,
                              const RiverSettings& river, double radius);
 

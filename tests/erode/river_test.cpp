@@ -223,6 +223,10 @@ TEST(River, ErosionAlongThePathIsCountedByColumn) {
     MeasureErosionAlongPath(report, e, r, 3.0);
     EXPECT_EQ(report.erodedColumns, 3u);
     EXPECT_EQ(report.erodedNearPath, 2u);
+    // By input cell (a third of the radius, 1 m): 0.5 m, 2.5 m and 4.5 m off the path.
+    EXPECT_EQ(report.erodedByCells, (std::array<size_t, 4>{1, 0, 1, 1}));
+    EXPECT_NE(report.Text().find("within 1, 2, 3 cells and beyond: 1, 0, 1, 1"), std::string::npos)
+        << report.Text();
 }
 
 TEST(River, RefusesBadSettingsNamingTheKey) {
