@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A second device call (session 14): the rigid-body presets on CUDA (arch-collapse for 20 s and
-# whole, toppling-stack at 0.2 m), coastal-arch at 0.1 m (the convergence reference), then the
+# A second device call (session 14): the rigid-body presets on CUDA (arch-collapse, toppling-stack
+# at 0.2 m), coastal-arch at 0.1 m (the convergence reference), then the
 # speed-against-error sweep (bench/gpu_sweep.sh) with the time left; its CSV/Markdown go to $OUT.
 set -uo pipefail
 deadline=${STRATA_GPU_DEADLINE:-540}
@@ -8,14 +8,11 @@ source "$(dirname "$0")/gpu_build.sh"
 build_core_gpu /tmp/strata-gpu-logs strata strata_sweep
 S=./build-gpu/strata
 summary() { grep -vE "^wrote|^strata:"; }
-log arch-collapse 20 s
-within 60 /usr/bin/time -f "wall %e s" $S -q erode --preset arch-collapse --device cuda \
-  --set sim.duration=20 /tmp/ac20 2>&1 | summary
 log arch-collapse
-within 150 /usr/bin/time -f "wall %e s" $S -q erode --preset arch-collapse --device cuda /tmp/ac 2>&1 |
+within 90 /usr/bin/time -f "wall %e s" $S -q erode --preset arch-collapse --device cuda /tmp/ac 2>&1 |
   summary
 log toppling-stack 0.2 m
-within 60 /usr/bin/time -f "wall %e s" $S -q erode --preset toppling-stack --device cuda \
+within 50 /usr/bin/time -f "wall %e s" $S -q erode --preset toppling-stack --device cuda \
   --set sim.spacing=0.2 /tmp/ts 2>&1 | summary
 log coastal-arch 0.1 m
 within 40 /usr/bin/time -f "wall %e s" $S -q erode --preset coastal-arch --device cuda \

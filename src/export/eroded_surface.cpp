@@ -68,9 +68,10 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
             const size_t col = L.Column(i, j);
             const float s = L.surface[col];
             if (L.closed[col]) continue;  // nodata: stays nodata, its closure is not terrain
-            int top = -1;
+            int top = -1, surfaceVoxel = -1;
             for (int k = 0; k < L.nz; ++k) {
                 const size_t v = L.Voxel(i, j, k);
+                if (L.Rock(i, j, k)) surfaceVoxel = k;
                 bool solid = deposit[v] >= 0;
                 if (L.Rock(i, j, k) && fate[v] == kDissolved) {
                     e.dissolvedThickness[col] += float(L.spacing);
@@ -83,11 +84,11 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
                 g.solid[g.Index(i + 1, j + 1, k + 1)] = 1;
                 top = k;
             }
-            // The column's top voxel holds the surface; if its rock went, the surface drops to
-            // the top of the highest rock voxel left; rock come to rest above it raises it.
-            const int surfaceVoxel = int(std::floor((s - L.zLow) / L.spacing));
-            const bool loweredTop = surfaceVoxel >= 0 && surfaceVoxel < L.nz &&
-                                    fate[L.Voxel(i, j, surfaceVoxel)] != kInPlace;
+            // The column's highest rock voxel (its centre below the surface) holds the surface;
+            // if its rock went, the surface drops to the top of the highest rock voxel left;
+            // rock come to rest above it raises it.
+            const bool loweredTop =
+                surfaceVoxel >= 0 && fate[L.Voxel(i, j, surfaceVoxel)] != kInPlace;
             const double newTop = top >= 0 ? L.zLow + (top + 1) * L.spacing : L.zLow;
             const bool raised = top > surfaceVoxel;
             if (raised)
