@@ -6,22 +6,19 @@
 
 namespace strata {
 
-ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles& final) {
-    const RockLattice& L = scene.lattice;
-    const StrataModel& strata = scene.strata;
-    ErodedSurface e;
-    e.nx = L.nx;
-    e.ny = L.ny;
-    e.spacing = L.spacing;
-    const size_t columns = size_t(L.nx) * L.ny;
-    const size_t voxels = columns * size_t(L.nz);
-    // Per voxel: what became of the rock sampled there, and the layer of moved rock in it now.
-    enum : uint8_t { kInPlace = 0, kDissolved = 1, kMovedAway = 2 };
-    std::vector<uint8_t> fate(voxels, kInPlace);
-    std::vector<int32_t> deposit(voxels, -1);
-    e.layers.resize(size_t(strata.count()));
-    for (int i = 0; i < strata.count(); ++i)
-        e.layers[size_t(i)].name = strata.layers()[size_t(i)].name;
+namespace {
+
+/// What became of the rock sampled in each voxel, and the layer of moved rock lying in it now.
+enum : uint8_t { kInPlace = 0, kDissolved = 1, kMovedAway = 2 };
+struct VoxelFates {
+    std::vector<uint8_t> fate;     ///< per lattice voxel: kInPlace, kDissolved or kMovedAway
+    std::vector<int32_t> deposit;  ///< per lattice voxel: layer of moved rock in it, -1 none
+};
+
+/// Reads each rock particle's fate into `fates` and the layer tallies and counts into `e`.
+VoxelFates ReadFates(const RockLattice& L, const HostParticles& final, ErodedSurface& e) {
+    const size_t voxels = size_t(L.nx) * L.ny * size_t(L.nz);
+    VoxelFates f{std::vector<uint8_t>(voxels, kInPlace), std::vector<int32_t>(voxels, -1)};
     const double cell = L.spacing * L.spacing * L.spacing;
     for (size_t n = 0; n < final.size(); ++n) {
         const int voxel = L.voxelOfParticle[final.id[n]];
@@ -29,7 +26,7 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
         const int layer = final.layer[n];
         if (final.activation[n] < 3e38f) e.layers[size_t(layer)].sampledVolume += cell;
         if (final.dissolvedAt[n] >= 0.0f) {
-            fate[size_t(voxel)] = kDissolved;
+            f.fate[size_t(voxel)] = kDissolved;
             e.layers[size_t(layer)].dissolvedVolume += cell;
             ++e.dissolvedParticles;
             continue;
@@ -39,15 +36,34 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
         const Vec4& x = final.pos[n];
         const double dx = x.x - L.X(vi), dy = x.y - L.Y(vj), dz = x.z - L.Z(vk);
         if (dx * dx + dy * dy + dz * dz <= 0.0625 * L.spacing * L.spacing) continue;
-        fate[size_t(voxel)] = kMovedAway;
+        f.fate[size_t(voxel)] = kMovedAway;
         ++e.movedParticles;
         const int i = int(std::floor(x.x / L.spacing)), j = int(std::floor(x.y / L.spacing));
         const int k = int(std::floor((x.z - L.zLow) / L.spacing));
         if (i < 0 || j < 0 || k < 0 || i >= L.nx || j >= L.ny || k >= L.nz)
             ++e.movedOutside;
         else
-            deposit[L.Voxel(i, j, k)] = layer;
+            f.deposit[L.Voxel(i, j, k)] = layer;
     }
+    return f;
+}
+
+}  // namespace
+
+ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles& final) {
+    const RockLattice& L = scene.lattice;
+    const StrataModel& strata = scene.strata;
+    ErodedSurface e;
+    e.nx = L.nx;
+    e.ny = L.ny;
+    e.spacing = L.spacing;
+    const size_t columns = size_t(L.nx) * L.ny;
+    e.layers.resize(size_t(strata.count()));
+    for (int i = 0; i < strata.count(); ++i)
+        e.layers[size_t(i)].name = strata.layers()[size_t(i)].name;
+    const VoxelFates fates = ReadFates(L, final, e);
+    const std::vector<uint8_t>& fate = fates.fate;
+    const std::vector<int32_t>& deposit = fates.deposit;
     e.surfaceLowering.assign(columns, 0.0f);
     e.dissolvedThickness.assign(columns, 0.0f);
     e.exposedLayer.assign(columns, NAN);
