@@ -61,7 +61,6 @@ struct ErodeSummary {
     ArchReport arch;
     DetachedRock detached;             ///< rock cut loose by the erosion, as it ended
     std::vector<LooseBody> bodies;     ///< the loose pieces that moved (sim.rigid_bodies)
-    std::string bodiesOff;             ///< why loose rock did not move (empty: it could)
     double bodySeconds = 0.0;          ///< wall s of the bodies' motion and coupling
     double labelSeconds = 0.0;         ///< wall s of labelling the rock as it dissolved
     RiverReport river;                 ///< water.fill = river: the volume balance

@@ -28,19 +28,17 @@ double StableContactStep(const ContactParams& c, double particleMass) {
     return 0.5 * 2.0 * (std::sqrt(zeta * zeta + 1.0) - zeta) / omega;
 }
 
-namespace {
-/// The contact of surface particles [first, last) of `body`: their wrench, their springs
-/// advanced, and what they saw.
-Wrench ContactOf(const RigidBody& body, const ContactSurface& ground, const ContactParams& c,
-                 ContactState& state, double dt, size_t first, size_t last, ContactReport& r) {
+Wrench ContactWrench(const RigidBody& body, const ContactSurface& ground, const ContactParams& c,
+                     ContactState& state, double dt, ContactReport* report) {
+    if (state.shear.size() != body.size())
+        throw Error("rigid contact", "one tangential spring per particle expected");
     const double half = 0.5 * body.spacing();
     const Eigen::Vector3d v = body.Velocity(), omega = body.AngularVelocity();
-    const std::vector<uint32_t>& surface = body.surfaceParticles();
+    ContactReport r;
     Wrench w;
     // Interior particles lie a spacing inside the surface: they never touch (every penetration
     // stays below d / 2, and their springs stay zero).
-    for (size_t s = first; s < last; ++s) {
-        const uint32_t i = surface[s];
+    for (const uint32_t i : body.surfaceParticles()) {
         Eigen::Vector3d& xi = state.shear[i];
         const Eigen::Vector3d x = body.ParticlePosition(i);
         const GroundContact touch = ground.Touch(x, half);
@@ -73,16 +71,6 @@ Wrench ContactOf(const RigidBody& body, const ContactSurface& ground, const Cont
         w.force += f;
         w.torque += (p - body.centre).cross(f);
     }
-    return w;
-}
-}  // namespace
-
-Wrench ContactWrench(const RigidBody& body, const ContactSurface& ground, const ContactParams& c,
-                     ContactState& state, double dt, ContactReport* report) {
-    if (state.shear.size() != body.size())
-        throw Error("rigid contact", "one tangential spring per particle expected");
-    ContactReport r;
-    const Wrench w = ContactOf(body, ground, c, state, dt, 0, body.surfaceParticles().size(), r);
     if (report) *report = r;
     return w;
 }

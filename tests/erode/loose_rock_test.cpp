@@ -48,9 +48,11 @@ TEST(LooseRock, TheGroundIsTheRockLeftWithoutTheBodies) {
     const GroundContact rest = ground->Touch({1.5, 0.5, 0.45}, 0.5);
     EXPECT_NEAR(rest.penetration, 0.05, 1e-12);
     EXPECT_TRUE(rest.normal.isApprox(Eigen::Vector3d::UnitZ()));
-    // Against column 0's rock (its top voxel at x = 0.5, z = 0.5): pushed along +x.
+    // Against column 0's rock (its top voxel at x = 0.5, z = 0.5, 0.9 away; every other solid
+    // voxel farther than d): pushed along +x by the 0.1 overlap.
     const GroundContact side = ground->Touch({1.4, 0.5, 0.5}, 0.5);
-    EXPECT_GT(side.normal.x(), 0.9);
+    EXPECT_NEAR(side.penetration, 0.1, 1e-12);
+    EXPECT_TRUE(side.normal.isApprox(Eigen::Vector3d::UnitX()));
     EXPECT_NEAR(ground->Height(0.5, 0.5), 1.0, 1e-12);
 }
 
