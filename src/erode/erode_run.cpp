@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "src/common/atomic_file.h"
+#include "src/common/csv_file.h"
 #include "src/common/error.h"
 #include "src/erode/erode_checkpoint.h"
 #include "src/erode/erode_io.h"
@@ -315,6 +316,10 @@ void WriteRunRecord(ErodeSummary& summary, const ErodePaths& paths, double wallB
                     std::chrono::steady_clock::time_point wallStart) {
     WriteFileAtomically(paths.stem + ".config.toml", WriteEffectiveConfig(summary.config));
     summary.written.push_back(paths.stem + ".config.toml");
+    if (!summary.bodies.empty()) {
+        WriteCsv(paths.stem + ".bodies.csv", kBodyTrackHeader, BodyTrackRows(summary.bodies));
+        summary.written.push_back(paths.stem + ".bodies.csv");
+    }
     summary.wallSeconds =
         wallBefore +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();

@@ -47,13 +47,35 @@ std::string LooseBodiesText(const std::vector<LooseBody>& bodies, double end) {
           << b.centre.x() << ", " << b.centre.y() << ", " << b.centre.z() << ") m: fell "
           << -move.z() << " m, moved " << move.head<2>().norm() << " m across, turned "
           << b.rotation * 180.0 / M_PI << " deg; speed " << b.speed << " m/s, ";
-        if (b.restingSince < end - 1e-9)
+        if (b.restingSince <= end - kRestWindow + 1e-9)
             s << "at rest since t = " << b.restingSince << " s\n";
         else
-            s << "still moving\n";
+            s << "still moving (a point moved more than " << kRestTolerance
+              << " spacings in the last " << kRestWindow << " s)\n";
     }
     if (order.size() > kListed) s << "  (" << order.size() - kListed << " smaller not listed)\n";
     return s.str();
+}
+
+double SettledSince(const std::vector<TrackPose>& track, double radius, double tolerance) {
+    if (track.empty()) return 0.0;
+    const TrackPose& last = track.back();
+    for (size_t k = track.size() - 1; k-- > 0;) {
+        const double off = (track[k].centre - last.centre).norm() +
+                           track[k].orientation.angularDistance(last.orientation) * radius;
+        if (off > tolerance) return track[k + 1].time;
+    }
+    return track.front().time;
+}
+
+std::vector<std::vector<double>> BodyTrackRows(const std::vector<LooseBody>& bodies) {
+    std::vector<std::vector<double>> rows;
+    for (size_t b = 0; b < bodies.size(); ++b)
+        for (const TrackPose& p : bodies[b].track)
+            rows.push_back({double(b + 1), p.time, p.centre.x(), p.centre.y(), p.centre.z(),
+                            p.orientation.w(), p.orientation.x(), p.orientation.y(),
+                            p.orientation.z()});
+    return rows;
 }
 
 std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& L, const HostParticles& now,
@@ -84,11 +106,12 @@ LooseRock::LooseRock(Simulation& sim, const BuiltScene& scene, double density, d
 
 void LooseRock::Step(double timeLimit) {
     coupling_.Step(timeLimit);
-    for (size_t b = 0; b < world_.size(); ++b) {
-        const RigidBody& body = world_.body(b);
-        const double fastest =
-            body.Velocity().norm() + body.AngularVelocity().norm() * body.radius();
-        if (fastest > kRestSpeed) movingAt_[b] = sim_.time();
+    if (sim_.time() >= nextSample_ - 1e-9) {
+        for (size_t b = 0; b < world_.size(); ++b) {
+            const RigidBody& body = world_.body(b);
+            tracks_[b].push_back({sim_.time(), body.centre, body.orientation});
+        }
+        nextSample_ = sim_.time() + kTrackInterval;
     }
     // By the run's step count, so a run resumed from a checkpoint labels at the same steps.
     if (sim_.stats().steps % kLabelEvery != 0 || !sim_.RockDissolvedSinceLabel()) return;
@@ -153,7 +176,7 @@ void LooseRock::Update(bool newPieces) {
         record.start = body.centre;
         released_.push_back(record);
         startOrientation_.push_back(body.orientation);
-        movingAt_.push_back(sim_.time());
+        tracks_.push_back({{sim_.time(), body.centre, body.orientation}});
         world_.Add(std::move(body), contact);
         newIds.push_back(ids);
     }
@@ -170,7 +193,11 @@ std::vector<LooseBody> LooseRock::Bodies(const HostParticles& now) const {
         out[b].rotation = body.orientation.angularDistance(startOrientation_[b]);
         out[b].speed = body.Velocity().norm();
         out[b].deepest = world_.deepestPenetration(b);
-        out[b].restingSince = movingAt_[b];
+        out[b].track = tracks_[b];
+        if (out[b].track.back().time < sim_.time())
+            out[b].track.push_back({sim_.time(), body.centre, body.orientation});
+        out[b].restingSince =
+            SettledSince(out[b].track, body.radius(), kRestTolerance * scene_.lattice.spacing);
     }
     return out;
 }

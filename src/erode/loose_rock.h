@@ -18,8 +18,26 @@ namespace strata {
 /// Coulomb friction of a loose piece on the terrain: rock on rock (Byerlee 1978 gives 0.6-0.85
 /// for rough faces; rigid-fall's 0.6).
 constexpr double kRockFriction = 0.6;
-/// A body is at rest while none of its points moves faster than this (m/s).
-constexpr double kRestSpeed = 0.05;
+/// A body's path is sampled every kTrackInterval of simulated time (s), and when it comes loose
+/// and at the end of the run.
+constexpr double kTrackInterval = 0.05;
+/// A body is at rest from the time after which none of its points is farther than
+/// kRestTolerance spacings from where it ends, provided that lasts kRestWindow (s) or more:
+/// creeping at d / 10 per kRestWindow is still moving, contact chatter of a micron is not.
+constexpr double kRestTolerance = 0.1;
+constexpr double kRestWindow = 1.0;
+
+/// Where a body was at one time: its centre of mass (local m) and orientation.
+struct TrackPose {
+    double time = 0.0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+/// The time from which every pose of `track` (in time order) lies within `tolerance` (m) of its
+/// last pose, counting a turn by `radius` (the farthest point from the centre): |c - c_end| +
+/// angle(q, q_end) radius <= tolerance. The first pose's time when all do.
+double SettledSince(const std::vector<TrackPose>& track, double radius, double tolerance);
 
 /// One piece of rock that came loose, as it ended.
 struct LooseBody {
@@ -31,16 +49,22 @@ struct LooseBody {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< centre of mass now (local m)
     double rotation = 0.0;                             ///< angle turned since (rad)
     double speed = 0.0;                                ///< speed of its centre now (m/s)
-    /// Since when its every point has moved slower than kRestSpeed (s; the end of the run, or
-    /// later, when it is still moving).
+    /// Since when it has been at rest (s; kRestTolerance, kRestWindow): later than the end of
+    /// the run minus kRestWindow when it is still moving.
     double restingSince = 0.0;
-    double deepest = 0.0;  ///< deepest penetration into the ground at any sub-step (m)
+    double deepest = 0.0;         ///< deepest penetration into the ground at any sub-step (m)
+    std::vector<TrackPose> track;  ///< its path from when it came loose to the end of the run
 };
 
 /// The run summary's lines on the bodies: one per body (when it came loose, its volume, where
 /// it started and ended, how far it fell and turned, its speed at the end of the run at time
 /// `end` and since when it has been at rest), the largest 20 when there are more, and a total.
 std::string LooseBodiesText(const std::vector<LooseBody>& bodies, double end);
+
+/// The bodies' paths as CSV rows: body (1-based, as in the summary), time (s), centre x, y, z
+/// (local m, as the summary's centres) and orientation quaternion w, x, y, z.
+std::vector<std::vector<double>> BodyTrackRows(const std::vector<LooseBody>& bodies);
+constexpr const char* kBodyTrackHeader = "body,time_s,x_m,y_m,z_m,qw,qx,qy,qz";
 
 /// The rock the loose pieces land on and lean against, as voxels of the rock lattice: every
 /// voxel below the terrain surface (sampled or not: rock out of the water's reach stays, still)
@@ -83,8 +107,9 @@ class LooseRock {
     std::vector<int32_t> bodyOf_;  ///< by creation id: the body of a particle, -1 for none
     std::vector<LooseBody> released_;
     std::vector<Eigen::Quaterniond> startOrientation_;
-    std::vector<double> movingAt_;  ///< per body: the last time it moved faster than kRestSpeed
-    int bodyLabels_ = 0;            ///< bodies the last labelling found
+    std::vector<std::vector<TrackPose>> tracks_;  ///< per body: its path so far
+    double nextSample_ = 0.0;                    ///< when the paths are sampled next (s)
+    int bodyLabels_ = 0;                         ///< bodies the last labelling found
     double labelSeconds_ = 0.0;
 };
 

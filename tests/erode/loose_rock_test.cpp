@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "cuda/rock_components.h"
 #include "src/erode/erode_run.h"
@@ -77,6 +79,42 @@ TEST(LooseRock, TheSummaryListsTheLargestBodiesFirst) {
     EXPECT_NE(text.find("still moving"), std::string::npos) << text;
 }
 
+/// Rest is judged by where a body's points go, not by its speed at an instant: a creep of
+/// d / 7 per second is still moving, contact chatter of 0.1 mm at 160 Hz is at rest, and a turn
+/// counts at the body's radius.
+TEST(LooseRock, ABodyRestsOnlyWhereNoPointMovesAwayFromItsEnd) {
+    const double d = 0.3, tolerance = kRestTolerance * d;
+    std::vector<TrackPose> creep, chatter, turn;
+    for (int k = 0; k <= 200; ++k) {
+        const double t = k * kTrackInterval;
+        creep.push_back({t, {0.045 * t, 0.0, 0.0}, Eigen::Quaterniond::Identity()});
+        const double z = t < 3.0 ? 5.0 - t : 2.0 + 1e-4 * std::sin(1000.0 * t);
+        chatter.push_back({t, {0.0, 0.0, z}, Eigen::Quaterniond::Identity()});
+        turn.push_back(
+            {t, Eigen::Vector3d::Zero(),
+             Eigen::Quaterniond(Eigen::AngleAxisd(0.011 * t, Eigen::Vector3d::UnitZ()))});
+    }
+    // Creep: 0.03 m is 0.67 s from the end (the first sample within it: 9.35 s), inside the
+    // 1 s window.
+    EXPECT_NEAR(SettledSince(creep, 1.0, tolerance), 9.35, 1e-9);
+    // Chatter: settled from the first sample after the fall (z = 2 at t = 3).
+    EXPECT_NEAR(SettledSince(chatter, 1.0, tolerance), 3.0, 1e-9);
+    // A turn of 0.011 rad/s at radius 1 m: 0.03 m is 2.73 s from the end (first sample within:
+    // 7.3 s); at radius 0.1 m the whole track stays within 0.011 m.
+    EXPECT_NEAR(SettledSince(turn, 1.0, tolerance), 7.3, 1e-9);
+    EXPECT_NEAR(SettledSince(turn, 0.1, tolerance), 0.0, 1e-12);
+
+    std::vector<LooseBody> bodies(2);
+    bodies[0].restingSince = SettledSince(creep, 1.0, tolerance);
+    bodies[1].restingSince = SettledSince(chatter, 1.0, tolerance);
+    const std::string text = LooseBodiesText(bodies, 10.0);
+    EXPECT_NE(
+        text.find("still moving (a point moved more than 0.100 spacings in the last 1.000 s)"),
+        std::string::npos)
+        << text;
+    EXPECT_NE(text.find("at rest since t = 3.000 s"), std::string::npos) << text;
+}
+
 /// toppling-stack, coarse and with a softer waist so its top comes loose early: the top is one
 /// rigid body that falls onto the footing or the seabed, never into the rock nor out of the
 /// domain, and the outputs show it where it lies (its voxels there, the old ones empty).
@@ -108,6 +146,25 @@ TEST(LooseRock, TheStacksTopFallsAsOneBodyAndLiesWhereItLanded) {
     EXPECT_GT(s.eroded.movedParticles, top.remaining / 2);
     EXPECT_EQ(s.eroded.movedOutside, 0u);
     EXPECT_NE(s.Text().find("rigid bodies: "), std::string::npos);
+    // Its path, from where it came loose to where it ended, in the run's bodies.csv.
+    ASSERT_GE(top.track.size(), 2u);
+    EXPECT_NEAR(top.track.front().time, top.releasedAt, 1e-9);
+    EXPECT_TRUE(top.track.front().centre.isApprox(top.start));
+    EXPECT_NEAR(top.track.back().time, s.steps.time, 1e-9);
+    EXPECT_TRUE(top.track.back().centre.isApprox(top.centre));
+    const auto csv = std::find_if(s.written.begin(), s.written.end(), [](const std::string& w) {
+        return w.size() > 11 && w.compare(w.size() - 11, 11, ".bodies.csv") == 0;
+    });
+    ASSERT_NE(csv, s.written.end());
+    std::ifstream in(*csv);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, kBodyTrackHeader);
+    size_t rows = 0;
+    while (std::getline(in, line)) ++rows;
+    size_t samples = 0;
+    for (const LooseBody& b : s.bodies) samples += b.track.size();
+    EXPECT_EQ(rows, samples);
 }
 
 }  // namespace
