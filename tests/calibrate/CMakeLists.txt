@@ -3,4 +3,4 @@
 add_executable(strata_calibrate_tests ensemble_test.cpp)
 target_include_directories(strata_calibrate_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_calibrate_tests PRIVATE strata_calibrate GTest::gtest_main)
-gtest_discover_tests(strata_calibrate_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+strata_discover_tests(strata_calibrate_tests TIMEOUT 900)

@@ -4,6 +4,4 @@ add_executable(strata_checkpoint_tests checkpoint_test.cpp)
 target_include_directories(strata_checkpoint_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_checkpoint_tests PRIVATE strata_checkpoint strata_scene strata_core
   GTest::gtest_main)
-# Passive OpenMP waiting, as tests/core's: spinning threads lose their slices on a shared machine.
-gtest_discover_tests(strata_checkpoint_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+strata_discover_tests(strata_checkpoint_tests TIMEOUT 600)

@@ -11,6 +11,5 @@ target_compile_definitions(strata_cli_tests PRIVATE
   STRATA_EXE="$<TARGET_FILE:strata>"
   STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains")
 add_dependencies(strata_cli_tests strata)
-# Passive OpenMP waiting in the strata processes the tests start: on a loaded 2-core machine
-# spinning threads lose their slices (the 5-point kill test took 344 s instead of ~30).
-gtest_discover_tests(strata_cli_tests PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+# The strata processes the tests start inherit the passive OpenMP wait.
+strata_discover_tests(strata_cli_tests)

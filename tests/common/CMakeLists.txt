@@ -7,4 +7,4 @@ target_link_libraries(strata_test_support PUBLIC GTest::gtest)
 add_executable(strata_common_tests atomic_file_test.cpp)
 target_link_libraries(strata_common_tests PRIVATE strata_common strata_test_support
   GTest::gtest_main)
-gtest_discover_tests(strata_common_tests)
+strata_discover_tests(strata_common_tests)

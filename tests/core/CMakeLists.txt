@@ -5,7 +5,8 @@ add_executable(strata_core_tests kernels_test.cpp neighbour_test.cpp determinism
 target_include_directories(strata_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_core_tests PRIVATE strata_validation strata_scene strata_core
   strata_coupling GTest::gtest_main)
-gtest_discover_tests(strata_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+strata_discover_tests(strata_core_tests TIMEOUT 900)
+strata_test_costs(test_costs.cmake)
 
 # The dissolution validations at CI size. One ctest entry for the whole binary: its scenes share
 # their simulation runs within the process (the shapes sweep feeds calibrate, sampling,
@@ -15,9 +16,9 @@ target_include_directories(strata_dissolution_tests PRIVATE ${PROJECT_SOURCE_DIR
 target_link_libraries(strata_dissolution_tests PRIVATE strata_validation strata_scene strata_core
   GTest::gtest_main)
 add_test(NAME strata_dissolution_tests COMMAND strata_dissolution_tests)
-# Passive OpenMP waiting: on a shared, loaded machine spinning threads lose their time slices
-# (the same runs take 1.8x longer with the default active wait; the results are identical).
-set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 1800
+# Passive OpenMP waiting as strata_discover_tests gives the others; the cost (measured wall
+# seconds) starts it first.
+set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 1800 COST 405
   ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 
 # The hard cases of issue 6 at CI size (violent waves, impact, degenerate strata, UTM, awkward
@@ -26,5 +27,4 @@ add_executable(strata_hard_case_tests hard_cases_test.cpp)
 target_include_directories(strata_hard_case_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_hard_case_tests PRIVATE strata_validation strata_scene strata_core
   GTest::gtest_main)
-gtest_discover_tests(strata_hard_case_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+strata_discover_tests(strata_hard_case_tests TIMEOUT 600)

@@ -4,4 +4,5 @@ target_include_directories(strata_erode_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_erode_tests PRIVATE strata_erode GTest::gtest_main)
 target_compile_definitions(strata_erode_tests PRIVATE
   STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains")
-gtest_discover_tests(strata_erode_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+strata_discover_tests(strata_erode_tests TIMEOUT 1200)
+strata_test_costs(test_costs.cmake)

@@ -8,4 +8,4 @@ target_link_libraries(strata_export_tests PRIVATE strata_topology GTest::gtest_m
 if(NOT STRATA_CORE_ONLY)
   target_link_libraries(strata_export_tests PRIVATE strata_vdb)
 endif()
-gtest_discover_tests(strata_export_tests)
+strata_discover_tests(strata_export_tests)

@@ -26,7 +26,7 @@ target_link_libraries(strata_fuzz_replay_tests PRIVATE strata_fuzz_params strata
   $<$<NOT:$<BOOL:${STRATA_CORE_ONLY}>>:strata_fuzz_gdal> GTest::gtest_main)
 target_compile_definitions(strata_fuzz_replay_tests PRIVATE
   STRATA_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}" $<$<NOT:$<BOOL:${STRATA_CORE_ONLY}>>:STRATA_FUZZ_GDAL>)
-gtest_discover_tests(strata_fuzz_replay_tests)
+strata_discover_tests(strata_fuzz_replay_tests)
 
 if(STRATA_FUZZ)
   foreach(target ${STRATA_FUZZ_TARGETS})

@@ -13,4 +13,4 @@ if(NOT STRATA_CORE_ONLY)
   target_compile_definitions(strata_hydro_tests PRIVATE
     STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains")
 endif()
-gtest_discover_tests(strata_hydro_tests)
+strata_discover_tests(strata_hydro_tests)

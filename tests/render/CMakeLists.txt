@@ -14,4 +14,4 @@ target_compile_definitions(strata_render_tests PRIVATE
   STRATA_RENDER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   STRATA_RENDER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRATA_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
-gtest_discover_tests(strata_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60)
+strata_discover_tests(strata_render_tests PREFIX "render.")

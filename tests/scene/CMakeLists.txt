@@ -1,4 +1,4 @@
 add_executable(strata_scene_tests scene_test.cpp hydrostatic_rest_test.cpp scene_plan_test.cpp)
 target_include_directories(strata_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_scene_tests PRIVATE strata_scene strata_params GTest::gtest_main)
-gtest_discover_tests(strata_scene_tests DISCOVERY_TIMEOUT 60)
+strata_discover_tests(strata_scene_tests)

@@ -9,4 +9,4 @@ target_link_libraries(strata_terrain_tests PRIVATE strata_terrain strata_test_su
 target_compile_definitions(strata_terrain_tests PRIVATE
   STRATA_TERRAINS_DIR="${PROJECT_SOURCE_DIR}/terrains"
   STRATA_GDAL_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions/gdal")
-gtest_discover_tests(strata_terrain_tests)
+strata_discover_tests(strata_terrain_tests)
