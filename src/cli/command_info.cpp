@@ -14,6 +14,7 @@
 #include "src/erode/erode_run.h"
 #include "src/erode/lake.h"
 #include "src/erode/preset_fit.h"
+#include "src/erode/raw_terrain.h"
 #include "src/erode/river.h"
 #include "src/params/preset_io.h"
 #include "src/terrain/gdal_heightfield.h"
@@ -49,6 +50,9 @@ SceneConfig InfoConfig(const InfoOptions& opts, bool bandGiven, bool rangeGiven)
 
 /// The input heightfield, read as strata erode would read it.
 Heightfield ReadInfoInput(const InfoOptions& opts, const SceneConfig& config) {
+    if (IsRawHeightfieldPath(opts.input))
+        return ReadRawTerrain(opts.input, config.input,
+                              !opts.srcWin.empty() || !opts.projWin.empty());
     HeightfieldReadOptions read;
     read.band = config.input.band;
     if (config.input.verticalMin != 0.0 || config.input.verticalMax != 0.0)

@@ -1,6 +1,6 @@
 # The erode job as a library (the CLI and the tests call RunErode).
 add_library(strata_erode STATIC erode_run.cpp erode_plan.cpp preset_fit.cpp lake.cpp river.cpp detached_rock.cpp
-  erode_checkpoint.cpp loose_rock.cpp)
+  erode_checkpoint.cpp loose_rock.cpp raw_terrain.cpp)
 target_include_directories(strata_erode PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_erode PUBLIC strata_eroded strata_scene strata_params
   strata_terrain_raw strata_topology strata_checkpoint strata_coupling)

@@ -1,6 +1,7 @@
 // The core-only build's erode IO: built-in terrains, raw .r16/.r32 heightmaps and masks.
 #include "src/common/error.h"
 #include "src/erode/erode_io.h"
+#include "src/erode/raw_terrain.h"
 #include "src/terrain/raw_heightfield.h"
 
 namespace strata {
@@ -13,10 +14,12 @@ class CoreOnlyIo final : public ErodeIo {
     bool WritesRenders() const override { return false; }
     std::string MaskExtension() const override { return ".r32"; }
 
-    Heightfield ReadTerrain(const ErodeOptions& o, const SceneConfig&) const override {
+    Heightfield ReadTerrain(const ErodeOptions& o, const SceneConfig& config) const override {
+        if (IsRawHeightfieldPath(o.input))
+            return ReadRawTerrain(o.input, config.input, o.srcWin || o.projWin);
         throw UsageError(o.input,
-                         "this strata was built without GDAL (STRATA_CORE_ONLY): only the "
-                         "built-in terrains of the presets can be read");
+                         "this strata was built without GDAL (STRATA_CORE_ONLY): it reads raw "
+                         ".r16 / .r32 heightfields and the presets' built-in terrains");
     }
     void ReadRiverMask(SceneConfig& config, const Heightfield&) const override {
         if (config.water.fill == "river" && config.water.river.source == "mask")

@@ -7,6 +7,7 @@
 #include "src/common/error.h"
 #include "src/erode/erode_io.h"
 #include "src/erode/erode_renders.h"
+#include "src/erode/raw_terrain.h"
 #include "src/export/vdb_solid.h"
 #include "src/terrain/gdal_heightfield.h"
 
@@ -91,6 +92,8 @@ class FullIo final : public ErodeIo {
     std::string MaskExtension() const override { return ".tif"; }
 
     Heightfield ReadTerrain(const ErodeOptions& o, const SceneConfig& config) const override {
+        if (IsRawHeightfieldPath(o.input))
+            return ReadRawTerrain(o.input, config.input, o.srcWin || o.projWin);
         HeightfieldReadOptions r;
         r.band = config.input.band;
         r.srcWin = o.srcWin;

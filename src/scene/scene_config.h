@@ -100,7 +100,9 @@ struct SimSettings {
 struct InputSettings {
     int band = 1;
     double verticalMin = 0.0, verticalMax = 0.0;  ///< for PNG / integer rasters (both 0 = unset)
-    double heightOffset = 0.0;  ///< added to input heights so water.level applies (m)
+    double heightOffset = 0.0;        ///< added to input heights so water.level applies (m)
+    int rawWidth = 0, rawHeight = 0;  ///< cells of a headerless .r16 / .r32 input (0 = unset)
+    double cellSize = 1.0;            ///< metres per cell of a .r16 / .r32 input
     /// auto | relief | none: how a preset meets an input heightfield (see preset_fit.h)
     std::string fit = "auto";
 };

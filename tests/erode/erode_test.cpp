@@ -4,11 +4,14 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "src/common/error.h"
 #include "src/erode/erode_run.h"
 #include "src/params/preset_io.h"
 #include "src/terrain/gdal_heightfield.h"
+#include "src/terrain/raw_heightfield.h"
 
 namespace strata {
 namespace {
@@ -43,6 +46,41 @@ TEST(Erode, NoDissolutionRoundTripIsBitExactOnARealDem) {
     EXPECT_EQ(a.geo.crsWkt, b.geo.crsWkt);
     EXPECT_EQ(a.nodata, b.nodata);
     EXPECT_EQ(a.valid, b.valid);
+}
+
+/// A headerless .r32 (here the Kagwene DEM's heights) runs with its size and spacing given as
+/// [input] keys and comes back bit for bit with dissolution off; without its size it is a usage
+/// error naming the key, before anything runs.
+TEST(Erode, ARawHeightfieldRunsWithItsSizeAndSpacingGiven) {
+    const fs::path dir = TempDir("raw_input");
+    const Heightfield dem =
+        ReadHeightfield(std::string(STRATA_TERRAINS_DIR) + "/kagwene_cameroon_30m_utm32n.tif");
+    const std::string in = (dir / "kagwene.r32").string();
+    WriteRawHeightfield(dem, in);
+    ErodeOptions o;
+    o.input = in;
+    o.output = (dir / "out.r32").string();
+    o.preset = "river-bed";
+    o.device = "cpu";
+    o.noDissolution = true;
+    o.overrides = {"sim.spacing=60", "water.level=1400", "sim.erosion_depth=60"};
+    try {
+        RunErode(o, {}, {});
+        ADD_FAILURE() << "a raw input without its size ran";
+    } catch (const UsageError& e) {
+        EXPECT_EQ(e.where(), "input.raw_width") << e.what();
+    }
+    EXPECT_FALSE(fs::exists(o.output));
+    o.overrides.push_back("input.raw_width=" + std::to_string(dem.width));
+    o.overrides.push_back("input.raw_height=" + std::to_string(dem.height));
+    o.overrides.push_back("input.cell_size=30");
+    const ErodeSummary s = RunErode(o, {}, {});
+    EXPECT_GT(s.counts.fluid, 0u);
+    std::ifstream a(in, std::ios::binary), b(o.output, std::ios::binary);
+    const std::string inBytes((std::istreambuf_iterator<char>(a)), {}),
+        outBytes((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_EQ(inBytes.size(), size_t(dem.width) * dem.height * 4);
+    EXPECT_TRUE(inBytes == outBytes);
 }
 
 TEST(Erode, RefusesToOverwriteTheInput) {
