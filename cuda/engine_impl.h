@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <string>
 #include <utility>
 
 #include "../src/common/error.h"
@@ -401,6 +402,10 @@ class EngineImpl final : public StepEngine {
         std::vector<int32_t> body(size_t(n_), -1);
         std::vector<Vec4> offset(size_t(n_), Vec4{0.0f, 0.0f, 0.0f, 0.0f});
         for (size_t i = 0; i < ids.size(); ++i) {
+            if (ids[i] >= bodyById.size())
+                throw Error("rigid bodies", "particle " + std::to_string(i) +
+                                                " in cell order has id " + std::to_string(ids[i]) +
+                                                " of " + std::to_string(bodyById.size()));
             body[i] = bodyById[ids[i]];
             offset[i] = offsetById[ids[i]];
         }
@@ -428,6 +433,11 @@ class EngineImpl final : public StepEngine {
         const std::vector<Vec4> pos = cur_.pos.Download(n);
         for (size_t i = 0; i < n; ++i) {
             if (body[i] < 0) continue;
+            if (body[i] >= bodies_)
+                throw Error("rigid bodies", "particle " + std::to_string(i) + " of " +
+                                                std::to_string(n) + " in cell order is in body " +
+                                                std::to_string(body[i]) + " of " +
+                                                std::to_string(bodies_));
             BodyLoad& l = loads[size_t(body[i])];
             const Vec3 c = poses_[size_t(body[i])].centre;
             const double f[3] = {force[i].x, force[i].y, force[i].z};

@@ -161,11 +161,11 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     if (!(sph.cflNumber > 0.0f && sph.cflNumber <= 1.0f))
         throw Error("scene", "CFL number " + std::to_string(sph.cflNumber) +
                                  " is outside (0, 1]: the run would be unstable or wrong");
+    totalCount_ = particles.size();
     for (const Vec4& p : particles.pos) {
         const int k = KindOf(p);
         fluidCount_ += k == int(ParticleKind::Fluid);
         solidCount_ += IsSolid(k);
-        dissolvedInitially_ += k == int(ParticleKind::Dissolved);
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             throw Error("scene", "a particle position is not finite");
     }

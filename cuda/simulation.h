@@ -104,7 +104,9 @@ class Simulation {
     const GridSpec& grid() const { return grid_; }
     size_t fluidCount() const { return fluidCount_; }
     size_t solidCount() const { return solidCount_; }
-    size_t totalCount() const { return fluidCount_ + solidCount_ + dissolvedInitially_; }
+    /// Every particle the scene handed in, whatever its kind (a river's reserve too): creation
+    /// ids run 0 .. totalCount() - 1.
+    size_t totalCount() const { return totalCount_; }
 
   private:
     std::string Where() const;
@@ -116,7 +118,8 @@ class Simulation {
     bool solidChanged_ = true;
     bool rockDissolvedSinceLabel_ = true;
     RockComponentCounts lastLabel_;
-    size_t fluidCount_ = 0, solidCount_ = 0, dissolvedInitially_ = 0;
+    size_t totalCount_ = 0;
+    size_t fluidCount_ = 0, solidCount_ = 0;
     int bodyCount_ = 0;
 };
 

@@ -171,6 +171,36 @@ TEST(BodyCoupling, HeavyCubeSinksToTheFloorAndStays) {
     EXPECT_LT(world.deepestPenetration(0), 0.5 * d);
 }
 
+/// A river's reserve water has creation ids too (after the rest of the scene): a body in a scene
+/// with a reserve is attached and moves as in one without (the coupling's per-id tables once
+/// stopped short of the reserve, and the CUDA run of the Jacksboro river at 30 m faulted).
+TEST(BodyCoupling, ABodyInASceneWithARiversReserveMovesAsWithout) {
+    const BodyTankScene s = SubmergedCube();
+    HostParticles withReserve = s.particles;
+    for (int k = 0; k < 3; ++k) {
+        withReserve.Add({0.05f + 0.05f * float(k), 0.05f, 0.45f}, ParticleKind::Reserve);
+        withReserve.dissolvedAt.back() = 1e9f;  // emitted never
+    }
+    auto run = [&](const HostParticles& particles) {
+        std::vector<Eigen::Vector3d> points;
+        for (uint32_t id : s.boxIds[0]) {
+            const Vec4& x = particles.pos[id];
+            points.emplace_back(x.x, x.y, x.z);
+        }
+        const RigidBody cube(points, s.spacing, 2500.0);
+        RigidWorld world(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
+        world.Add(cube, DesignContact(cube, 1.0, 9.81, 0.6));
+        Simulation sim(s.config, particles);
+        EXPECT_EQ(sim.totalCount(), particles.size());
+        FluidCoupling coupling(sim, world, s.boxIds);
+        for (int k = 0; k < 20; ++k) coupling.Step();
+        return world.body(0).centre;
+    };
+    const Eigen::Vector3d plain = run(s.particles), reserved = run(withReserve);
+    EXPECT_LT(plain.z(), 0.25 - 0.01 * s.spacing);  // it sank
+    EXPECT_NEAR(reserved.z(), plain.z(), 1e-3 * s.spacing);
+}
+
 /// Bodies may come later (rock cut loose during a run): a coupling made with no body runs the
 /// water alone, to the bit; a cube attached through Attach before the first step moves exactly
 /// as one attached by the constructor; and a second body attached after steps were taken
