@@ -304,7 +304,9 @@ void Simulation::AttachBodies(const std::vector<int32_t>& bodyById,
             throw Error("rigid bodies", "body index " + std::to_string(b) + " of particle " +
                                             std::to_string(id) + " is outside [-1, " +
                                             std::to_string(bodies) + ")");
-        if (b >= 0 && !IsSolid(KindOf(now.pos[id])))
+        // A new body's particles must be solid; those of bodies already attached may have
+        // dissolved since (a body keeps dissolving while other pieces come loose).
+        if (b >= bodyCount_ && !IsSolid(KindOf(now.pos[id])))
             throw Error("rigid bodies", "particle " + std::to_string(id) + " of body " +
                                             std::to_string(b) + " is not solid");
     }

@@ -201,6 +201,43 @@ TEST(BodyCoupling, ABodyInASceneWithARiversReserveMovesAsWithout) {
     EXPECT_NEAR(reserved.z(), plain.z(), 1e-3 * s.spacing);
 }
 
+/// A body keeps dissolving while other pieces come loose: a second body attaches after some of
+/// the first one's particles have dissolved (the attach once refused them as "not solid",
+/// which stopped the Jacksboro river at 30 m when a second piece came loose).
+TEST(BodyCoupling, ASecondBodyAttachesAfterTheFirstHasPartlyDissolved) {
+    BodyTankScene s =
+        MakeBodyTankScene(0.5f, 0.5f, 0.5f, 8,
+                          {Box{{0.0625f, 0.1875f, 0.1875f}, {0.1875f, 0.3125f, 0.3125f}},
+                           Box{{0.3125f, 0.1875f, 0.1875f}, {0.4375f, 0.3125f, 0.3125f}}},
+                          Backend::Cpu);
+    s.config.dissolution.enabled = true;
+    s.config.dissolution.model = DissolutionModel::Paper;
+    for (uint32_t id : s.boxIds[0]) s.particles.activation[id] = 0.0f;  // goes at once
+    for (uint32_t id : s.boxIds[1]) s.particles.activation[id] = 1e9f;  // never
+    auto body = [&](size_t k) {
+        std::vector<Eigen::Vector3d> points;
+        for (uint32_t id : s.boxIds[k]) {
+            const Vec4& x = s.particles.pos[id];
+            points.emplace_back(x.x, x.y, x.z);
+        }
+        return RigidBody(points, s.spacing, 2500.0);
+    };
+    RigidWorld world(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
+    Simulation sim(s.config, s.particles);
+    FluidCoupling coupling(sim, world, {});
+    world.Add(body(0), DesignContact(body(0), 1.0, 9.81, 0.6));
+    coupling.Attach({s.boxIds[0]});
+    for (int k = 0; k < 5; ++k) coupling.Step();
+    size_t gone = 0;
+    const HostParticles h = sim.Snapshot();
+    for (uint32_t id : s.boxIds[0]) gone += h.dissolvedAt[id] >= 0.0f;
+    ASSERT_GT(gone, 0u);
+    world.Add(body(1), DesignContact(body(1), 1.0, 9.81, 0.6));
+    ASSERT_NO_THROW(coupling.Attach({s.boxIds[1]}));
+    for (int k = 0; k < 20; ++k) coupling.Step();
+    EXPECT_LT(world.body(1).centre.z(), body(1).centre.z());  // it sinks
+}
+
 /// Bodies may come later (rock cut loose during a run): a coupling made with no body runs the
 /// water alone, to the bit; a cube attached through Attach before the first step moves exactly
 /// as one attached by the constructor; and a second body attached after steps were taken
