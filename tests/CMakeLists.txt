@@ -16,3 +16,15 @@ if(NOT STRATA_CORE_ONLY)
   add_subdirectory(render)
   add_subdirectory(erode)
 endif()
+
+# The house rule of issue 17: no function in src/ over 80 lines, from the signature to the
+# closing brace (scripts/function_lengths.py, a brace scanner; its self-test checks it on code
+# whose lengths are known, with braces in comments, literals and initializers).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME function_lengths_self_test
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --self-test)
+  add_test(NAME function_lengths
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --max 80
+      ${PROJECT_SOURCE_DIR}/src)
+endif()

@@ -108,36 +108,41 @@ std::vector<uint8_t> DistanceIntoRock(const RockLattice& L, int maxLevel) {
     return distance;
 }
 
-Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
-    Classified c;
-    RockLattice& L = c.lattice;
-    const double d = config.SoluteSpacing();
+/// Refuses the sim.* settings no scene can be built with, rock lattice spacing d; first the
+/// spacings, then the time step, the rock, the solver and the dissolution model.
+void CheckSimSettings(const SimSettings& sim, double d) {
     if (!(d > 0)) throw UsageError("sim.spacing", "particle spacing must be positive");
-    if (!(config.sim.erosionDepth > 0)) throw UsageError("sim.erosion_depth", "must be positive");
+    if (!(sim.erosionDepth > 0)) throw UsageError("sim.erosion_depth", "must be positive");
     // The rock's components bond face neighbours (and rock touching the walls) through the
     // water's neighbour grid, whose cells are a support radius h = 2 sim.spacing wide.
-    const ComponentParams reach = FaceConnectedRock(float(d), float(config.sim.spacing));
-    if (std::max(reach.rockRadius, reach.wallReach) > 2.0 * config.sim.spacing)
+    const ComponentParams reach = FaceConnectedRock(float(d), float(sim.spacing));
+    if (std::max(reach.rockRadius, reach.wallReach) > 2.0 * sim.spacing)
         throw UsageError("sim.solute_spacing",
                          "rock spacing " + FormatMetres(d) + " is more than 1.67 x sim.spacing " +
-                             FormatMetres(config.sim.spacing) +
+                             FormatMetres(sim.spacing) +
                              ": rock neighbours would lie beyond the water's neighbour cells");
-    if (!(config.sim.cfl > 0 && config.sim.cfl <= 1))
+    if (!(sim.cfl > 0 && sim.cfl <= 1))
         throw UsageError("sim.cfl", "the CFL number must be in (0, 1]");
-    if (!(config.sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
-    if (!(config.sim.rockDensity > 0) || std::isinf(config.sim.rockDensity))
+    if (!(sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
+    if (!(sim.rockDensity > 0) || std::isinf(sim.rockDensity))
         throw UsageError("sim.rock_density", "must be a positive density in kg/m^3");
-    if (!(config.sim.checkpointInterval >= 0) || std::isinf(config.sim.checkpointInterval))
+    if (!(sim.checkpointInterval >= 0) || std::isinf(sim.checkpointInterval))
         throw UsageError("sim.checkpoint_interval", "must be a finite number of seconds >= 0");
-    ParsePressureSolver(config.sim.solver, "sim.solver");
-    ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
-    if (!(config.sim.viscosity >= 0)) throw UsageError("sim.viscosity", "must be >= 0");
-    if (!(config.sim.artificialViscosity >= 0))
+    ParsePressureSolver(sim.solver, "sim.solver");
+    ParseDissolutionModel(sim.dissolutionModel, "sim.dissolution_model");
+    if (!(sim.viscosity >= 0)) throw UsageError("sim.viscosity", "must be >= 0");
+    if (!(sim.artificialViscosity >= 0))
         throw UsageError("sim.artificial_viscosity", "must be >= 0");
-    if (!(config.sim.faceFilterRadius >= 0))
+    if (!(sim.faceFilterRadius >= 0))
         throw UsageError("sim.face_filter_radius", "must be >= 0 (0: the SPH kernel's radius)");
-    if (!(config.sim.dissolutionRate > 0))
-        throw UsageError("sim.dissolution_rate", "must be positive");
+    if (!(sim.dissolutionRate > 0)) throw UsageError("sim.dissolution_rate", "must be positive");
+}
+
+/// The lattice's columns over `terrain` at spacing d: nx, ny and the surface height of each
+/// (plus `heightOffset`), nodata columns closed (CloseInvalidHeights). Returns the lowest and
+/// the highest valid height sampled.
+std::pair<double, double> SampleColumns(RockLattice& L, const Heightfield& terrain, double d,
+                                        double heightOffset) {
     const double sizeX = (terrain.width - 1) * terrain.cellSizeX;
     const double sizeY = (terrain.height - 1) * terrain.cellSizeY;
     L.spacing = d;
@@ -150,12 +155,21 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     double lo = 1e30, hi = -1e30;
     for (int j = 0; j < L.ny; ++j)
         for (int i = 0; i < L.nx; ++i) {
-            const double s = SampleHeight(terrain, L.X(i), L.Y(j)) + config.input.heightOffset;
+            const double s = SampleHeight(terrain, L.X(i), L.Y(j)) + heightOffset;
             L.surface[L.Column(i, j)] = float(s);
             if (s == s) lo = std::min(lo, s), hi = std::max(hi, s);
         }
     if (lo > hi) throw Error(terrain.sourcePath, "the terrain has no valid heights to sample");
     L.closed = CloseInvalidHeights(L.surface, L.nx, L.ny);
+    return {lo, hi};
+}
+
+Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
+    Classified c;
+    RockLattice& L = c.lattice;
+    const double d = config.SoluteSpacing();
+    CheckSimSettings(config.sim, d);
+    auto [lo, hi] = SampleColumns(L, terrain, d, config.input.heightOffset);
     c.river = config.water.fill == "river";
     std::optional<GridColumn> lake;
     if (config.water.fill == "lake" && config.water.lakeXY)  // the column holding the seed

@@ -233,6 +233,27 @@ double ScenePlanner::WallCount(double reach, double zLow, double slabTop, double
     return walls;
 }
 
+namespace {
+/// Classify's memory: heights, closure, still water, reach and the highest neighbour per column
+/// (4 + 1 + 1 + 1 + 4 B), a distance byte per simulated voxel, and its queue: the open voxels
+/// touching rock (~2 per column) and the kept rock (8 B each).
+size_t LatticeBytes(size_t columnsX, size_t columnsY, int simLayers, double keptRock) {
+    const double columns = double(columnsX) * double(columnsY);
+    return size_t(columns * 11.0 + columns * simLayers + 8.0 * (2.0 * columns + keptRock));
+}
+
+/// The time step at the expected speed, fluid spacing d (Simulation::NextTimeStep's rules,
+/// c0 = 10 max_speed, h = 2 d): dfsph cfl d / vmax, wcsph cfl h / (c0 + vmax), at most dt_max.
+double ExpectedTimeStep(const SimSettings& sim, PressureSolver solver, double d) {
+    const double h = 2.0 * d;
+    const double vmax = std::max(sim.maxSpeed, 1e-3);
+    const double c0 = std::max(10.0 * sim.maxSpeed, 1.0);
+    const double dt =
+        solver == PressureSolver::Dfsph ? sim.cfl * d / vmax : sim.cfl * h / (c0 + vmax);
+    return std::min(dt, sim.dtMax);
+}
+}  // namespace
+
 ScenePlan ScenePlanner::Plan(double spacing) const {
     const SceneConfig& c = config_;
     const TerrainProfile& t = profile_;
@@ -301,18 +322,9 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     const PressureSolver solver = ParsePressureSolver(c.sim.solver, "sim.solver");
     p.counts.bytes =
         EngineBytes(p.counts.Total(), size_t(cells), solver, c.sim.faceFilterRadius > h);
-    // Classify: heights, closure, still water, reach and the highest neighbour per column
-    // (4 + 1 + 1 + 1 + 4 B), a distance byte per simulated voxel, and its queue: the open
-    // voxels touching rock (~2 per column) and the kept rock (8 B each).
-    const double columns = double(p.columnsX) * double(p.columnsY);
-    p.latticeBytes = size_t(columns * 11.0 + columns * p.simLayers + 8.0 * (2.0 * columns + kept));
+    p.latticeBytes = LatticeBytes(p.columnsX, p.columnsY, p.simLayers, kept);
     p.hostBytes = p.counts.Total() * kHostBytesPerParticle + p.latticeBytes;
-    // Time steps at the expected speed (Simulation::NextTimeStep's rules, c0 = 10 max_speed).
-    const double vmax = std::max(c.sim.maxSpeed, 1e-3);
-    const double c0 = std::max(10.0 * c.sim.maxSpeed, 1.0);
-    const double dt =
-        solver == PressureSolver::Dfsph ? c.sim.cfl * d / vmax : c.sim.cfl * h / (c0 + vmax);
-    p.timeStep = std::min(dt, c.sim.dtMax);
+    p.timeStep = ExpectedTimeStep(c.sim, solver, d);
     p.steps = c.sim.dissolution ? std::ceil(c.sim.duration / p.timeStep) : 0.0;
     return p;
 }

@@ -37,6 +37,68 @@ BodyPose SpinPose(Vec3 c, float t) {
     return p;
 }
 
+/// The bar (s.boxes[0], centre c) held spinning for kDuration: its pose follows omega t after
+/// every step (prescribed, as the paper's; the water's torque is not fed back). The final state.
+HostParticles RunHeldSpinning(const BodyTankScene& s, Vec3 c) {
+    Simulation sim(s.config, s.particles);
+    std::vector<int32_t> body(s.particles.size(), -1);
+    std::vector<Vec4> offset(s.particles.size(), Vec4{0, 0, 0, 0});
+    for (uint32_t id : s.boxIds[0]) {
+        body[id] = 0;
+        offset[id] = MakeVec4(Xyz(s.particles.pos[id]) - c, 0.0f);
+    }
+    sim.AttachBodies(body, offset, 1);
+    sim.SetBodyPoses({SpinPose(c, 0.0f)});
+    while (sim.time() < kDuration - 1e-9) {
+        sim.Step(kDuration);
+        sim.SetBodyPoses({SpinPose(c, float(sim.time()))});
+    }
+    return sim.Snapshot();
+}
+
+/// The bar's dissolved particles by face: `total` of them, from leading and trailing vertical
+/// faces, or `flat` (the top, the bottom, a face's middle line); of the `early` first to go
+/// from the vertical faces, `earlyLeading` from leading ones.
+struct FaceTally {
+    int leading = 0, trailing = 0, flat = 0, total = 0;
+    size_t early = 0;
+    int earlyLeading = 0;
+};
+
+/// Each dissolved particle of the bar (centre c) in `h` by the face of the bar nearest to where
+/// it was: on a vertical face of outward normal n the rock moves at omega (z x o) . n, into the
+/// water where that is positive (a leading face): on x = +-a where o.x o.y < 0, on y = +-a
+/// where o.x o.y > 0. Top and bottom move along themselves: neither.
+FaceTally TallyFaces(const BodyTankScene& s, const HostParticles& h, Vec3 c) {
+    const Box& b = s.boxes[0];
+    const Vec3 half = 0.5f * (b.hi - b.lo) - 0.5f * Vec3{s.spacing, s.spacing, s.spacing};
+    FaceTally f;
+    std::vector<std::pair<float, int>> order;  // (dissolution time, +1 leading / -1 trailing)
+    for (uint32_t id : s.boxIds[0]) {
+        if (KindOf(h.pos[id]) != int(ParticleKind::Dissolved)) continue;
+        ++f.total;
+        const Vec3 o = Xyz(s.particles.pos[id]) - c;
+        const float gx = half.x - std::fabs(o.x), gy = half.y - std::fabs(o.y),
+                    gz = half.z - std::fabs(o.z);
+        const float q = o.x * o.y;
+        if (gz < gx && gz < gy) {
+            ++f.flat;
+        } else if (q == 0.0f) {
+            ++f.flat;  // a face's middle line: moves along it
+        } else {
+            const bool leads = gx <= gy ? q < 0.0f : q > 0.0f;
+            (leads ? f.leading : f.trailing)++;
+            order.emplace_back(h.dissolvedAt[id], leads ? 1 : -1);
+        }
+    }
+    // The earlier half of those, by the time each went (ties by id order: stable).
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    f.early = order.size() / 2;
+    for (size_t k = 0; k < f.early; ++k) f.earlyLeading += order[k].second > 0;
+    return f;
+}
+
 }  // namespace
 
 ValidationResult RunSpinning(const ValidationOptions& options) {
@@ -50,52 +112,8 @@ ValidationResult RunSpinning(const ValidationOptions& options) {
     for (uint32_t id : s.boxIds[0]) s.particles.activation[id] = kE0;
     const Box& b = s.boxes[0];
     const Vec3 c = 0.5f * (b.lo + b.hi);
-    Simulation sim(s.config, s.particles);
-    std::vector<int32_t> body(s.particles.size(), -1);
-    std::vector<Vec4> offset(s.particles.size(), Vec4{0, 0, 0, 0});
-    for (uint32_t id : s.boxIds[0]) {
-        body[id] = 0;
-        offset[id] = MakeVec4(Xyz(s.particles.pos[id]) - c, 0.0f);
-    }
-    sim.AttachBodies(body, offset, 1);
-    sim.SetBodyPoses({SpinPose(c, 0.0f)});
-    // Held spinning: the pose follows omega t after every step (prescribed, as the paper's; the
-    // water's torque is not fed back).
-    while (sim.time() < kDuration - 1e-9) {
-        sim.Step(kDuration);
-        sim.SetBodyPoses({SpinPose(c, float(sim.time()))});
-    }
-    const HostParticles h = sim.Snapshot();
-    // Each dissolved particle by the face of the bar nearest to where it was: on a vertical
-    // face of outward normal n the rock moves at omega (z x o) . n, into the water where that
-    // is positive (a leading face): on x = +-a where o.x o.y < 0, on y = +-a where o.x o.y > 0.
-    // Top and bottom move along themselves: neither.
-    const Vec3 half = 0.5f * (b.hi - b.lo) - 0.5f * Vec3{s.spacing, s.spacing, s.spacing};
-    int leading = 0, trailing = 0, flat = 0, total = 0;
-    std::vector<std::pair<float, int>> order;  // (dissolution time, +1 leading / -1 trailing)
-    for (uint32_t id : s.boxIds[0]) {
-        if (KindOf(h.pos[id]) != int(ParticleKind::Dissolved)) continue;
-        ++total;
-        const Vec3 o = Xyz(s.particles.pos[id]) - c;
-        const float gx = half.x - std::fabs(o.x), gy = half.y - std::fabs(o.y),
-                    gz = half.z - std::fabs(o.z);
-        const float q = o.x * o.y;
-        if (gz < gx && gz < gy) {
-            ++flat;
-        } else if (q == 0.0f) {
-            ++flat;  // a face's middle line: moves along it
-        } else {
-            const bool leads = gx <= gy ? q < 0.0f : q > 0.0f;
-            (leads ? leading : trailing)++;
-            order.emplace_back(h.dissolvedAt[id], leads ? 1 : -1);
-        }
-    }
-    // The earlier half of those, by the time each went (ties by id order: stable).
-    std::stable_sort(order.begin(), order.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    int earlyLeading = 0;
-    const size_t early = order.size() / 2;
-    for (size_t k = 0; k < early; ++k) earlyLeading += order[k].second > 0;
+    const auto [leading, trailing, flat, total, early, earlyLeading] =
+        TallyFaces(s, RunHeldSpinning(s, c), c);
     const double earlyShare = early > 0 ? double(earlyLeading) / double(early) : 0.0;
     const double share =
         leading + trailing > 0 ? double(leading) / double(leading + trailing) : 0.0;
