@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "src/cli/commands.h"
+#include "src/cli/full_commands.h"
 #include "src/cli/option_checks.h"
 #include "src/common/error.h"
 #include "src/common/format_number.h"

@@ -12,7 +12,7 @@
 #include "render/png_io.h"
 #include "render/vdb_mesh.h"
 #include "render/views.h"
-#include "src/cli/commands.h"
+#include "src/cli/full_commands.h"
 #include "src/cli/option_checks.h"
 #include "src/common/error.h"
 #include "src/terrain/gdal_heightfield.h"

@@ -15,9 +15,10 @@ void AddValidateCommand(CLI::App& app, GlobalOptions& global);
 void AddErodeCommand(CLI::App& app, GlobalOptions& global);
 void AddPresetsCommand(CLI::App& app, GlobalOptions& global);
 void AddCalibrateCommand(CLI::App& app, GlobalOptions& global);
-#if !defined(STRATA_CORE_ONLY)
-void AddInfoCommand(CLI::App& app, GlobalOptions& global);
-void AddRenderCommand(CLI::App& app, GlobalOptions& global);
-#endif
+
+/// The commands of what this build has beyond the core: the build links exactly one of
+/// commands_full.cpp (info and render: GDAL, OpenVDB, OSMesa) and commands_core.cpp (none, a
+/// STRATA_CORE_ONLY build), as it links one of erode_io_full.cpp and erode_io_core.cpp.
+void AddBuildCommands(CLI::App& app, GlobalOptions& global);
 
 }  // namespace strata::cli

@@ -34,10 +34,7 @@ int main(int argc, char** argv) {
     strata::cli::AddCalibrateCommand(app, global);
     strata::cli::AddErodeCommand(app, global);
     strata::cli::AddPresetsCommand(app, global);
-#if !defined(STRATA_CORE_ONLY)
-    strata::cli::AddInfoCommand(app, global);
-    strata::cli::AddRenderCommand(app, global);
-#endif
+    strata::cli::AddBuildCommands(app, global);
     try {
         std::vector<std::string> args = GdalStyleArguments(argc, argv);
         app.parse(args);

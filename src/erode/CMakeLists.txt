@@ -6,7 +6,6 @@ target_link_libraries(strata_erode PUBLIC strata_eroded strata_scene strata_para
   strata_terrain_raw strata_topology strata_checkpoint strata_coupling)
 # The build's reader and writers: exactly one of the two (see erode_io.h).
 if(STRATA_CORE_ONLY)
-  target_compile_definitions(strata_erode PUBLIC STRATA_CORE_ONLY=1)
   target_sources(strata_erode PRIVATE erode_io_core.cpp)
 else()
   target_sources(strata_erode PRIVATE erode_io_full.cpp erode_renders.cpp)
