@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cuda/simulation.h"
+#include "src/cli/option_checks.h"
 #include "src/scene/lattice.h"
 
 namespace strata {
@@ -70,7 +71,7 @@ int main(int argc, char** argv) {
     double target = 1e6;
     std::vector<double> densities{0.75, 0.3116};
     int repeats = 7;
-    app.add_option("--device", device, "auto|cpu|cuda")->capture_default_str();
+    strata::cli::AddDeviceOption(&app, device);
     app.add_option("--particles", target, "Rock particles (approximate)")->capture_default_str();
     app.add_option("--densities", densities, "Rock occupancy of the lattice (0.3116: percolation)")
         ->capture_default_str();

@@ -1,6 +1,7 @@
 # Sourced by the device scripts: build_core_gpu prints the GPU, then configures and builds the
 # core-only tree with CUDA in build-gpu (toml++ carried in .deps/include), logs in $1; exits on
-# failure. Usage: build_core_gpu LOGDIR TARGET... Also the stage helpers log and within.
+# failure. Usage: build_core_gpu LOGDIR TARGET... Also the stage helpers log, within, cuda_erode
+# and summary.
 build_core_gpu() {
   local logs=$1
   shift
@@ -15,11 +16,20 @@ build_core_gpu() {
 
 # log WHAT: a stage header with the seconds since the script started.
 log() { echo "== $* (t = ${SECONDS} s)"; }
-# within N CMD...: runs CMD for at most N seconds, and never past $deadline (seconds).
+# within N CMD...: runs CMD for at most N seconds, and never past $deadline (seconds; default
+# STRATA_GPU_DEADLINE, else 560).
 within() {
   local n=$1; shift
-  local left=$((deadline - SECONDS))
+  local left=$((${deadline:-${STRATA_GPU_DEADLINE:-560}} - SECONDS))
   ((left < n)) && n=$left
   ((n <= 5)) && { echo "skipped (deadline): $*"; return 1; }
   timeout "$n" "$@"
 }
+# cuda_erode N OUT ARG...: `strata -q erode ARG... OUT` on CUDA (build-gpu), timed ("wall S s"),
+# for at most N seconds (within); its messages on stdout.
+cuda_erode() {
+  local n=$1 out=$2; shift 2
+  within "$n" /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --device cuda "$@" "$out" 2>&1
+}
+# summary: an erode run's report without the files it wrote and strata's messages.
+summary() { grep -vE "^wrote|^strata:"; }

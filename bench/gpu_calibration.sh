@@ -18,8 +18,7 @@ for c in "${list[@]}"; do
   for x in "${kv[@]}"; do sets+=(--set "$x"); done
   for s in $spacings; do
     echo "== $preset: $c, spacing $s m"
-    timeout 120 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset "$preset" \
-      --device cuda --set sim.spacing=$s "${sets[@]}" "/tmp/calibration_run" 2>&1 |
+    cuda_erode 120 /tmp/calibration_run --preset "$preset" --set sim.spacing=$s "${sets[@]}" |
       grep -E "simulated|^  [a-z]|arch:|wall" | grep -v "^wrote"
   done
 done

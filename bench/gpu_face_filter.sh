@@ -14,9 +14,8 @@ build_core_gpu "$logs" strata
 for r in $radii; do
   for s in $spacings; do
     log "coastal-arch spacing $s m, face filter $r m"
-    within 120 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset coastal-arch \
-      --device cuda --set sim.spacing=$s --set sim.face_filter_radius=$r "$logs/arch_${r}_$s" 2>&1 |
-      grep -E "particles|arch|shale|limestone|wall|Mach"
+    cuda_erode 120 "$logs/arch_${r}_$s" --preset coastal-arch --set sim.spacing=$s \
+      --set sim.face_filter_radius=$r | grep -E "particles|arch|shale|limestone|wall|Mach"
   done
 done
 for f in ${SAMPLING_FILTERS:-}; do  # the sampling tank with R = f h (experiment's environment knob)

@@ -18,8 +18,7 @@ log bench
 within 50 ./build-gpu/strata_bench --device cuda --sizes 100000 1000000 4000000 --steps 30
 for s in 0.3 0.2 0.15; do
   log "coastal-arch $s m"
-  within 100 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset coastal-arch --device cuda \
-    --set sim.spacing=$s "$logs/arch_$s" 2>&1 | grep -E "particles|simulated|arch|layer|  |wall|Mach"
+  cuda_erode 100 "$logs/arch_$s" --preset coastal-arch --set sim.spacing=$s | grep -E "particles|simulated|arch|layer|  |wall|Mach"
 done
 log dam-break L/d 80
 within 60 ./build-gpu/strata validate dam-break --device cuda --resolution 80 --csv "$out/dam_break_80.csv" | tail -8

@@ -25,8 +25,7 @@ within 70 ./build-gpu/strata_bench --device cuda --steps 50
 log bench cuda dfsph
 within 45 ./build-gpu/strata_bench --device cuda --solver dfsph --sizes 1000000 4000000 --steps 20
 log coastal-arch finer
-within 120 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset coastal-arch --device cuda \
-  --set sim.spacing=0.15 "$logs/arch_0.15" 2>&1 | grep -E "particles|simulated|arch|layer|  |wall|held"
+cuda_erode 120 "$logs/arch_0.15" --preset coastal-arch --set sim.spacing=0.15 | grep -E "particles|simulated|arch|layer|  |wall|held"
 log dam-break L/d 100
 within 50 ./build-gpu/strata validate dam-break --device cuda --resolution 100 --csv "$out/dam_break_100.csv" | tail -7
 log ncu

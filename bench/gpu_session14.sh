@@ -16,16 +16,14 @@ within 110 env STRATA_CUDA_SYNC=1 "$tests" \
   --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*:SurfaceModel.*:BodyCoupling.*' 2>&1 |
   grep -E "OK \]|FAILED|PASSED|CPU vs CUDA|SKIP|step" | head -60
 log toppling-stack cuda
-within 60 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset toppling-stack --device cuda \
-  "$logs/stack" 2>&1 | grep -E "particles|simulated|layer|  |wall|Mach|rigid|body|detached"
+cuda_erode 60 "$logs/stack" --preset toppling-stack | grep -E "particles|simulated|layer|  |wall|Mach|rigid|body|detached"
 log bench
 within 40 ./build-gpu/strata_bench --device cuda --sizes 1000000 4000000 --steps 30
 for fluid in 0.3 0.2; do
   for solute in 0.3 0.2; do
     log "coastal-arch spacing $fluid solute $solute"
-    within 60 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset coastal-arch --device cuda \
-      --set sim.spacing=$fluid --set sim.solute_spacing=$solute "$logs/arch_${fluid}_$solute" 2>&1 |
-      grep -E "particles|simulated|arch|layer|  |wall|Mach"
+    cuda_erode 60 "$logs/arch_${fluid}_$solute" --preset coastal-arch --set sim.spacing=$fluid \
+      --set sim.solute_spacing=$solute | grep -E "particles|simulated|arch|layer|  |wall|Mach"
   done
 done
 log buoyancy 12 cuda

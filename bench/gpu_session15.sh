@@ -8,21 +8,18 @@ deadline=${STRATA_GPU_DEADLINE:-560}
 source "$(dirname "$0")/gpu_build.sh"
 build_core_gpu /tmp/strata-gpu-logs strata strata_core_tests
 S=./build-gpu/strata
-summary() { grep -vE "^wrote|^strata:"; }
 log gpu tests
 within 90 env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests \
   --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*:SurfaceModel.*:BodyCoupling.*' 2>&1 |
   grep -E "OK \]|FAILED|PASSED|SKIP" | tail -40
 for spacing in ${STRATA_ARCH_SPACINGS:-0.3 0.2}; do
   log "arch-collapse $spacing m"
-  within 130 /usr/bin/time -f "wall %e s" $S -q erode --preset arch-collapse --device cuda \
-    --set sim.spacing=$spacing /tmp/ac_$spacing 2>&1 | summary
+  cuda_erode 130 /tmp/ac_$spacing --preset arch-collapse --set sim.spacing=$spacing | summary
 done
 log buoyancy 16
 within 80 $S validate buoyancy --device cuda --resolution 16 | tail -8
 log spinning 24
 within 50 $S validate spinning --device cuda --resolution 24 | tail -6
 log toppling-stack 0.2 m
-within 60 /usr/bin/time -f "wall %e s" $S -q erode --preset toppling-stack --device cuda \
-  --set sim.spacing=0.2 /tmp/ts 2>&1 | summary
+cuda_erode 60 /tmp/ts --preset toppling-stack --set sim.spacing=0.2 | summary
 log done

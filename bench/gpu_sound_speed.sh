@@ -11,8 +11,7 @@ timeout 120 ./build-gpu/tests/core/strata_core_tests --gtest_filter='*Determinis
 for v in 3 6 10; do
   for s in 0.3 0.2 0.15; do
     echo "== spacing $s m, max_speed $v m/s"
-    timeout 90 /usr/bin/time -f "wall %e s" ./build-gpu/strata -q erode --preset coastal-arch \
-      --device cuda --set sim.spacing=$s --set sim.max_speed=$v "/tmp/arch_${s}_$v" 2>&1 |
-      grep -E "simulated|Mach|shale|limestone|arch:|wall"
+    cuda_erode 90 "/tmp/arch_${s}_$v" --preset coastal-arch --set sim.spacing=$s \
+      --set sim.max_speed=$v | grep -E "simulated|Mach|shale|limestone|arch:|wall"
   done
 done

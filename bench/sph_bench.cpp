@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cuda/simulation.h"
+#include "src/cli/option_checks.h"
 #include "src/common/error.h"
 #include "src/scene/lattice.h"
 
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
     std::vector<double> sizes{1e5, 4.3e5, 1e6, 4e6};
     int steps = 50;
     std::string solver = "wcsph";
-    app.add_option("--device", device, "auto|cpu|cuda")->capture_default_str();
+    strata::cli::AddDeviceOption(&app, device);
     app.add_option("--sizes", sizes, "Approximate particle counts")->capture_default_str();
     app.add_option("--steps", steps, "Timed steps per size")->capture_default_str();
     app.add_option("--solver", solver, "Pressure solver: wcsph|dfsph")->capture_default_str();

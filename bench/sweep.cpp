@@ -18,8 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "src/cli/option_checks.h"
 #include "src/common/atomic_file.h"
 #include "src/common/error.h"
+#include "src/common/exit_status.h"
 #include "src/common/format_number.h"
 #include "src/erode/erode_run.h"
 #include "src/params/preset_io.h"
@@ -530,6 +532,13 @@ void Deduplicate(std::vector<T>& v) {
     v = std::move(out);
 }
 
+/// A comma-separated list option (--spacings 0.4,0.3,0.2), its default shown in --help.
+template <class T>
+CLI::Option* AddListOption(CLI::App& app, const std::string& name, std::vector<T>& values,
+                           const std::string& meaning) {
+    return app.add_option(name, values, meaning)->delimiter(',')->capture_default_str();
+}
+
 int Main(const SweepOptions& o) {
     const std::vector<RunSpec> plan = PlanRuns(o);
     const std::string device = DeviceDescription(ResolveBackend(o.device));
@@ -614,24 +623,13 @@ int main(int argc, char** argv) {
         "strata_sweep: speed against error. Runs reference scenes over particle spacing, CFL "
         "number and pressure solver, and writes DIR/sweep.csv, DIR/sweep.md and (with gnuplot "
         "on PATH) DIR/sweep.png: error against wall time, log-log."};
-    app.add_option("--device", o.device, "cpu|cuda (auto: CUDA when a GPU answers)")
-        ->capture_default_str();
-    app.add_option("--scenes", o.scenes, "Built-in presets and/or dam-break")
-        ->delimiter(',')
-        ->capture_default_str();
-    app.add_option("--spacings", o.spacings, "Particle spacings of the presets (m)")
-        ->delimiter(',')
-        ->capture_default_str();
-    app.add_option("--resolutions", o.resolutions,
-                   "Dam-break resolutions (particles across the 0.5 m column, L/d)")
-        ->delimiter(',')
-        ->capture_default_str();
-    app.add_option("--cfls", o.cfls, "CFL numbers of the adaptive time step")
-        ->delimiter(',')
-        ->capture_default_str();
-    app.add_option("--solvers", o.solvers, "Pressure solvers (wcsph, dfsph)")
-        ->delimiter(',')
-        ->capture_default_str();
+    strata::cli::AddDeviceOption(&app, o.device);
+    strata::AddListOption(app, "--scenes", o.scenes, "Built-in presets and/or dam-break");
+    strata::AddListOption(app, "--spacings", o.spacings, "Particle spacings of the presets (m)");
+    strata::AddListOption(app, "--resolutions", o.resolutions,
+                          "Dam-break resolutions (particles across the 0.5 m column, L/d)");
+    strata::AddListOption(app, "--cfls", o.cfls, "CFL numbers of the adaptive time step");
+    strata::AddListOption(app, "--solvers", o.solvers, "Pressure solvers (wcsph, dfsph)");
     app.add_option("--dt-max", o.dtMax,
                    "Largest time step of the preset runs in s (0 = the preset's own, 5 ms: it "
                    "caps both solvers' CFL steps at coarse spacings)");
@@ -662,13 +660,5 @@ int main(int argc, char** argv) {
     strata::Deduplicate(o.resolutions);
     strata::Deduplicate(o.cfls);
     strata::Deduplicate(o.solvers);
-    try {
-        return strata::Main(o);
-    } catch (const strata::UsageError& e) {
-        std::cerr << "strata_sweep: " << e.what() << "\n";
-        return strata::kExitUsage;
-    } catch (const std::exception& e) {
-        std::cerr << "strata_sweep: error: " << e.what() << "\n";
-        return strata::kExitFailure;
-    }
+    return strata::ExitStatusOf("strata_sweep", [&] { return strata::Main(o); });
 }

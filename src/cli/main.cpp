@@ -5,6 +5,7 @@
 
 #include "src/cli/commands.h"
 #include "src/common/error.h"
+#include "src/common/exit_status.h"
 #include "src/common/version.h"
 
 namespace {
@@ -35,23 +36,13 @@ int main(int argc, char** argv) {
     strata::cli::AddErodeCommand(app, global);
     strata::cli::AddPresetsCommand(app, global);
     strata::cli::AddBuildCommands(app, global);
-    try {
-        std::vector<std::string> args = GdalStyleArguments(argc, argv);
-        app.parse(args);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? strata::kExitOk : strata::kExitUsage;
-    } catch (const strata::Interrupted& e) {
-        std::cerr << "strata: " << e.what() << "\n";
-        return e.exitCode();
-    } catch (const strata::UsageError& e) {
-        std::cerr << "strata: " << e.what() << "\n";
-        return strata::kExitUsage;
-    } catch (const strata::Error& e) {
-        std::cerr << "strata: error: " << e.what() << "\n";
-        return strata::kExitFailure;
-    } catch (const std::exception& e) {
-        std::cerr << "strata: error: " << e.what() << "\n";
-        return strata::kExitFailure;
-    }
-    return strata::kExitOk;
+    return strata::ExitStatusOf("strata", [&] {
+        try {
+            std::vector<std::string> args = GdalStyleArguments(argc, argv);
+            app.parse(args);
+        } catch (const CLI::ParseError& e) {
+            return app.exit(e) == 0 ? strata::kExitOk : strata::kExitUsage;
+        }
+        return strata::kExitOk;
+    });
 }
