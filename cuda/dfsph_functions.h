@@ -35,20 +35,11 @@ constexpr float kDfsphWarmStart = 0.5f;
 /// the k sums, see DfsphCorrectVelocityAt).
 STRATA_HD inline void DfsphFactorAt(int i, const ParticleView& p, const GridView& g,
                                     const StepConstants& c, float* invDiagonal) {
-    const Vec4 xi4 = p.pos[i];
-    if (KindOf(xi4) != int(ParticleKind::Fluid)) return;
-    const Vec3 xi = Xyz(xi4);
+    if (KindOf(p.pos[i]) != int(ParticleKind::Fluid)) return;
     float rhoFluid = 0.0f, rhoSolid = 0.0f, sumSquares = 0.0f;
     Vec3 sumGrad{0.0f, 0.0f, 0.0f};
-    // Not ForEachNeighbourInSupport: the density includes the particle itself, summed in cell
-    // order like DensityAt's.
-    ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
-        const Vec4 xj4 = p.pos[j];
-        const int kj = KindOf(xj4);
-        if (IsInactive(kj)) return;
-        const Vec3 rij = xi - (Xyz(xj4) + shift);
-        const float r2 = Norm2(rij);
-        if (r2 >= c.kernel.h2) return;
+    // The density includes the particle itself, summed in cell order like DensityAt's.
+    ForEachInSupport(i, p, g, c, [&](uint32_t j, int kj, Vec3 rij, float r2) {
         const float r = sqrtf(r2);
         const float w = CubicW(r, c.kernel);
         if (kj == int(ParticleKind::Fluid)) {

@@ -10,14 +10,14 @@
 
 namespace strata {
 
-/// Calls f(j, kind_j, r_ij, |r_ij|^2) for every other particle j within the support radius of
-/// particle i (dissolved ones are not neighbours), r_ij = x_i - x_j through periodic images.
+/// Calls f(j, kind_j, r_ij, |r_ij|^2) for every particle j within the support radius of
+/// particle i, i itself included (dissolved ones are not neighbours), r_ij = x_i - x_j through
+/// periodic images, in cell order (sums over it are ordered: the same bits every run).
 template <class F>
-STRATA_HD inline void ForEachNeighbourInSupport(int i, const ParticleView& p, const GridView& g,
-                                                const StepConstants& c, F&& f) {
+STRATA_HD inline void ForEachInSupport(int i, const ParticleView& p, const GridView& g,
+                                       const StepConstants& c, F&& f) {
     const Vec3 xi = Xyz(p.pos[i]);
     ForEachNeighbourCandidate(g, xi, [&](uint32_t j, Vec3 shift) {
-        if (j == uint32_t(i)) return;
         const Vec4 xj4 = p.pos[j];
         const int kj = KindOf(xj4);
         if (IsInactive(kj)) return;
@@ -25,6 +25,15 @@ STRATA_HD inline void ForEachNeighbourInSupport(int i, const ParticleView& p, co
         const float r2 = Norm2(rij);
         if (r2 >= c.kernel.h2) return;
         f(j, kj, rij, r2);
+    });
+}
+
+/// ForEachInSupport without particle i: its neighbours only.
+template <class F>
+STRATA_HD inline void ForEachNeighbourInSupport(int i, const ParticleView& p, const GridView& g,
+                                                const StepConstants& c, F&& f) {
+    ForEachInSupport(i, p, g, c, [&](uint32_t j, int kj, Vec3 rij, float r2) {
+        if (j != uint32_t(i)) f(j, kj, rij, r2);
     });
 }
 
