@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "../src/common/choice.h"
 #include "../src/common/error.h"
 #include "cuda_runtime.h"
 
@@ -34,50 +35,27 @@ void HostParticles::SortById() {
 }
 
 namespace {
-/// A configuration enum's spellings, in one table for parsing and naming.
-template <class E>
-struct Choice {
-    const char* name;
-    E value;
-};
 constexpr Choice<PressureSolver> kSolvers[] = {{"wcsph", PressureSolver::Wcsph},
                                                {"dfsph", PressureSolver::Dfsph}};
 constexpr Choice<DissolutionModel> kModels[] = {{"surface", DissolutionModel::Surface},
                                                 {"paper", DissolutionModel::Paper}};
-
-/// The value spelled `name`; anything else throws strata::UsageError naming `key`, `what` and
-/// the known spellings.
-template <class E, size_t N>
-E ParseChoice(const Choice<E> (&choices)[N], const std::string& name, const std::string& key,
-              const char* what) {
-    std::string known;
-    for (const Choice<E>& c : choices) {
-        if (name == c.name) return c.value;
-        known += (known.empty() ? "" : ", ") + std::string(c.name);
-    }
-    throw UsageError(key,
-                     "unknown " + std::string(what) + " '" + name + "' (known: " + known + ")");
-}
-
-template <class E, size_t N>
-const char* ChoiceName(const Choice<E> (&choices)[N], E value) {
-    for (const Choice<E>& c : choices)
-        if (c.value == value) return c.name;
-    return choices[0].name;
-}
 }  // namespace
 
 PressureSolver ParsePressureSolver(const std::string& name, const std::string& key) {
     return ParseChoice(kSolvers, name, key, "pressure solver");
 }
 
-const char* PressureSolverName(PressureSolver solver) { return ChoiceName(kSolvers, solver); }
+const char* PressureSolverName(PressureSolver solver) {
+    return ChoiceName(kSolvers, solver, kSolvers[0].name);
+}
 
 DissolutionModel ParseDissolutionModel(const std::string& name, const std::string& key) {
     return ParseChoice(kModels, name, key, "dissolution model");
 }
 
-const char* DissolutionModelName(DissolutionModel model) { return ChoiceName(kModels, model); }
+const char* DissolutionModelName(DissolutionModel model) {
+    return ChoiceName(kModels, model, kModels[0].name);
+}
 
 size_t AvailableMemory(Backend backend) {
     if (backend == Backend::Cuda) return cuda_runtime::FreeMemory();

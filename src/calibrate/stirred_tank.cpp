@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cuda/simulation.h"
+#include "src/common/choice.h"
 #include "src/common/error.h"
 #include "src/scene/lattice.h"
 
@@ -313,28 +314,18 @@ DissolutionRun DissolveTank(const TankScene& scene, const RunLimits& limits) {
     return run;
 }
 
-const char* RockShapeName(RockShape shape) {
-    switch (shape) {
-        case RockShape::Sphere:
-            return "sphere";
-        case RockShape::Cube:
-            return "cube";
-        case RockShape::SpikyCube:
-            return "spiky";
-        case RockShape::Cylinder:
-            return "cylinder";
-        case RockShape::Plate:
-            return "plate";
-    }
-    return "?";
-}
+namespace {
+constexpr Choice<RockShape> kShapes[] = {{"sphere", RockShape::Sphere},
+                                         {"cube", RockShape::Cube},
+                                         {"spiky", RockShape::SpikyCube},
+                                         {"cylinder", RockShape::Cylinder},
+                                         {"plate", RockShape::Plate}};
+}  // namespace
+
+const char* RockShapeName(RockShape shape) { return ChoiceName(kShapes, shape, "?"); }
 
 RockShape ParseRockShape(const std::string& name) {
-    for (RockShape s : {RockShape::Sphere, RockShape::Cube, RockShape::SpikyCube,
-                        RockShape::Cylinder, RockShape::Plate})
-        if (name == RockShapeName(s)) return s;
-    throw UsageError("shape",
-                     "unknown shape '" + name + "' (known: sphere, cube, spiky, cylinder, plate)");
+    return ParseChoice(kShapes, name, "shape", "shape");
 }
 
 double UnitSurfaceArea(RockShape shape) {

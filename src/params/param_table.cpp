@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <type_traits>
 
+#include "src/common/choice.h"
 #include "src/common/error.h"
 
 namespace strata {
@@ -434,34 +435,24 @@ const LayerParam* FindLayerParam(std::string_view key) {
     return nullptr;
 }
 
-std::string_view TypeName(ParamType type) {
-    switch (type) {
-        case ParamType::Double:
-            return "a number";
-        case ParamType::Int:
-            return "an integer";
-        case ParamType::Bool:
-            return "true or false";
-        case ParamType::String:
-            return "a string";
-        case ParamType::UInt32:
-            return "an integer in [0, 4294967295]";
-        case ParamType::Colour:
-            return "a colour [r, g, b] with components in [0, 1]";
-    }
-    return "a value";
-}
+namespace {
+constexpr Choice<ParamType> kTypeNames[] = {
+    {"a number", ParamType::Double},
+    {"an integer", ParamType::Int},
+    {"true or false", ParamType::Bool},
+    {"a string", ParamType::String},
+    {"an integer in [0, 4294967295]", ParamType::UInt32},
+    {"a colour [r, g, b] with components in [0, 1]", ParamType::Colour}};
+static_assert(std::size(kTypeNames) == size_t(ParamType::Colour) + 1, "a name for every type");
+constexpr Choice<LayerTopKind> kTopKindKeys[] = {{"thickness", LayerTopKind::FromAbove},
+                                                 {"top", LayerTopKind::Elevation},
+                                                 {"top_raster", LayerTopKind::Raster}};
+}  // namespace
+
+std::string_view TypeName(ParamType type) { return ChoiceName(kTypeNames, type, "a value"); }
 
 std::string_view TopKindKey(LayerTopKind kind) {
-    switch (kind) {
-        case LayerTopKind::FromAbove:
-            return "thickness";
-        case LayerTopKind::Elevation:
-            return "top";
-        case LayerTopKind::Raster:
-            return "top_raster";
-    }
-    return "thickness";
+    return ChoiceName(kTopKindKeys, kind, kTopKindKeys[0].name);
 }
 
 std::string FormatDouble(double value) { return ShortestText(value); }

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <utility>
 
+#include "src/common/choice.h"
 #include "src/common/error.h"
 #include "src/params/builtin_presets.h"
 #include "src/params/param_table.h"
@@ -76,23 +77,16 @@ std::string Where(const std::string& source, const toml::source_region& region) 
     return source + ":" + std::to_string(region.begin.line);
 }
 
+constexpr Choice<toml::node_type> kNodeTypeNames[] = {
+    {"a string", toml::node_type::string},
+    {"an integer", toml::node_type::integer},
+    {"a floating-point number", toml::node_type::floating_point},
+    {"a boolean", toml::node_type::boolean},
+    {"an array", toml::node_type::array},
+    {"a table", toml::node_type::table}};
+
 std::string_view NodeTypeName(const toml::node& node) {
-    switch (node.type()) {
-        case toml::node_type::string:
-            return "a string";
-        case toml::node_type::integer:
-            return "an integer";
-        case toml::node_type::floating_point:
-            return "a floating-point number";
-        case toml::node_type::boolean:
-            return "a boolean";
-        case toml::node_type::array:
-            return "an array";
-        case toml::node_type::table:
-            return "a table";
-        default:
-            return "a date or time";
-    }
+    return ChoiceName(kNodeTypeNames, node.type(), "a date or time");
 }
 
 /// Assigns a TOML value to a field, checking its type (integers are accepted for doubles).
