@@ -13,8 +13,7 @@ namespace strata {
 
 namespace {
 const ValidationScene& RegisteredScene(const std::string& scene) {
-    for (const ValidationScene& s : ValidationScenes())
-        if (scene == s.name) return s;
+    if (const ValidationScene* s = FindValidationScene(scene)) return *s;
     throw Error("validate", "no scene " + scene);
 }
 }  // namespace

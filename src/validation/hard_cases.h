@@ -169,19 +169,8 @@ std::string DescribeParticleCounts(const SceneEstimate& counts);
 std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, double voxelVolume);
 
 /// The hard cases, each measured (tests read the checks) and as a validation scene.
-HardCaseReport MeasureHardWaves(const ValidationOptions& options);
-HardCaseReport MeasureHardImpact(const ValidationOptions& options);
-HardCaseReport MeasureHardStrata(const ValidationOptions& options);
-HardCaseReport MeasureHardUtm(const ValidationOptions& options);
-HardCaseReport MeasureHardTerrain(const ValidationOptions& options);
-HardCaseReport MeasureHardLongRun(const ValidationOptions& options);
-HardCaseReport MeasureHardCflEdge(const ValidationOptions& options);
-
-/// A hard case as a validation scene (its checks as the verdict): RunHardCase<&MeasureHardWaves>.
-template <HardCaseReport (*Measure)(const ValidationOptions&)>
-ValidationResult RunHardCase(const ValidationOptions& options) {
-    return Measure(options).ToResult(options);
-}
+HardCaseMeasure MeasureHardWaves, MeasureHardImpact, MeasureHardStrata, MeasureHardUtm,
+    MeasureHardTerrain, MeasureHardLongRun, MeasureHardCflEdge;
 
 /// Measures the named hard case on the CPU at its CI resolution (ValidationScenes()), as the
 /// test suite does; throws strata::UsageError for a name that is not a hard case.

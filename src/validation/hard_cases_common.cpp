@@ -271,23 +271,11 @@ std::vector<double> DissolvedPerLayer(const HostParticles& snap, int layers, dou
 }
 
 HardCaseReport MeasureHardCaseAtCiSize(const std::string& name) {
-    static const struct {
-        const char* name;
-        HardCaseReport (*measure)(const ValidationOptions&);
-    } kCases[] = {
-        {"hard-waves", &MeasureHardWaves},      {"hard-impact", &MeasureHardImpact},
-        {"hard-strata", &MeasureHardStrata},    {"hard-utm", &MeasureHardUtm},
-        {"hard-terrain", &MeasureHardTerrain},  {"hard-long-run", &MeasureHardLongRun},
-        {"hard-cfl-edge", &MeasureHardCflEdge},
-    };
-    for (const auto& c : kCases) {
-        if (name != c.name) continue;
-        ValidationOptions o;
-        for (const ValidationScene& s : ValidationScenes())
-            if (name == s.name) o.resolution = s.ciResolution;
-        return c.measure(o);
-    }
-    throw UsageError("validate", "'" + name + "' is not a hard case");
+    const ValidationScene* s = FindValidationScene(name);
+    if (!s || !s->measure) throw UsageError("validate", "'" + name + "' is not a hard case");
+    ValidationOptions o;
+    o.resolution = s->ciResolution;
+    return s->measure(o);
 }
 
 }  // namespace strata

@@ -38,6 +38,12 @@ constexpr int kResolutionRealizations = 2;
 // The 12-case sweep of `shapes` and `calibrate`: 3 realizations (about 6 minutes on 2 cores); the
 // test suite runs one, its regression guard.
 constexpr int kSweepRealizations = 3;
+
+/// A hard case's row: `measure` runs it, its checks the verdict (HardCaseReport::ToResult).
+ValidationScene HardCase(const char* name, const char* description, int defaultResolution,
+                         int ciResolution, HardCaseMeasure* measure) {
+    return {name, description, defaultResolution, ciResolution, nullptr, false, 1, 1, measure};
+}
 }  // namespace
 
 const std::vector<ValidationScene>& ValidationScenes() {
@@ -58,22 +64,27 @@ const std::vector<ValidationScene>& ValidationScenes() {
          kDissolutionRealizations, kDissolutionCiRealizations},
         {"layers", "three-layer block under a current: the weak middle layer recedes fastest", 8, 6,
          &RunLayers},
-        {"hard-waves", "violent waves (3x coastal-arch, 1 s period) against a vertical cliff", 12,
-         8, &RunHardCase<&MeasureHardWaves>},
-        {"hard-impact", "water block falling 4 m onto rock at 8.9 m/s: survives, no energy created",
-         20, 10, &RunHardCase<&MeasureHardImpact>},
-        {"hard-strata", "a bed thinner than the spacing, a bed of E0 = 0 and one of E0 = infinity",
-         20, 12, &RunHardCase<&MeasureHardStrata>},
-        {"hard-utm", "one headland at the origin and at 500 km E, 5000 km N: identical results", 8,
-         5, &RunHardCase<&MeasureHardUtm>},
-        {"hard-terrain",
-         "nodata holes, a 20 m spike, a 5 m pit, flat ground; impossible ones refused", 12, 8,
-         &RunHardCase<&MeasureHardTerrain>},
-        {"hard-long-run",
-         "tiny tank at rest for 100k steps: density error bounded, no energy growth", 6, 6,
-         &RunHardCase<&MeasureHardLongRun>},
-        {"hard-cfl-edge", "coarse dam break at CFL 0.8-1.0: stable or a clear error, never garbage",
-         10, 6, &RunHardCase<&MeasureHardCflEdge>},
+        HardCase("hard-waves",
+                 "violent waves (3x coastal-arch, 1 s period) against a vertical cliff", 12, 8,
+                 &MeasureHardWaves),
+        HardCase("hard-impact",
+                 "water block falling 4 m onto rock at 8.9 m/s: survives, no energy created", 20,
+                 10, &MeasureHardImpact),
+        HardCase("hard-strata",
+                 "a bed thinner than the spacing, a bed of E0 = 0 and one of E0 = infinity", 20, 12,
+                 &MeasureHardStrata),
+        HardCase("hard-utm",
+                 "one headland at the origin and at 500 km E, 5000 km N: identical results", 8, 5,
+                 &MeasureHardUtm),
+        HardCase("hard-terrain",
+                 "nodata holes, a 20 m spike, a 5 m pit, flat ground; impossible ones refused", 12,
+                 8, &MeasureHardTerrain),
+        HardCase("hard-long-run",
+                 "tiny tank at rest for 100k steps: density error bounded, no energy growth", 6, 6,
+                 &MeasureHardLongRun),
+        HardCase("hard-cfl-edge",
+                 "coarse dam break at CFL 0.8-1.0: stable or a clear error, never garbage", 10, 6,
+                 &MeasureHardCflEdge),
         {"rigid-fall",
          "a tumbling rock block dropped 2 m onto the floor comes to rest (rigid body, no water)",
          12, 6, &RunRigidFall},
@@ -92,40 +103,43 @@ namespace {
 ValidationResult RunScene(const ValidationScene& s, ValidationOptions o) {
     ShapeRuns own;
     if (!o.shapeRuns) o.shapeRuns = &own;
-    return s.run(o);
+    return s.measure ? s.measure(o).ToResult(o) : s.run(o);
 }
 }  // namespace
 
+const ValidationScene* FindValidationScene(const std::string& name) {
+    for (const ValidationScene& s : ValidationScenes())
+        if (name == s.name) return &s;
+    return nullptr;
+}
+
 ValidationResult RunValidation(const std::string& name, const ValidationOptions& options) {
-    std::string names;
-    for (const ValidationScene& s : ValidationScenes()) {
-        if (name == s.name) {
-            ValidationOptions o = options;
-            if (o.resolution <= 0) o.resolution = s.defaultResolution;
-            if (o.realizations <= 0) o.realizations = s.defaultRealizations;
-            if (o.soluteRefinement != 1 && name != "sampling")
-                throw UsageError("--solute-refinement", "only the 'sampling' validation has it");
-            if (o.solver != PressureSolver::Wcsph && !s.solverChoice)
-                throw UsageError(
-                    "--solver",
-                    "validation '" + name + "' runs WCSPH only (its tank is calibrated for it)");
-            return RunScene(s, o);
-        }
-        names += std::string(names.empty() ? "" : ", ") + s.name;
+    const ValidationScene* s = FindValidationScene(name);
+    if (!s) {
+        std::string names;
+        for (const ValidationScene& known : ValidationScenes())
+            names += std::string(names.empty() ? "" : ", ") + known.name;
+        throw UsageError("validate", "unknown validation '" + name + "' (known: " + names + ")");
     }
-    throw UsageError("validate", "unknown validation '" + name + "' (known: " + names + ")");
+    ValidationOptions o = options;
+    if (o.resolution <= 0) o.resolution = s->defaultResolution;
+    if (o.realizations <= 0) o.realizations = s->defaultRealizations;
+    if (o.soluteRefinement != 1 && name != "sampling")
+        throw UsageError("--solute-refinement", "only the 'sampling' validation has it");
+    if (o.solver != PressureSolver::Wcsph && !s->solverChoice)
+        throw UsageError("--solver", "validation '" + name +
+                                         "' runs WCSPH only (its tank is calibrated for it)");
+    return RunScene(*s, o);
 }
 
 ValidationResult RunValidationAtCiSize(const std::string& name, ShapeRuns* shapeRuns) {
-    for (const ValidationScene& s : ValidationScenes())
-        if (name == s.name) {
-            ValidationOptions o;
-            o.resolution = s.ciResolution;
-            o.realizations = s.ciRealizations;
-            o.shapeRuns = shapeRuns;
-            return RunScene(s, o);
-        }
-    return RunValidation(name, {});  // throws the unknown-name UsageError
+    const ValidationScene* s = FindValidationScene(name);
+    if (!s) return RunValidation(name, {});  // throws the unknown-name UsageError
+    ValidationOptions o;
+    o.resolution = s->ciResolution;
+    o.realizations = s->ciRealizations;
+    o.shapeRuns = shapeRuns;
+    return RunScene(*s, o);
 }
 
 std::string SolverIterations(const TimeStepStats& s) {
