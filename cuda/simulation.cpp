@@ -9,8 +9,8 @@
 #include <limits>
 #include <sstream>
 
-#include "../src/common/choice.h"
 #include "../src/common/error.h"
+#include "config_choices.h"
 #include "cuda_runtime.h"
 
 namespace strata {
@@ -34,27 +34,20 @@ void HostParticles::SortById() {
     if (pressure.size() == order.size()) apply(pressure);
 }
 
-namespace {
-constexpr Choice<PressureSolver> kSolvers[] = {{"wcsph", PressureSolver::Wcsph},
-                                               {"dfsph", PressureSolver::Dfsph}};
-constexpr Choice<DissolutionModel> kModels[] = {{"surface", DissolutionModel::Surface},
-                                                {"paper", DissolutionModel::Paper}};
-}  // namespace
-
 PressureSolver ParsePressureSolver(const std::string& name, const std::string& key) {
-    return ParseChoice(kSolvers, name, key, "pressure solver");
+    return ParseChoice(kPressureSolvers, name, key, "pressure solver");
 }
 
 const char* PressureSolverName(PressureSolver solver) {
-    return ChoiceName(kSolvers, solver, kSolvers[0].name);
+    return ChoiceName(kPressureSolvers, solver, kPressureSolvers[0].name);
 }
 
 DissolutionModel ParseDissolutionModel(const std::string& name, const std::string& key) {
-    return ParseChoice(kModels, name, key, "dissolution model");
+    return ParseChoice(kDissolutionModels, name, key, "dissolution model");
 }
 
 const char* DissolutionModelName(DissolutionModel model) {
-    return ChoiceName(kModels, model, kModels[0].name);
+    return ChoiceName(kDissolutionModels, model, kDissolutionModels[0].name);
 }
 
 size_t AvailableMemory(Backend backend) {

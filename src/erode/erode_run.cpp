@@ -334,7 +334,8 @@ std::string ErodeSummary::Text() const {
     if (fit.applied) s << fit.Text() << "\n";
     s << plan.choice.why << "\n";
     s << "simulated " << steps.time << " s in " << steps.steps << " steps (dt " << steps.dtMin
-      << ".." << steps.dtMax << " s), wall " << wallSeconds << " s, solver " << config.sim.solver;
+      << ".." << steps.dtMax << " s), wall " << wallSeconds << " s, solver "
+      << PressureSolverName(config.sim.solver);
     if (steps.densityIterations > 0)
         s << " (" << double(steps.densityIterations) / double(std::max(steps.steps, 1L))
           << " density iterations per step, " << steps.unconvergedSolves << " unconverged)";

@@ -90,7 +90,7 @@ void ScaleByFroude(SceneConfig& config, double s, double referenceLow, double in
     config.water.level = inputLow + s * (config.water.level - referenceLow);
     if (config.water.lakeLevel != 0.0)  // 0 = auto
         config.water.lakeLevel = inputLow + s * (config.water.lakeLevel - referenceLow);
-    const bool paper = config.sim.dissolutionModel == "paper";
+    const bool paper = config.sim.dissolutionModel == DissolutionModel::Paper;
     for (LayerSpec& layer : config.layers) {
         for (const LayerParam& p : LayerParams()) {
             if (p.Type() != ParamType::Double || !p.UsedBy(layer)) continue;
@@ -138,7 +138,8 @@ PresetFit FitPresetToTerrain(SceneConfig& preset, const SceneConfig& configured,
     // The activation energies scale by the model the run uses (--set may change it).
     preset.sim.dissolutionModel = configured.sim.dissolutionModel;
     ScaleByFroude(preset, fit.scale, fit.reference.low, fit.input.low);
-    fit.hardnessScale = std::pow(fit.scale, preset.sim.dissolutionModel == "paper" ? 1.5 : 1.0);
+    fit.hardnessScale =
+        std::pow(fit.scale, preset.sim.dissolutionModel == DissolutionModel::Paper ? 1.5 : 1.0);
     preset.input.fit = "none";  // the effective config is fitted already: reruns keep it
     fit.applied = true;
     fit.reason = "preset fitted to the terrain's relief";

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <type_traits>
 
+#include "cuda/config_choices.h"
 #include "src/common/choice.h"
 #include "src/common/error.h"
 
@@ -240,7 +241,25 @@ std::string ShortestText(T value) {
     return s;
 }
 
+/// The names of a Choice field's enum and what messages call it.
+template <class E>
+struct EnumChoices;
+template <>
+struct EnumChoices<PressureSolver> {
+    static constexpr const auto& names = kPressureSolvers;
+    static constexpr const char* what = "pressure solver";
+};
+template <>
+struct EnumChoices<DissolutionModel> {
+    static constexpr const auto& names = kDissolutionModels;
+    static constexpr const char* what = "dissolution model";
+};
+
 struct Formatter {
+    template <class E>
+    requires std::is_enum_v<E> std::string operator()(const E* v) const {
+        return QuoteTomlString(ChoiceName(EnumChoices<E>::names, *v, ""));
+    }
     std::string operator()(const double* v) const { return FormatDouble(*v); }
     std::string operator()(const int* v) const { return std::to_string(*v); }
     std::string operator()(const bool* v) const { return *v ? "true" : "false"; }
@@ -342,7 +361,22 @@ std::string LayerKeyHelp() {
 template <class Record>
 ParamType ParamRow<Record>::Type() const {
     Record probe;
-    return ParamType(field(probe).index());
+    const size_t index = field(probe).index();
+    return index < size_t(ParamType::Choice) ? ParamType(index) : ParamType::Choice;
+}
+
+template <class Record>
+std::string ParamRow<Record>::Choices() const {
+    Record probe;
+    return std::visit(
+        [](auto* f) -> std::string {
+            using T = std::remove_pointer_t<decltype(f)>;
+            if constexpr (std::is_enum_v<T>)
+                return ChoiceList(EnumChoices<T>::names);
+            else
+                return "";
+        },
+        field(probe));
 }
 
 template <class Record>
@@ -359,7 +393,7 @@ std::string ParamRow<Record>::Get(const Record& record) const {
 template <class Record>
 void ParamRow<Record>::Set(Record& record, std::string_view text, const std::string& where) const {
     const ParamRef ref = field(record);
-    const ParamType type = ParamType(ref.index());
+    const ParamType type = Type();
     bool ok = true;
     if (acceptsAuto && type == ParamType::Double && StringValue(text) == "auto") {
         *std::get<double*>(ref) = 0.0;
@@ -398,6 +432,16 @@ void ParamRow<Record>::Set(Record& record, std::string_view text, const std::str
                 *std::get<std::array<float, 3>*>(ref) = *v;
             else
                 ok = false;
+            break;
+        case ParamType::Choice:  // an unknown name throws, naming the known ones
+            std::visit(
+                [&](auto* f) {
+                    using T = std::remove_pointer_t<decltype(f)>;
+                    if constexpr (std::is_enum_v<T>)
+                        *f = ParseChoice(EnumChoices<T>::names, StringValue(text), where,
+                                         EnumChoices<T>::what);
+                },
+                ref);
             break;
     }
     if (!ok) {
@@ -442,8 +486,9 @@ constexpr Choice<ParamType> kTypeNames[] = {
     {"true or false", ParamType::Bool},
     {"a string", ParamType::String},
     {"an integer in [0, 4294967295]", ParamType::UInt32},
-    {"a colour [r, g, b] with components in [0, 1]", ParamType::Colour}};
-static_assert(std::size(kTypeNames) == size_t(ParamType::Colour) + 1, "a name for every type");
+    {"a colour [r, g, b] with components in [0, 1]", ParamType::Colour},
+    {"one of its names", ParamType::Choice}};
+static_assert(std::size(kTypeNames) == size_t(ParamType::Choice) + 1, "a name for every type");
 constexpr Choice<LayerTopKind> kTopKindKeys[] = {{"thickness", LayerTopKind::FromAbove},
                                                  {"top", LayerTopKind::Elevation},
                                                  {"top_raster", LayerTopKind::Raster}};
@@ -503,7 +548,8 @@ std::string FormatParamTable(const SceneConfig& config) {
             Pad("activation_energy", 19) + Pad("erodible", 10) + "top\n";
     for (size_t i = 0; i < config.layers.size(); ++i) {
         const LayerSpec& l = config.layers[i];
-        const char* energyUnit = config.sim.dissolutionModel == "paper" ? " m^2/s" : " m^2/s^2";
+        const char* energyUnit =
+            config.sim.dissolutionModel == DissolutionModel::Paper ? " m^2/s" : " m^2/s^2";
         text += "  " + Pad(std::to_string(i), 3) + Pad(l.name, nameWidth + 2) +
                 Pad(FindLayerParam("colour")->Get(l), 20) +
                 Pad(FormatDouble(l.activationEnergy) + energyUnit, 19) +

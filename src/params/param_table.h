@@ -14,11 +14,13 @@
 
 namespace strata {
 
-/// The value types of parameters, in the order of ParamRef's alternatives.
-enum class ParamType { Double, Int, Bool, String, UInt32, Colour };
+/// The value types of parameters, in the order of ParamRef's alternatives; Choice: any of the
+/// enum alternatives after the colour, spelled as one of its names (cuda/config_choices.h).
+enum class ParamType { Double, Int, Bool, String, UInt32, Colour, Choice };
 
 /// A field of a record, by type.
-using ParamRef = std::variant<double*, int*, bool*, std::string*, uint32_t*, std::array<float, 3>*>;
+using ParamRef = std::variant<double*, int*, bool*, std::string*, uint32_t*, std::array<float, 3>*,
+                              PressureSolver*, DissolutionModel*>;
 
 /// One row of a parameter table over records of type Record (SceneConfig or LayerSpec).
 template <class Record>
@@ -41,9 +43,12 @@ struct ParamRow {
     /// The value in a default-constructed record, as Get writes it.
     std::string Default() const { return Get(Record{}); }
     /// Parses `text` locale-independently (std::from_chars) into the field: a number, true|false,
-    /// a string (bare or a TOML string literal), a colour "[r, g, b]" or "r,g,b". A bad value
-    /// throws UsageError whose where() is `where`, naming the expected type and unit.
+    /// a string or a choice's name (bare or a TOML string literal), a colour "[r, g, b]" or
+    /// "r,g,b". A bad value throws UsageError whose where() is `where`, naming the expected
+    /// type and unit (a choice: the known names).
     void Set(Record& record, std::string_view text, const std::string& where) const;
+    /// A Choice row's names, in order ("wcsph, dfsph"); "" for other rows.
+    std::string Choices() const;
     /// Whether the record uses this key (layer geometry keys apply to one top kind).
     bool UsedBy(const Record& record) const;
 };

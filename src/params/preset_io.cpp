@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
 #include "src/common/choice.h"
@@ -140,6 +141,10 @@ struct NodeAssigner {
         *v = colour;
         return true;
     }
+    /// A choice's name: Assign parses it (ParamRow::Set, which names the known ones).
+    template <class E>
+    requires std::is_enum_v<E>
+    bool operator()(E*) const { return false; }
 };
 
 template <class Record>
@@ -149,8 +154,13 @@ void Assign(const ParamRow<Record>& row, Record& record, const toml::node& node,
         *std::get<double*>(row.field(record)) = 0.0;
         return;
     }
+    if (row.Type() == ParamType::Choice && node.as_string()) {
+        row.Set(record, QuoteTomlString(node.as_string()->get()), Where(source, node.source()));
+        return;
+    }
     if (std::visit(NodeAssigner{node}, row.field(record))) return;
-    std::string expected = std::string(TypeName(row.Type()));
+    std::string expected = row.Type() == ParamType::Choice ? "one of " + row.Choices()
+                                                           : std::string(TypeName(row.Type()));
     if (row.unit != "-") expected += " in " + std::string(row.unit);
     throw UsageError(Where(source, node.source()), "'" + key + "' must be " + expected + ", not " +
                                                        std::string(NodeTypeName(node)));

@@ -109,7 +109,7 @@ std::vector<uint8_t> DistanceIntoRock(const RockLattice& L, int maxLevel) {
 }
 
 /// Refuses the sim.* settings no scene can be built with, rock lattice spacing d; first the
-/// spacings, then the time step, the rock, the solver and the dissolution model.
+/// spacings, then the time step, the rock and the dissolution.
 void CheckSimSettings(const SimSettings& sim, double d) {
     if (!(d > 0)) throw UsageError("sim.spacing", "particle spacing must be positive");
     if (!(sim.erosionDepth > 0)) throw UsageError("sim.erosion_depth", "must be positive");
@@ -128,8 +128,6 @@ void CheckSimSettings(const SimSettings& sim, double d) {
         throw UsageError("sim.rock_density", "must be a positive density in kg/m^3");
     if (!(sim.checkpointInterval >= 0) || std::isinf(sim.checkpointInterval))
         throw UsageError("sim.checkpoint_interval", "must be a finite number of seconds >= 0");
-    ParsePressureSolver(sim.solver, "sim.solver");
-    ParseDissolutionModel(sim.dissolutionModel, "sim.dissolution_model");
     if (!(sim.viscosity >= 0)) throw UsageError("sim.viscosity", "must be >= 0");
     if (!(sim.artificialViscosity >= 0))
         throw UsageError("sim.artificial_viscosity", "must be >= 0");
@@ -476,14 +474,13 @@ void ConfigureEngine(SimulationConfig& sc, HostParticles& p, const SceneConfig& 
     sc.sph.wallViscosity = float(config.sim.viscosity);
     sc.sph.cflNumber = float(config.sim.cfl);
     sc.sph.dtMax = float(config.sim.dtMax);
-    sc.sph.solver = ParsePressureSolver(config.sim.solver, "sim.solver");
+    sc.sph.solver = config.sim.solver;
     sc.sph.periodicX = periodic.x;
     sc.sph.periodicY = periodic.y;
     sc.dissolution.enabled = config.sim.dissolution;
     sc.dissolution.soluteSpacing = float(L.spacing);
     sc.dissolution.epsilon = float(config.sim.epsilon);
-    sc.dissolution.model =
-        ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
+    sc.dissolution.model = config.sim.dissolutionModel;
     sc.dissolution.rate = float(config.sim.dissolutionRate);
     if (config.sim.faceFilterRadius > 0)
         sc.dissolution.faceFilter = MakeKernelConstants(float(config.sim.faceFilterRadius));
@@ -548,8 +545,8 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     }
     if (out) ConfigureEngine(out->sim, out->particles, config, L, f, domain, periodic);
     const size_t cells = EngineCells(L, f.df);
-    e.bytes = EngineBytes(e.Total(), cells, ParsePressureSolver(config.sim.solver, "sim.solver"),
-                          config.sim.faceFilterRadius > 2.0 * f.df);
+    e.bytes =
+        EngineBytes(e.Total(), cells, config.sim.solver, config.sim.faceFilterRadius > 2.0 * f.df);
     return e;
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cuda/dissolution_params.h"
+#include "cuda/sph_params.h"
 #include "src/strata/strata_model.h"
 
 namespace strata {
@@ -84,14 +86,14 @@ struct SimSettings {
     double viscosity = 0.1;             ///< water's kinematic viscosity nu (m^2/s)
     double artificialViscosity = 0.01;  ///< Monaghan alpha (stability only)
     double cfl = 0.4;                   ///< CFL number of the adaptive time step
-    std::string solver = "wcsph";       ///< pressure solver: wcsph | dfsph
-    double dtMax = 5e-3;                ///< largest time step (s)
-    double frameInterval = 0.0;         ///< s between time-lapse frames (0 = none)
+    PressureSolver solver = PressureSolver::Wcsph;  ///< sim.solver: wcsph | dfsph
+    double dtMax = 5e-3;                            ///< largest time step (s)
+    double frameInterval = 0.0;                     ///< s between time-lapse frames (0 = none)
     double checkpointInterval = 300.0;  ///< wall s between checkpoints (--checkpoint DIR)
     bool dissolution = true;
-    double epsilon = 1e-5;                     ///< thermal term of Eq. 3 (m/s)
-    std::string dissolutionModel = "surface";  ///< surface | paper
-    double dissolutionRate = 0.3;              ///< surface model's Z (m/s)
+    double epsilon = 1e-5;                                          ///< thermal term of Eq. 3 (m/s)
+    DissolutionModel dissolutionModel = DissolutionModel::Surface;  ///< surface | paper
+    double dissolutionRate = 0.3;                                   ///< surface model's Z (m/s)
     double faceFilterRadius = 0.0;  ///< surface model: radius of the face-velocity filter (m)
     bool rigidBodies = true;      ///< rock cut loose moves as rigid bodies (src/erode/loose_rock.h)
     double rockDensity = 2500.0;  ///< density of the rock's loose pieces (kg/m^3)

@@ -319,7 +319,7 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     const double h = 2.0 * d;
     const double cells =
         std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) * std::ceil((slabTop - zLow) / h + 2);
-    const PressureSolver solver = ParsePressureSolver(c.sim.solver, "sim.solver");
+    const PressureSolver solver = c.sim.solver;
     p.counts.bytes =
         EngineBytes(p.counts.Total(), size_t(cells), solver, c.sim.faceFilterRadius > h);
     p.latticeBytes = LatticeBytes(p.columnsX, p.columnsY, p.simLayers, kept);

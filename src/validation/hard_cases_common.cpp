@@ -232,7 +232,7 @@ ValidationResult HardCaseReport::ToResult(const ValidationOptions& options) cons
 void SetHardCaseSimSettings(SimSettings& sim) {
     sim.viscosity = kHardCaseViscosity;
     sim.artificialViscosity = 0.01;
-    sim.dissolutionModel = "surface";
+    sim.dissolutionModel = DissolutionModel::Surface;
     sim.dissolutionRate = 0.1;
 }
 

@@ -80,7 +80,7 @@ TEST(PresetFit, ScalingThereAndBackGivesThePresetBack) {
 TEST(PresetFit, ThePaperModelsEnergyScalesAsLengthToTheThreeHalves) {
     SceneConfig c = LoadPreset("coastal-arch");
     const double e0 = c.layers[1].activationEnergy;
-    c.sim.dissolutionModel = "paper";
+    c.sim.dissolutionModel = DissolutionModel::Paper;
     ScaleByFroude(c, 4.0, 1.0, 1.0);
     EXPECT_NEAR(c.layers[1].activationEnergy, e0 * 8.0, 1e-12);
 }

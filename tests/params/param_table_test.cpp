@@ -50,6 +50,10 @@ std::string OtherValue(const ParamRow<Record>& p) {
             return QuoteTomlString(std::string(p.key) + " \"quoted\" \\ \t");
         case ParamType::Colour:
             return "[0.25, 0.5, 0.75]";
+        case ParamType::Choice: {  // the last name: the defaults are the first
+            const std::string names = p.Choices();
+            return QuoteTomlString(names.substr(names.rfind(", ") + 2));
+        }
     }
     return "";
 }
@@ -179,6 +183,34 @@ TEST(ParamTable, BadValuesNameKeyTypeAndUnit) {
     EXPECT_NE(message([&] { FindLayerParam("colour")->Set(l, "[2, 0, 0]", "c"); }), "no error");
     EXPECT_NE(message([&] { FindLayerParam("colour")->Set(l, "0.1, 0.2", "c"); }), "no error");
     EXPECT_EQ(c.water.level, SceneConfig{}.water.level);
+}
+
+// The solver and the dissolution model are enums, parsed once, where the preset or --set gives
+// them: by name, the bare or quoted word; another word names the known ones.
+TEST(ParamTable, ChoicesParseToTheirEnumAndRefuseOtherNames) {
+    SceneConfig c;
+    const SceneParam& solver = *FindSceneParam("sim.solver");
+    EXPECT_EQ(solver.Type(), ParamType::Choice);
+    EXPECT_EQ(solver.Choices(), "wcsph, dfsph");
+    EXPECT_EQ(FindSceneParam("sim.dissolution_model")->Choices(), "surface, paper");
+    EXPECT_EQ(FindSceneParam("sim.spacing")->Choices(), "");
+    EXPECT_EQ(solver.Default(), "\"wcsph\"");
+    solver.Set(c, "dfsph", "k");
+    EXPECT_EQ(c.sim.solver, PressureSolver::Dfsph);
+    EXPECT_EQ(solver.Get(c), "\"dfsph\"");
+    solver.Set(c, "\"wcsph\"", "k");
+    EXPECT_EQ(c.sim.solver, PressureSolver::Wcsph);
+    FindSceneParam("sim.dissolution_model")->Set(c, "paper", "k");
+    EXPECT_EQ(c.sim.dissolutionModel, DissolutionModel::Paper);
+    try {
+        solver.Set(c, "sph", "--set sim.solver");
+        ADD_FAILURE() << "no error for an unknown solver";
+    } catch (const UsageError& e) {
+        EXPECT_EQ(e.where(), "--set sim.solver");
+        EXPECT_EQ(std::string(e.what()),
+                  "--set sim.solver: unknown pressure solver 'sph' (known: wcsph, dfsph)");
+    }
+    EXPECT_EQ(c.sim.solver, PressureSolver::Wcsph);  // a refused name leaves the field
 }
 
 TEST(ParamTable, ParsingIgnoresTheLocale) {

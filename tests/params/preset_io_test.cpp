@@ -139,6 +139,8 @@ TEST(EffectiveConfig, NonDefaultValuesRoundTrip) {
     a.water.level = 0.1 + 0.2;  // not a short decimal
     a.sim.epsilon = 3e-7;
     a.sim.dissolution = false;
+    a.sim.solver = PressureSolver::Dfsph;
+    a.sim.dissolutionModel = DissolutionModel::Paper;
     a.forces.periodic = true;
     a.input.band = 3;
     a.input.verticalMax = -1234.5;
@@ -274,6 +276,13 @@ TEST(PresetFile, WrongTypesNameFileLineKeyAndType) {
               std::string::npos);
     // Integers are fine for doubles.
     EXPECT_EQ(ParsePreset("[water]\nlevel = 3\n", "i.toml").water.level, 3.0);
+    // A choice is one of its names, refused where the file gives another.
+    EXPECT_EQ(ParsePreset("[sim]\nsolver = \"dfsph\"\n", "d.toml").sim.solver,
+              PressureSolver::Dfsph);
+    EXPECT_EQ(UsageMessage([] { ParsePreset("[sim]\n\nsolver = \"sph\"\n", "u.toml"); }),
+              "u.toml:3: unknown pressure solver 'sph' (known: wcsph, dfsph)");
+    EXPECT_EQ(UsageMessage([] { ParsePreset("[sim]\ndissolution_model = 2\n", "m.toml"); }),
+              "m.toml:2: 'sim.dissolution_model' must be one of surface, paper, not an integer");
 }
 
 TEST(PresetFile, SyntaxErrorNamesFileAndLine) {
