@@ -2,10 +2,17 @@
 // resume, and the interval writer.
 #include "src/erode/erode_checkpoint.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "src/common/checksum.h"
 #include "src/common/error.h"
@@ -46,34 +53,77 @@ std::string Unescape(std::string_view v) {
     return s;
 }
 
+/// An option a checkpoint records: text, repeated text (one line each), or numbers.
+using OptionField =
+    std::variant<std::string ErodeOptions::*, std::vector<std::string> ErodeOptions::*,
+                 std::optional<uint32_t> ErodeOptions::*, bool ErodeOptions::*,
+                 std::optional<std::array<int, 4>> ErodeOptions::*,
+                 std::optional<std::array<double, 4>> ErodeOptions::*, size_t ErodeOptions::*>;
+
+/// The options a checkpoint records, by key, in the order it writes them.
+const std::pair<std::string_view, OptionField> kRecordedOptions[] = {
+    {"input", &ErodeOptions::input},
+    {"output", &ErodeOptions::output},
+    {"preset", &ErodeOptions::preset},
+    {"set", &ErodeOptions::overrides},
+    {"of", &ErodeOptions::format},
+    {"co", &ErodeOptions::creationOptions},
+    {"masks", &ErodeOptions::masksDir},
+    {"vdb", &ErodeOptions::vdbPath},
+    {"render", &ErodeOptions::renderDir},
+    {"device", &ErodeOptions::device},
+    {"seed", &ErodeOptions::seed},
+    {"no_dissolution", &ErodeOptions::noDissolution},
+    {"srcwin", &ErodeOptions::srcWin},
+    {"projwin", &ErodeOptions::projWin},
+    {"max_memory", &ErodeOptions::maxMemory},
+    {"checkpoint", &ErodeOptions::checkpointDir},
+};
+
+/// A number as the checkpoint writes it: integers in decimal, doubles as FormatDouble (exact).
+template <class T>
+std::string NumberText(T v) {
+    if constexpr (std::is_floating_point_v<T>)
+        return FormatDouble(v);
+    else
+        return std::to_string(v);
+}
+
+/// A window: its numbers separated by single spaces.
+template <class T, size_t N>
+std::string NumberText(const std::array<T, N>& w) {
+    std::string s;
+    for (size_t i = 0; i < N; ++i) {
+        if (i > 0) s += ' ';
+        s += NumberText(w[i]);
+    }
+    return s;
+}
+
+/// Writes one recorded option: text as it is, each repeated value on a line of its own, a flag
+/// as 1 or 0; an unset seed or window and a zero memory limit not at all.
+struct OptionWriter {
+    std::string& out;
+    const ErodeOptions& o;
+    std::string_view key;
+
+    void operator()(std::string ErodeOptions::*f) const { Put(out, key, o.*f); }
+    void operator()(std::vector<std::string> ErodeOptions::*f) const {
+        for (const std::string& v : o.*f) Put(out, key, v);
+    }
+    void operator()(bool ErodeOptions::*f) const { Put(out, key, o.*f ? "1" : "0"); }
+    void operator()(size_t ErodeOptions::*f) const {
+        if (o.*f > 0) Put(out, key, NumberText(o.*f));
+    }
+    template <class T>
+    void operator()(std::optional<T> ErodeOptions::*f) const {
+        if (o.*f) Put(out, key, NumberText(*(o.*f)));
+    }
+};
+
 std::string EncodeOptions(const ErodeOptions& o) {
     std::string s;
-    Put(s, "input", o.input);
-    Put(s, "output", o.output);
-    Put(s, "preset", o.preset);
-    for (const std::string& kv : o.overrides) Put(s, "set", kv);
-    Put(s, "of", o.format);
-    for (const std::string& co : o.creationOptions) Put(s, "co", co);
-    Put(s, "masks", o.masksDir);
-    Put(s, "vdb", o.vdbPath);
-    Put(s, "render", o.renderDir);
-    Put(s, "device", o.device);
-    if (o.seed) Put(s, "seed", std::to_string(*o.seed));
-    Put(s, "no_dissolution", o.noDissolution ? "1" : "0");
-    if (o.srcWin) {
-        const auto& w = *o.srcWin;
-        Put(s, "srcwin",
-            std::to_string(w[0]) + " " + std::to_string(w[1]) + " " + std::to_string(w[2]) + " " +
-                std::to_string(w[3]));
-    }
-    if (o.projWin) {
-        const auto& w = *o.projWin;
-        Put(s, "projwin",
-            FormatDouble(w[0]) + " " + FormatDouble(w[1]) + " " + FormatDouble(w[2]) + " " +
-                FormatDouble(w[3]));
-    }
-    if (o.maxMemory > 0) Put(s, "max_memory", std::to_string(o.maxMemory));
-    Put(s, "checkpoint", o.checkpointDir);
+    for (const auto& [key, field] : kRecordedOptions) std::visit(OptionWriter{s, o, key}, field);
     return s;
 }
 
@@ -93,6 +143,26 @@ std::array<T, N> Numbers(std::string_view text, const std::string& file, std::st
     return v;
 }
 
+/// Reads one recorded option's value `v` back into its field (numbers locale-independently).
+struct OptionReader {
+    ErodeOptions& o;
+    const std::string& v;
+    const std::string& file;
+    std::string_view key;
+
+    void operator()(std::string ErodeOptions::*f) const { o.*f = v; }
+    void operator()(std::vector<std::string> ErodeOptions::*f) const { (o.*f).push_back(v); }
+    void operator()(bool ErodeOptions::*f) const { o.*f = v == "1"; }
+    void operator()(size_t ErodeOptions::*f) const { o.*f = Numbers<size_t, 1>(v, file, key)[0]; }
+    void operator()(std::optional<uint32_t> ErodeOptions::*f) const {
+        o.*f = Numbers<uint32_t, 1>(v, file, key)[0];
+    }
+    template <class T, size_t N>
+    void operator()(std::optional<std::array<T, N>> ErodeOptions::*f) const {
+        o.*f = Numbers<T, N>(v, file, key);
+    }
+};
+
 ErodeOptions DecodeOptions(const std::string& text, const std::string& file) {
     ErodeOptions o;
     o.overrides.clear();
@@ -103,40 +173,11 @@ ErodeOptions DecodeOptions(const std::string& text, const std::string& file) {
         if (eq == std::string::npos) throw Error(file, "malformed options in the checkpoint");
         const std::string key = line.substr(0, eq);
         const std::string v = Unescape(std::string_view(line).substr(eq + 1));
-        if (key == "input")
-            o.input = v;
-        else if (key == "output")
-            o.output = v;
-        else if (key == "preset")
-            o.preset = v;
-        else if (key == "set")
-            o.overrides.push_back(v);
-        else if (key == "of")
-            o.format = v;
-        else if (key == "co")
-            o.creationOptions.push_back(v);
-        else if (key == "masks")
-            o.masksDir = v;
-        else if (key == "vdb")
-            o.vdbPath = v;
-        else if (key == "render")
-            o.renderDir = v;
-        else if (key == "device")
-            o.device = v;
-        else if (key == "seed")
-            o.seed = Numbers<uint32_t, 1>(v, file, key)[0];
-        else if (key == "no_dissolution")
-            o.noDissolution = v == "1";
-        else if (key == "srcwin")
-            o.srcWin = Numbers<int, 4>(v, file, key);
-        else if (key == "projwin")
-            o.projWin = Numbers<double, 4>(v, file, key);
-        else if (key == "max_memory")
-            o.maxMemory = Numbers<size_t, 1>(v, file, key)[0];
-        else if (key == "checkpoint")
-            o.checkpointDir = v;
-        else
+        const auto recorded = std::find_if(std::begin(kRecordedOptions), std::end(kRecordedOptions),
+                                           [&](const auto& r) { return r.first == key; });
+        if (recorded == std::end(kRecordedOptions))
             throw Error(file, "unknown option '" + key + "' in the checkpoint");
+        std::visit(OptionReader{o, v, file, key}, recorded->second);
     }
     if (o.output.empty()) throw Error(file, "the checkpoint records no output");
     return o;
