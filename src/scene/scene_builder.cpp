@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/scene/height_closure.h"
 #include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
@@ -35,11 +36,8 @@ namespace {
 
 constexpr uint8_t kFar = 255;
 
-std::string FormatMetres(double m) {
-    std::ostringstream s;
-    s << m << " m";
-    return s.str();
-}
+/// "0.3 m": six significant digits, as a stream writes a double.
+std::string FormatMetres(double m) { return FormatNumber(m, 6) + " m"; }
 
 /// The lattice, and for every simulated voxel its (26-connected, Chebyshev) distance in voxels:
 /// for rock, to the nearest open voxel; for open voxels, to the nearest rock.

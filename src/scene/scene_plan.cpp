@@ -8,6 +8,7 @@
 
 #include "cuda/engine.h"
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/scene/river_corridor.h"
 #include "src/scene/still_water_columns.h"
 
@@ -91,34 +92,20 @@ double KeptVoxels(double lowest, int band, double ds, double below, double above
     return std::max(0.0, above - std::max(below, lowest - band * ds)) / ds;
 }
 
-std::string Mib(double bytes) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(bytes < 10.0 * double(1 << 20) ? 1 : 0);  // small scenes: 0.7 MiB, not 1
-    s << bytes / double(1 << 20) << " MiB";
-    return s.str();
+std::string Mib(double bytes) {  // small scenes: 0.7 MiB, not 1
+    return FormatFixed(bytes / double(1 << 20), bytes < 10.0 * double(1 << 20) ? 1 : 0) + " MiB";
 }
 
 std::string Count(double n) {
-    std::ostringstream s;
-    s.precision(3);
-    if (n >= 1e6)
-        s << n / 1e6 << " M";
-    else if (n >= 1e4)
-        s << n / 1e3 << " k";
-    else
-        s << size_t(n);
-    return s.str();
+    if (n >= 1e6) return FormatNumber(n / 1e6, 3) + " M";
+    if (n >= 1e4) return FormatNumber(n / 1e3, 3) + " k";
+    return std::to_string(size_t(n));
 }
 
 /// Three significant digits, never in exponent form: "0.125 m", "12.5 m", "1076 m".
 std::string Metres(double m) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
     const double magnitude = std::fabs(m) > 0 ? std::floor(std::log10(std::fabs(m))) : 0.0;
-    s.precision(std::clamp(2 - int(magnitude), 0, 6));
-    s << m << " m";
-    return s.str();
+    return FormatFixed(m, std::clamp(2 - int(magnitude), 0, 6)) + " m";
 }
 
 /// A number for a --set suggestion: 4 significant digits, no exponent.
