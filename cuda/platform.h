@@ -28,10 +28,17 @@ const char* BackendName(Backend backend);
 /// OpenMP threads the CPU backend runs on.
 int CpuThreadCount();
 
-/// float3 without the CUDA headers; layout-identical on host and device.
+/// float3 without the CUDA headers; layout-identical on host and device. The host's one float
+/// 3-vector too: render's vertices, normals and bounds (three packed floats, as OpenGL's vertex
+/// arrays read them); double-precision algebra (rigid bodies) uses Eigen.
 struct Vec3 {
     float x, y, z;
+
+    /// Component `axis` (0, 1, 2: x, y, z), for code that loops over the axes.
+    STRATA_HD float& operator[](int axis) { return axis == 0 ? x : axis == 1 ? y : z; }
+    STRATA_HD float operator[](int axis) const { return axis == 0 ? x : axis == 1 ? y : z; }
 };
+STRATA_HD inline bool operator==(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 /// 16-byte aligned 4-vector: positions and velocities are loaded with one 16-byte access.
 struct alignas(16) Vec4 {
     float x, y, z, w;

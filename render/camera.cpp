@@ -18,6 +18,9 @@ Mat4 ScaleZ(double s) {
     return m;
 }
 
+/// The camera's math is double precision (its matrices go to glLoadMatrixd), apart from the
+/// float Vec3 of vertices. Not Eigen::Vector3d: its dot products and norms associate the sums
+/// differently (a0 + (a1 + a2) for three terms), which could change the renders' bits.
 using V3 = std::array<double, 3>;
 
 V3 Cross(const V3& a, const V3& b) {
@@ -83,7 +86,7 @@ Basis OrbitBasis(const OrbitCamera& camera) {
 
 // The eight corners of `bounds` (z scaled) relative to its centre.
 std::array<V3, 8> Corners(const Bounds& bounds, double zScale) {
-    const Vec3f c = bounds.Center();
+    const Vec3 c = bounds.Center();
     std::array<V3, 8> corners;
     for (int i = 0; i < 8; ++i) {
         corners[i] = {double((i & 1) ? bounds.max[0] : bounds.min[0]) - c[0],
@@ -124,7 +127,7 @@ double FitDistance(const OrbitCamera& camera, const Bounds& bounds, double aspec
 
 ViewMatrices OrbitView(const OrbitCamera& camera, const Bounds& bounds, double aspect,
                        double verticalExaggeration) {
-    const Vec3f c = bounds.Center();
+    const Vec3 c = bounds.Center();
     const V3 center = {c[0], c[1], c[2] * verticalExaggeration};
     const double distance = camera.distance > 0.0
                                 ? camera.distance
@@ -145,8 +148,8 @@ ViewMatrices OrbitView(const OrbitCamera& camera, const Bounds& bounds, double a
 }
 
 ViewMatrices TopDownView(const Bounds& bounds, double aspect, double verticalExaggeration) {
-    const Vec3f c = bounds.Center();
-    const Vec3f e = bounds.Extent();
+    const Vec3 c = bounds.Center();
+    const Vec3 e = bounds.Extent();
     double halfW = std::max(0.5 * e[0], 1e-3), halfH = std::max(0.5 * e[1], 1e-3);
     if (halfW / halfH < aspect) {
         halfW = halfH * aspect;

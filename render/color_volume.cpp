@@ -22,7 +22,7 @@ ColorVolume SampleColorVolume(const ColorFn& color, const Bounds& bounds,
             volume.bounds.max[i] += pad;
         }
     }
-    const Vec3f e = volume.bounds.Extent();
+    const Vec3 e = volume.bounds.Extent();
     const int xy = std::clamp(resolution.xy, 2, 1024);
     const double longer = std::max(e[0], e[1]);
     volume.nx = std::clamp(int(std::ceil(xy * e[0] / longer)), 2, xy);

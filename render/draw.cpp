@@ -51,7 +51,7 @@ GLuint BindColorVolume(const ColorVolume& volume) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     const GLenum coords[3] = {GL_S, GL_T, GL_R};
     const GLenum gens[3] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R};
-    const Vec3f e = volume.bounds.Extent();
+    const Vec3 e = volume.bounds.Extent();
     for (int i = 0; i < 3; ++i) {
         GLdouble plane[4] = {0.0, 0.0, 0.0, -double(volume.bounds.min[i]) / e[i]};
         plane[i] = 1.0 / e[i];
@@ -77,6 +77,8 @@ void DrawItemMesh(const DrawItem& item) {
     GLuint texture = 0;
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
+    // Stride 0: OpenGL reads tightly packed float triples.
+    static_assert(sizeof(Vec3) == 3 * sizeof(float), "Vec3 must be three packed floats");
     glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
     if (item.volume != nullptr) {
@@ -101,7 +103,7 @@ void DrawItemMesh(const DrawItem& item) {
 // submerged part of a skirt shows through blue. Unlit, blended, depth-tested but not
 // depth-writing, after all opaque geometry.
 void DrawWater(const Water& water, const Bounds& bounds) {
-    const Vec3f e = bounds.Extent();
+    const Vec3 e = bounds.Extent();
     const float pad = 1e-3f * std::max({e[0], e[1], e[2], 1.0f});
     const float x0 = bounds.min[0] - pad, x1 = bounds.max[0] + pad;
     const float y0 = bounds.min[1] - pad, y1 = bounds.max[1] + pad;

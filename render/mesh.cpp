@@ -8,7 +8,7 @@
 
 namespace strata::render {
 
-void Bounds::Extend(const Vec3f& p) {
+void Bounds::Extend(const Vec3& p) {
     for (int i = 0; i < 3; ++i) {
         min[i] = std::min(min[i], p[i]);
         max[i] = std::max(max[i], p[i]);
@@ -21,11 +21,11 @@ void Bounds::Extend(const Bounds& other) {
     Extend(other.max);
 }
 
-Vec3f Bounds::Center() const {
+Vec3 Bounds::Center() const {
     return {0.5f * (min[0] + max[0]), 0.5f * (min[1] + max[1]), 0.5f * (min[2] + max[2])};
 }
 
-Vec3f Bounds::Extent() const { return {max[0] - min[0], max[1] - min[1], max[2] - min[2]}; }
+Vec3 Bounds::Extent() const { return {max[0] - min[0], max[1] - min[1], max[2] - min[2]}; }
 
 Bounds Mesh::ComputeBounds() const {
     Bounds bounds;
@@ -38,9 +38,9 @@ Bounds Mesh::ComputeBounds() const {
 void ComputeVertexNormals(Mesh& mesh) {
     std::vector<std::array<double, 3>> sum(mesh.positions.size(), {0.0, 0.0, 0.0});
     for (const auto& tri : mesh.triangles) {
-        const Vec3f& a = mesh.positions[tri[0]];
-        const Vec3f& b = mesh.positions[tri[1]];
-        const Vec3f& c = mesh.positions[tri[2]];
+        const Vec3& a = mesh.positions[tri[0]];
+        const Vec3& b = mesh.positions[tri[1]];
+        const Vec3& c = mesh.positions[tri[2]];
         const double u[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
         const double v[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
         // The cross product's length is twice the area: area weighting comes for free.
@@ -54,18 +54,18 @@ void ComputeVertexNormals(Mesh& mesh) {
     for (size_t i = 0; i < sum.size(); ++i) {
         const double len =
             std::sqrt(sum[i][0] * sum[i][0] + sum[i][1] * sum[i][1] + sum[i][2] * sum[i][2]);
-        mesh.normals[i] = len > 0.0 ? Vec3f{float(sum[i][0] / len), float(sum[i][1] / len),
-                                            float(sum[i][2] / len)}
-                                    : Vec3f{0.0f, 0.0f, 1.0f};
+        mesh.normals[i] =
+            len > 0.0 ? Vec3{float(sum[i][0] / len), float(sum[i][1] / len), float(sum[i][2] / len)}
+                      : Vec3{0.0f, 0.0f, 1.0f};
     }
 }
 
 double SignedVolume(const Mesh& mesh) {
     double volume = 0.0;
     for (const auto& tri : mesh.triangles) {
-        const Vec3f& a = mesh.positions[tri[0]];
-        const Vec3f& b = mesh.positions[tri[1]];
-        const Vec3f& c = mesh.positions[tri[2]];
+        const Vec3& a = mesh.positions[tri[0]];
+        const Vec3& b = mesh.positions[tri[1]];
+        const Vec3& c = mesh.positions[tri[2]];
         volume += (double(a[0]) * (double(b[1]) * c[2] - double(b[2]) * c[1]) -
                    double(a[1]) * (double(b[0]) * c[2] - double(b[2]) * c[0]) +
                    double(a[2]) * (double(b[0]) * c[1] - double(b[1]) * c[0])) /
@@ -91,7 +91,7 @@ void AddSkirt(Mesh& mesh, float baseZ) {
     const auto wallOf = [&](uint32_t v) {
         auto [it, added] = wallVertex.try_emplace(v, uint32_t(mesh.positions.size()));
         if (added) {
-            const Vec3f p = mesh.positions[v];
+            const Vec3 p = mesh.positions[v];
             mesh.positions.insert(mesh.positions.end(), {p, {p[0], p[1], baseZ}});
             if (colored) mesh.colors.insert(mesh.colors.end(), 2, mesh.colors[v]);
             normalSum.push_back({0.0, 0.0, 0.0});
@@ -100,7 +100,7 @@ void AddSkirt(Mesh& mesh, float baseZ) {
     };
     for (const auto& [edge, count] : edges) {
         if (count != 1 || edges.count({edge.second, edge.first}) != 0) continue;
-        const Vec3f a = mesh.positions[edge.first], b = mesh.positions[edge.second];
+        const Vec3 a = mesh.positions[edge.first], b = mesh.positions[edge.second];
         // Counter-clockwise from above: the outside is to the right of a->b.
         const double dx = double(b[0]) - a[0], dy = double(b[1]) - a[1];
         if (dx == 0.0 && dy == 0.0) continue;
@@ -116,9 +116,9 @@ void AddSkirt(Mesh& mesh, float baseZ) {
     mesh.normals.resize(mesh.positions.size());
     for (size_t k = 0; k < normalSum.size(); ++k) {
         const double len = std::hypot(normalSum[k][0], normalSum[k][1]);
-        const Vec3f n =
-            len > 0.0 ? Vec3f{float(normalSum[k][0] / len), float(normalSum[k][1] / len), 0.0f}
-                      : Vec3f{0.0f, 0.0f, 1.0f};
+        const Vec3 n = len > 0.0
+                           ? Vec3{float(normalSum[k][0] / len), float(normalSum[k][1] / len), 0.0f}
+                           : Vec3{0.0f, 0.0f, 1.0f};
         mesh.normals[first + 2 * k] = n;
         mesh.normals[first + 2 * k + 1] = n;
     }

@@ -5,29 +5,28 @@
 #include <cstdint>
 #include <vector>
 
+#include "cuda/platform.h"
 #include "render/image.h"
 
 namespace strata::render {
 
-using Vec3f = std::array<float, 3>;
-
 /// An axis-aligned box; empty until extended.
 struct Bounds {
-    Vec3f min{1e30f, 1e30f, 1e30f};
-    Vec3f max{-1e30f, -1e30f, -1e30f};
+    Vec3 min{1e30f, 1e30f, 1e30f};
+    Vec3 max{-1e30f, -1e30f, -1e30f};
 
     bool Empty() const { return min[0] > max[0]; }
-    void Extend(const Vec3f& p);
+    void Extend(const Vec3& p);
     void Extend(const Bounds& other);
-    Vec3f Center() const;
-    Vec3f Extent() const;
+    Vec3 Center() const;
+    Vec3 Extent() const;
 };
 
 /// Triangles in local metres (z up). `normals` has one unit normal per vertex; `colors` is
 /// either empty (colour comes from a ColorVolume or grey) or one colour per vertex.
 struct Mesh {
-    std::vector<Vec3f> positions;
-    std::vector<Vec3f> normals;
+    std::vector<Vec3> positions;
+    std::vector<Vec3> normals;
     std::vector<Color3> colors;
     std::vector<std::array<uint32_t, 3>> triangles;
 

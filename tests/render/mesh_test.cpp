@@ -34,13 +34,13 @@ TEST(RenderMesh, HeightfieldUsesLocalCoordinates) {
     EXPECT_EQ(mesh.triangles.size(), 8u);
     EXPECT_EQ(cells[0], hf.Index(0, 0));
     // Row 0 is the north edge: y = (height - 1 - row) * cellSizeY.
-    EXPECT_EQ(mesh.positions[0], (Vec3f{0.0f, 6.0f, 9.0f}));
-    EXPECT_EQ(mesh.positions[hf.Index(2, 2)], (Vec3f{4.0f, 0.0f, 5.0f}));
+    EXPECT_EQ(mesh.positions[0], (Vec3{0.0f, 6.0f, 9.0f}));
+    EXPECT_EQ(mesh.positions[hf.Index(2, 2)], (Vec3{4.0f, 0.0f, 5.0f}));
 }
 
 TEST(RenderMesh, FlatHeightfieldFacesUp) {
     const Mesh mesh = MeshFromHeightfield(Grid3());
-    for (const Vec3f& n : mesh.normals) EXPECT_NEAR(n[2], 1.0, 1e-6);
+    for (const Vec3& n : mesh.normals) EXPECT_NEAR(n[2], 1.0, 1e-6);
 }
 
 TEST(RenderMesh, SkipsTrianglesTouchingInvalidCells) {
@@ -64,24 +64,24 @@ TEST(RenderMesh, SkirtWallsTheOutlineDownToTheBase) {
     EXPECT_EQ(mesh.triangles.size(), 8u + 16u);
     ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
     for (size_t v = 9; v < mesh.positions.size(); ++v) {
-        const Vec3f& p = mesh.positions[v];
-        const Vec3f& n = mesh.normals[v];
+        const Vec3& p = mesh.positions[v];
+        const Vec3& n = mesh.normals[v];
         EXPECT_EQ(n[2], 0.0f);
         if (p[0] == 0.0f && p[1] == 3.0f) {
-            EXPECT_EQ(n, (Vec3f{-1.0f, 0.0f, 0.0f}));  // middle of the west side
+            EXPECT_EQ(n, (Vec3{-1.0f, 0.0f, 0.0f}));  // middle of the west side
         }
         if (p[0] == 2.0f && p[1] == 0.0f) {
-            EXPECT_EQ(n, (Vec3f{0.0f, -1.0f, 0.0f}));  // middle of the south side
+            EXPECT_EQ(n, (Vec3{0.0f, -1.0f, 0.0f}));  // middle of the south side
         }
         EXPECT_TRUE(p[2] == 5.0f || p[2] == 1.0f);
     }
     for (size_t t = 8; t < mesh.triangles.size(); ++t) {  // wall triangles face outward
         const auto& tri = mesh.triangles[t];
-        const Vec3f &a = mesh.positions[tri[0]], &b = mesh.positions[tri[1]],
-                    &c = mesh.positions[tri[2]];
+        const Vec3 &a = mesh.positions[tri[0]], &b = mesh.positions[tri[1]],
+                   &c = mesh.positions[tri[2]];
         const float cx = (b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]);
         const float cy = (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]);
-        const Vec3f& n = mesh.normals[tri[0]];
+        const Vec3& n = mesh.normals[tri[0]];
         EXPECT_GT(cx * n[0] + cy * n[1], 0.0f) << "triangle " << t;
     }
 }
