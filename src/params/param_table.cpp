@@ -120,33 +120,39 @@ constexpr SceneParam kSceneParams[] = {
     {"sim.duration", "s", "Simulated time",
      [](SceneConfig& c) -> ParamRef { return &c.sim.duration; }},
     {"sim.erosion_depth", "m", "Rock is sampled this deep below any surface water can reach",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.erosionDepth; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.erosionDepth; }, std::nullopt, false, false,
+     kPositive},
     {"sim.max_speed", "m/s", "Largest expected flow speed: sets the sound speed and time step",
      [](SceneConfig& c) -> ParamRef { return &c.sim.maxSpeed; }},
     {"sim.viscosity", "m^2/s",
      "Kinematic viscosity of the water (also the no-slip friction of the box walls; rock is "
      "free-slip): the same at every spacing, so refining keeps the Reynolds number",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.viscosity; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.viscosity; }, std::nullopt, false, false,
+     kNonNegative},
     {"sim.artificial_viscosity", "-",
      "Monaghan alpha of the artificial viscosity (acts as alpha h c0 / 10: falls with the "
      "spacing; only what stability needs)",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.artificialViscosity; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.artificialViscosity; }, std::nullopt, false,
+     false, kNonNegative},
     {"sim.cfl", "-",
      "CFL number: wcsph dt <= cfl h / (c0 + vmax), dfsph dt <= cfl spacing / vmax; smaller is "
      "slower and more accurate",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.cfl; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.cfl; }, std::nullopt, false, false,
+     ValueRange{0.0, 1.0, true, false}},
     {"sim.solver", "-",
      "Pressure solver: wcsph (weakly compressible, explicit) or dfsph (divergence-free, "
      "iterative, larger steps)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.solver; }},
     {"sim.dt_max", "s", "Largest time step, whatever the CFL condition allows",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.dtMax; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.dtMax; }, std::nullopt, false, false,
+     kPositive},
     {"sim.frame_interval", "s", "Time between time-lapse frames (0 = none)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.frameInterval; }},
     {"sim.checkpoint_interval", "s",
      "Wall-clock time between checkpoints of a run given --checkpoint DIR (0 = after every "
      "step); changes no simulated result, so a run may resume with another",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.checkpointInterval; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.checkpointInterval; }, std::nullopt, false,
+     false, kNonNegative},
     {"sim.dissolution", "-", "Erode rock (false: water only)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.dissolution; }},
     {"sim.epsilon", "m/s", "Thermal term of the excitation (paper's Eq. 3)",
@@ -157,18 +163,21 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionModel; }},
     {"sim.dissolution_rate", "m/s",
      "surface model: Z, the speed a face recedes at under water far more energetic than E0",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionRate; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionRate; }, std::nullopt, false, false,
+     kPositive},
     {"sim.face_filter_radius", "m",
      "surface model: radius over which the water's velocity at a face is averaged (0 = the SPH "
      "kernel's, 2 sim.spacing); a fixed length measures the flow at the same distance from the "
      "rock at every spacing",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.faceFilterRadius; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.faceFilterRadius; }, std::nullopt, false, false,
+     kNonNegative},
     {"sim.rigid_bodies", "-",
      "Rock cut loose (joined to neither the fixed rock nor the walls) falls and moves as rigid "
      "bodies in the water (wcsph; false or dfsph: it stays where it came loose)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.rigidBodies; }},
     {"sim.rock_density", "kg/m^3", "Density of the rock's loose pieces",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.rockDensity; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.rockDensity; }, std::nullopt, false, false,
+     kPositive},
     {"input.band", "-", "Band of the input raster (1-based)",
      [](SceneConfig& c) -> ParamRef { return &c.input.band; }},
     {"input.vertical_min", "m", "Height of value 0 in PNG / integer rasters (min = max = 0: unset)",
@@ -401,10 +410,14 @@ void ParamRow<Record>::Set(Record& record, std::string_view text, const std::str
     }
     switch (type) {
         case ParamType::Double:
-            if (const auto v = ParseNumber<double>(text))
+            if (const auto v = ParseNumber<double>(text)) {
+                if (range && !range->Contains(*v))
+                    throw UsageError(where, "must be " + range->Describe() + ", got '" +
+                                                std::string(Trim(text)) + "'");
                 *std::get<double*>(ref) = *v;
-            else
+            } else {
                 ok = false;
+            }
             break;
         case ParamType::Int:
             if (const auto v = ParseNumber<int>(text))
@@ -493,6 +506,27 @@ constexpr Choice<LayerTopKind> kTopKindKeys[] = {{"thickness", LayerTopKind::Fro
                                                  {"top", LayerTopKind::Elevation},
                                                  {"top_raster", LayerTopKind::Raster}};
 }  // namespace
+
+std::string ValueRange::Describe() const {
+    const bool below = lo > -1e308, above = hi < 1e308;
+    if (below && above)
+        return "in " + std::string(loOpen ? "(" : "[") + FormatDouble(lo) + ", " +
+               FormatDouble(hi) + (hiOpen ? ")" : "]");
+    if (below) return (loOpen ? "> " : ">= ") + FormatDouble(lo);
+    if (above) return (hiOpen ? "< " : "<= ") + FormatDouble(hi);
+    return "a number";
+}
+
+void CheckRanges(const SceneConfig& config) {
+    for (const SceneParam& p : kSceneParams) {
+        if (!p.range) continue;
+        // The accessor serves reading and writing; reading leaves the record unchanged.
+        const double v = *std::get<double*>(p.field(const_cast<SceneConfig&>(config)));
+        if (!p.range->Contains(v))
+            throw UsageError(std::string(p.key),
+                             "must be " + p.range->Describe() + ", not " + FormatDouble(v));
+    }
+}
 
 std::string_view TypeName(ParamType type) { return ChoiceName(kTypeNames, type, "a value"); }
 

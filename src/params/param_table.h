@@ -22,6 +22,23 @@ enum class ParamType { Double, Int, Bool, String, UInt32, Colour, Choice };
 using ParamRef = std::variant<double*, int*, bool*, std::string*, uint32_t*, std::array<float, 3>*,
                               PressureSolver*, DissolutionModel*>;
 
+/// The values a number row takes: from lo to hi, each end excluded where it is open. NaN is in
+/// no range.
+struct ValueRange {
+    double lo = -1e308, hi = 1e308;
+    bool loOpen = false, hiOpen = false;
+
+    bool Contains(double v) const {
+        return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+    }
+    /// "> 0", ">= 0", "in (0, 1]".
+    std::string Describe() const;
+};
+/// > 0 (a length, a time step, a density, a rate).
+inline constexpr ValueRange kPositive{0.0, 1e308, true, false};
+/// >= 0.
+inline constexpr ValueRange kNonNegative{0.0, 1e308, false, false};
+
 /// One row of a parameter table over records of type Record (SceneConfig or LayerSpec).
 template <class Record>
 struct ParamRow {
@@ -35,6 +52,9 @@ struct ParamRow {
     bool selectsTopKind = false;
     /// Double rows: the value may be "auto", stored as 0 (the run chooses it).
     bool acceptsAuto = false;
+    /// Double rows: the values it takes (none: any finite number). The parser refuses others,
+    /// and CheckRanges refuses them in a record made in code.
+    std::optional<ValueRange> range = std::nullopt;
 
     /// The value type of the field.
     ParamType Type() const;
@@ -63,6 +83,11 @@ std::span<const SceneParam> SceneParams();
 /// (layers[0]), its `top` or `top_raster`, or else lies the `thickness` of the layer above below
 /// that layer's top (StrataModel::TopOf).
 std::span<const LayerParam> LayerParams();
+
+/// Refuses a value of `config` outside its row's range: strata::UsageError naming the key
+/// ("sim.cfl: must be in (0, 1], not 2"), for configurations made in code (the parser refuses
+/// them where a preset or --set gives them).
+void CheckRanges(const SceneConfig& config);
 
 /// The scene row with this key, or nullptr.
 const SceneParam* FindSceneParam(std::string_view key);

@@ -158,7 +158,13 @@ void Assign(const ParamRow<Record>& row, Record& record, const toml::node& node,
         row.Set(record, QuoteTomlString(node.as_string()->get()), Where(source, node.source()));
         return;
     }
-    if (std::visit(NodeAssigner{node}, row.field(record))) return;
+    if (std::visit(NodeAssigner{node}, row.field(record))) {
+        if (row.range && !row.range->Contains(*std::get<double*>(row.field(record))))
+            throw UsageError(Where(source, node.source()),
+                             "'" + key + "' must be " + row.range->Describe() + ", not " +
+                                 FormatDouble(*std::get<double*>(row.field(record))));
+        return;
+    }
     std::string expected = row.Type() == ParamType::Choice ? "one of " + row.Choices()
                                                            : std::string(TypeName(row.Type()));
     if (row.unit != "-") expected += " in " + std::string(row.unit);

@@ -3,4 +3,4 @@ add_library(strata_scene lattice.cpp hydrostatic_start.cpp terrain_generators.cp
   terrain_profile.cpp scene_plan.cpp still_water_columns.cpp river_corridor.cpp
   ../strata/strata_model.cpp)
 target_include_directories(strata_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(strata_scene PUBLIC strata_core strata_hydro strata_common)
+target_link_libraries(strata_scene PUBLIC strata_core strata_hydro strata_common strata_params)

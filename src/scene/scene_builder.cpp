@@ -11,6 +11,7 @@
 
 #include "src/common/error.h"
 #include "src/common/format_number.h"
+#include "src/params/param_table.h"
 #include "src/scene/height_closure.h"
 #include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
@@ -106,11 +107,13 @@ std::vector<uint8_t> DistanceIntoRock(const RockLattice& L, int maxLevel) {
     return distance;
 }
 
-/// Refuses the sim.* settings no scene can be built with, rock lattice spacing d; first the
-/// spacings, then the time step, the rock and the dissolution.
-void CheckSimSettings(const SimSettings& sim, double d) {
+/// Refuses the settings no scene can be built with, rock lattice spacing d: a spacing that is
+/// not positive, a value outside its parameter's range (CheckRanges: a configuration made in
+/// code; the parser refuses them in presets and --set), rock too coarse for the water's grid.
+void CheckSimSettings(const SceneConfig& config, double d) {
+    const SimSettings& sim = config.sim;
     if (!(d > 0)) throw UsageError("sim.spacing", "particle spacing must be positive");
-    if (!(sim.erosionDepth > 0)) throw UsageError("sim.erosion_depth", "must be positive");
+    CheckRanges(config);
     // The rock's components bond face neighbours (and rock touching the walls) through the
     // water's neighbour grid, whose cells are a support radius h = 2 sim.spacing wide.
     const ComponentParams reach = FaceConnectedRock(float(d), float(sim.spacing));
@@ -119,19 +122,6 @@ void CheckSimSettings(const SimSettings& sim, double d) {
                          "rock spacing " + FormatMetres(d) + " is more than 1.67 x sim.spacing " +
                              FormatMetres(sim.spacing) +
                              ": rock neighbours would lie beyond the water's neighbour cells");
-    if (!(sim.cfl > 0 && sim.cfl <= 1))
-        throw UsageError("sim.cfl", "the CFL number must be in (0, 1]");
-    if (!(sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
-    if (!(sim.rockDensity > 0) || std::isinf(sim.rockDensity))
-        throw UsageError("sim.rock_density", "must be a positive density in kg/m^3");
-    if (!(sim.checkpointInterval >= 0) || std::isinf(sim.checkpointInterval))
-        throw UsageError("sim.checkpoint_interval", "must be a finite number of seconds >= 0");
-    if (!(sim.viscosity >= 0)) throw UsageError("sim.viscosity", "must be >= 0");
-    if (!(sim.artificialViscosity >= 0))
-        throw UsageError("sim.artificial_viscosity", "must be >= 0");
-    if (!(sim.faceFilterRadius >= 0))
-        throw UsageError("sim.face_filter_radius", "must be >= 0 (0: the SPH kernel's radius)");
-    if (!(sim.dissolutionRate > 0)) throw UsageError("sim.dissolution_rate", "must be positive");
 }
 
 /// The lattice's columns over `terrain` at spacing d: nx, ny and the surface height of each
@@ -164,7 +154,7 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     Classified c;
     RockLattice& L = c.lattice;
     const double d = config.SoluteSpacing();
-    CheckSimSettings(config.sim, d);
+    CheckSimSettings(config, d);
     auto [lo, hi] = SampleColumns(L, terrain, d, config.input.heightOffset);
     c.river = config.water.fill == "river";
     std::optional<GridColumn> lake;

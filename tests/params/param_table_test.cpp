@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <clocale>
+#include <cmath>
 #include <set>
+#include <type_traits>
 
 #include "src/common/error.h"
+#include "tests/common/expect_error.h"
 
 namespace strata {
 namespace {
@@ -38,8 +41,12 @@ template <class Record>
 std::string OtherValue(const ParamRow<Record>& p) {
     Record r;
     switch (p.Type()) {
-        case ParamType::Double:
-            return FormatDouble(*std::get<double*>(p.field(r)) + 1.25);
+        case ParamType::Double: {  // within the row's range: halfway to a bound above
+            const double v = *std::get<double*>(p.field(r));
+            if constexpr (std::is_same_v<Record, SceneConfig>)
+                if (p.range && p.range->hi < 1e308) return FormatDouble(0.5 * (v + p.range->hi));
+            return FormatDouble(v + 1.25);
+        }
         case ParamType::Int:
             return std::to_string(*std::get<int*>(p.field(r)) + 2);
         case ParamType::UInt32:
@@ -211,6 +218,31 @@ TEST(ParamTable, ChoicesParseToTheirEnumAndRefuseOtherNames) {
                   "--set sim.solver: unknown pressure solver 'sph' (known: wcsph, dfsph)");
     }
     EXPECT_EQ(c.sim.solver, PressureSolver::Wcsph);  // a refused name leaves the field
+}
+
+// Ranges live in the table: the parser refuses a value outside its row's, where it is given, and
+// CheckRanges a configuration made in code; every default is within.
+TEST(ParamTable, RangesRefuseValuesOutsideThem) {
+    SceneConfig c;
+    EXPECT_NO_THROW(CheckRanges(c));
+    const SceneParam& cfl = *FindSceneParam("sim.cfl");
+    ASSERT_TRUE(cfl.range);
+    EXPECT_EQ(cfl.range->Describe(), "in (0.0, 1.0]");
+    EXPECT_EQ(FindSceneParam("sim.dt_max")->range->Describe(), "> 0.0");
+    EXPECT_EQ(FindSceneParam("sim.viscosity")->range->Describe(), ">= 0.0");
+    cfl.Set(c, "1", "k");
+    EXPECT_EQ(c.sim.cfl, 1.0);
+    test::ExpectError([&] { cfl.Set(c, "1.5", "--set sim.cfl"); }, "--set sim.cfl",
+                      "must be in (0.0, 1.0], got '1.5'");
+    test::ExpectError([&] { cfl.Set(c, "0", "k"); }, "k", "must be in (0.0, 1.0]");
+    EXPECT_EQ(c.sim.cfl, 1.0);  // a refused value leaves the field
+    test::ExpectError([&] { FindSceneParam("sim.dt_max")->Set(c, "0", "k"); }, "k", "> 0.0");
+    FindSceneParam("sim.viscosity")->Set(c, "0", "k");  // >= 0: inviscid is allowed
+    EXPECT_EQ(c.sim.viscosity, 0.0);
+    c.sim.rockDensity = -1.0;  // made in code, as the validations make theirs
+    test::ExpectError([&] { CheckRanges(c); }, "sim.rock_density", "must be > 0.0, not -1.0");
+    c.sim.rockDensity = std::nan("");
+    EXPECT_THROW(CheckRanges(c), UsageError);
 }
 
 TEST(ParamTable, ParsingIgnoresTheLocale) {

@@ -276,6 +276,9 @@ TEST(PresetFile, WrongTypesNameFileLineKeyAndType) {
               std::string::npos);
     // Integers are fine for doubles.
     EXPECT_EQ(ParsePreset("[water]\nlevel = 3\n", "i.toml").water.level, 3.0);
+    // A number outside its row's range is refused at its line.
+    EXPECT_EQ(UsageMessage([] { ParsePreset("[sim]\ncfl = 1.5\n", "r.toml"); }),
+              "r.toml:2: 'sim.cfl' must be in (0.0, 1.0], not 1.5");
     // A choice is one of its names, refused where the file gives another.
     EXPECT_EQ(ParsePreset("[sim]\nsolver = \"dfsph\"\n", "d.toml").sim.solver,
               PressureSolver::Dfsph);
