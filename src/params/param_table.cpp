@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <type_traits>
 
+#include "cuda/config_choices.h"
+#include "src/common/choice.h"
 #include "src/common/error.h"
 
 namespace strata {
@@ -118,33 +120,39 @@ constexpr SceneParam kSceneParams[] = {
     {"sim.duration", "s", "Simulated time",
      [](SceneConfig& c) -> ParamRef { return &c.sim.duration; }},
     {"sim.erosion_depth", "m", "Rock is sampled this deep below any surface water can reach",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.erosionDepth; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.erosionDepth; }, std::nullopt, false, false,
+     kPositive},
     {"sim.max_speed", "m/s", "Largest expected flow speed: sets the sound speed and time step",
      [](SceneConfig& c) -> ParamRef { return &c.sim.maxSpeed; }},
     {"sim.viscosity", "m^2/s",
      "Kinematic viscosity of the water (also the no-slip friction of the box walls; rock is "
      "free-slip): the same at every spacing, so refining keeps the Reynolds number",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.viscosity; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.viscosity; }, std::nullopt, false, false,
+     kNonNegative},
     {"sim.artificial_viscosity", "-",
      "Monaghan alpha of the artificial viscosity (acts as alpha h c0 / 10: falls with the "
      "spacing; only what stability needs)",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.artificialViscosity; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.artificialViscosity; }, std::nullopt, false,
+     false, kNonNegative},
     {"sim.cfl", "-",
      "CFL number: wcsph dt <= cfl h / (c0 + vmax), dfsph dt <= cfl spacing / vmax; smaller is "
      "slower and more accurate",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.cfl; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.cfl; }, std::nullopt, false, false,
+     ValueRange{0.0, 1.0, true, false}},
     {"sim.solver", "-",
      "Pressure solver: wcsph (weakly compressible, explicit) or dfsph (divergence-free, "
      "iterative, larger steps)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.solver; }},
     {"sim.dt_max", "s", "Largest time step, whatever the CFL condition allows",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.dtMax; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.dtMax; }, std::nullopt, false, false,
+     kPositive},
     {"sim.frame_interval", "s", "Time between time-lapse frames (0 = none)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.frameInterval; }},
     {"sim.checkpoint_interval", "s",
      "Wall-clock time between checkpoints of a run given --checkpoint DIR (0 = after every "
      "step); changes no simulated result, so a run may resume with another",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.checkpointInterval; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.checkpointInterval; }, std::nullopt, false,
+     false, kNonNegative},
     {"sim.dissolution", "-", "Erode rock (false: water only)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.dissolution; }},
     {"sim.epsilon", "m/s", "Thermal term of the excitation (paper's Eq. 3)",
@@ -155,18 +163,21 @@ constexpr SceneParam kSceneParams[] = {
      [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionModel; }},
     {"sim.dissolution_rate", "m/s",
      "surface model: Z, the speed a face recedes at under water far more energetic than E0",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionRate; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.dissolutionRate; }, std::nullopt, false, false,
+     kPositive},
     {"sim.face_filter_radius", "m",
      "surface model: radius over which the water's velocity at a face is averaged (0 = the SPH "
      "kernel's, 2 sim.spacing); a fixed length measures the flow at the same distance from the "
      "rock at every spacing",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.faceFilterRadius; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.faceFilterRadius; }, std::nullopt, false, false,
+     kNonNegative},
     {"sim.rigid_bodies", "-",
      "Rock cut loose (joined to neither the fixed rock nor the walls) falls and moves as rigid "
      "bodies in the water (wcsph; false or dfsph: it stays where it came loose)",
      [](SceneConfig& c) -> ParamRef { return &c.sim.rigidBodies; }},
     {"sim.rock_density", "kg/m^3", "Density of the rock's loose pieces",
-     [](SceneConfig& c) -> ParamRef { return &c.sim.rockDensity; }},
+     [](SceneConfig& c) -> ParamRef { return &c.sim.rockDensity; }, std::nullopt, false, false,
+     kPositive},
     {"input.band", "-", "Band of the input raster (1-based)",
      [](SceneConfig& c) -> ParamRef { return &c.input.band; }},
     {"input.vertical_min", "m", "Height of value 0 in PNG / integer rasters (min = max = 0: unset)",
@@ -245,7 +256,25 @@ std::string ShortestText(T value) {
     return s;
 }
 
+/// The names of a Choice field's enum and what messages call it.
+template <class E>
+struct EnumChoices;
+template <>
+struct EnumChoices<PressureSolver> {
+    static constexpr const auto& names = kPressureSolvers;
+    static constexpr const char* what = "pressure solver";
+};
+template <>
+struct EnumChoices<DissolutionModel> {
+    static constexpr const auto& names = kDissolutionModels;
+    static constexpr const char* what = "dissolution model";
+};
+
 struct Formatter {
+    template <class E>
+    requires std::is_enum_v<E> std::string operator()(const E* v) const {
+        return QuoteTomlString(ChoiceName(EnumChoices<E>::names, *v, ""));
+    }
     std::string operator()(const double* v) const { return FormatDouble(*v); }
     std::string operator()(const int* v) const { return std::to_string(*v); }
     std::string operator()(const bool* v) const { return *v ? "true" : "false"; }
@@ -347,7 +376,22 @@ std::string LayerKeyHelp() {
 template <class Record>
 ParamType ParamRow<Record>::Type() const {
     Record probe;
-    return ParamType(field(probe).index());
+    const size_t index = field(probe).index();
+    return index < size_t(ParamType::Choice) ? ParamType(index) : ParamType::Choice;
+}
+
+template <class Record>
+std::string ParamRow<Record>::Choices() const {
+    Record probe;
+    return std::visit(
+        [](auto* f) -> std::string {
+            using T = std::remove_pointer_t<decltype(f)>;
+            if constexpr (std::is_enum_v<T>)
+                return ChoiceList(EnumChoices<T>::names);
+            else
+                return "";
+        },
+        field(probe));
 }
 
 template <class Record>
@@ -364,7 +408,7 @@ std::string ParamRow<Record>::Get(const Record& record) const {
 template <class Record>
 void ParamRow<Record>::Set(Record& record, std::string_view text, const std::string& where) const {
     const ParamRef ref = field(record);
-    const ParamType type = ParamType(ref.index());
+    const ParamType type = Type();
     bool ok = true;
     if (acceptsAuto && type == ParamType::Double && StringValue(text) == "auto") {
         *std::get<double*>(ref) = 0.0;
@@ -372,10 +416,14 @@ void ParamRow<Record>::Set(Record& record, std::string_view text, const std::str
     }
     switch (type) {
         case ParamType::Double:
-            if (const auto v = ParseNumber<double>(text))
+            if (const auto v = ParseNumber<double>(text)) {
+                if (range && !range->Contains(*v))
+                    throw UsageError(where, "must be " + range->Describe() + ", got '" +
+                                                std::string(Trim(text)) + "'");
                 *std::get<double*>(ref) = *v;
-            else
+            } else {
                 ok = false;
+            }
             break;
         case ParamType::Int:
             if (const auto v = ParseNumber<int>(text))
@@ -403,6 +451,16 @@ void ParamRow<Record>::Set(Record& record, std::string_view text, const std::str
                 *std::get<std::array<float, 3>*>(ref) = *v;
             else
                 ok = false;
+            break;
+        case ParamType::Choice:  // an unknown name throws, naming the known ones
+            std::visit(
+                [&](auto* f) {
+                    using T = std::remove_pointer_t<decltype(f)>;
+                    if constexpr (std::is_enum_v<T>)
+                        *f = ParseChoice(EnumChoices<T>::names, StringValue(text), where,
+                                         EnumChoices<T>::what);
+                },
+                ref);
             break;
     }
     if (!ok) {
@@ -440,34 +498,46 @@ const LayerParam* FindLayerParam(std::string_view key) {
     return nullptr;
 }
 
-std::string_view TypeName(ParamType type) {
-    switch (type) {
-        case ParamType::Double:
-            return "a number";
-        case ParamType::Int:
-            return "an integer";
-        case ParamType::Bool:
-            return "true or false";
-        case ParamType::String:
-            return "a string";
-        case ParamType::UInt32:
-            return "an integer in [0, 4294967295]";
-        case ParamType::Colour:
-            return "a colour [r, g, b] with components in [0, 1]";
-    }
-    return "a value";
+namespace {
+constexpr Choice<ParamType> kTypeNames[] = {
+    {"a number", ParamType::Double},
+    {"an integer", ParamType::Int},
+    {"true or false", ParamType::Bool},
+    {"a string", ParamType::String},
+    {"an integer in [0, 4294967295]", ParamType::UInt32},
+    {"a colour [r, g, b] with components in [0, 1]", ParamType::Colour},
+    {"one of its names", ParamType::Choice}};
+static_assert(std::size(kTypeNames) == size_t(ParamType::Choice) + 1, "a name for every type");
+constexpr Choice<LayerTopKind> kTopKindKeys[] = {{"thickness", LayerTopKind::FromAbove},
+                                                 {"top", LayerTopKind::Elevation},
+                                                 {"top_raster", LayerTopKind::Raster}};
+}  // namespace
+
+std::string ValueRange::Describe() const {
+    const bool below = lo > -1e308, above = hi < 1e308;
+    if (below && above)
+        return "in " + std::string(loOpen ? "(" : "[") + FormatDouble(lo) + ", " +
+               FormatDouble(hi) + (hiOpen ? ")" : "]");
+    if (below) return (loOpen ? "> " : ">= ") + FormatDouble(lo);
+    if (above) return (hiOpen ? "< " : "<= ") + FormatDouble(hi);
+    return "a number";
 }
 
-std::string_view TopKindKey(LayerTopKind kind) {
-    switch (kind) {
-        case LayerTopKind::FromAbove:
-            return "thickness";
-        case LayerTopKind::Elevation:
-            return "top";
-        case LayerTopKind::Raster:
-            return "top_raster";
+void CheckRanges(const SceneConfig& config) {
+    for (const SceneParam& p : kSceneParams) {
+        if (!p.range) continue;
+        // The accessor serves reading and writing; reading leaves the record unchanged.
+        const double v = *std::get<double*>(p.field(const_cast<SceneConfig&>(config)));
+        if (!p.range->Contains(v))
+            throw UsageError(std::string(p.key),
+                             "must be " + p.range->Describe() + ", not " + FormatDouble(v));
     }
-    return "thickness";
+}
+
+std::string_view TypeName(ParamType type) { return ChoiceName(kTypeNames, type, "a value"); }
+
+std::string_view TopKindKey(LayerTopKind kind) {
+    return ChoiceName(kTopKindKeys, kind, kTopKindKeys[0].name);
 }
 
 std::string FormatDouble(double value) { return ShortestText(value); }
@@ -518,7 +588,8 @@ std::string FormatParamTable(const SceneConfig& config) {
             Pad("activation_energy", 19) + Pad("erodible", 10) + "top\n";
     for (size_t i = 0; i < config.layers.size(); ++i) {
         const LayerSpec& l = config.layers[i];
-        const char* energyUnit = config.sim.dissolutionModel == "paper" ? " m^2/s" : " m^2/s^2";
+        const char* energyUnit =
+            config.sim.dissolutionModel == DissolutionModel::Paper ? " m^2/s" : " m^2/s^2";
         text += "  " + Pad(std::to_string(i), 3) + Pad(l.name, nameWidth + 2) +
                 Pad(FindLayerParam("colour")->Get(l), 20) +
                 Pad(FormatDouble(l.activationEnergy) + energyUnit, 19) +

@@ -14,11 +14,30 @@
 
 namespace strata {
 
-/// The value types of parameters, in the order of ParamRef's alternatives.
-enum class ParamType { Double, Int, Bool, String, UInt32, Colour };
+/// The value types of parameters, in the order of ParamRef's alternatives; Choice: any of the
+/// enum alternatives after the colour, spelled as one of its names (cuda/config_choices.h).
+enum class ParamType { Double, Int, Bool, String, UInt32, Colour, Choice };
 
 /// A field of a record, by type.
-using ParamRef = std::variant<double*, int*, bool*, std::string*, uint32_t*, std::array<float, 3>*>;
+using ParamRef = std::variant<double*, int*, bool*, std::string*, uint32_t*, std::array<float, 3>*,
+                              PressureSolver*, DissolutionModel*>;
+
+/// The values a number row takes: from lo to hi, each end excluded where it is open. NaN is in
+/// no range.
+struct ValueRange {
+    double lo = -1e308, hi = 1e308;
+    bool loOpen = false, hiOpen = false;
+
+    bool Contains(double v) const {
+        return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+    }
+    /// "> 0", ">= 0", "in (0, 1]".
+    std::string Describe() const;
+};
+/// > 0 (a length, a time step, a density, a rate).
+inline constexpr ValueRange kPositive{0.0, 1e308, true, false};
+/// >= 0.
+inline constexpr ValueRange kNonNegative{0.0, 1e308, false, false};
 
 /// One row of a parameter table over records of type Record (SceneConfig or LayerSpec).
 template <class Record>
@@ -33,6 +52,9 @@ struct ParamRow {
     bool selectsTopKind = false;
     /// Double rows: the value may be "auto", stored as 0 (the run chooses it).
     bool acceptsAuto = false;
+    /// Double rows: the values it takes (none: any finite number). The parser refuses others,
+    /// and CheckRanges refuses them in a record made in code.
+    std::optional<ValueRange> range = std::nullopt;
 
     /// The value type of the field.
     ParamType Type() const;
@@ -41,9 +63,12 @@ struct ParamRow {
     /// The value in a default-constructed record, as Get writes it.
     std::string Default() const { return Get(Record{}); }
     /// Parses `text` locale-independently (std::from_chars) into the field: a number, true|false,
-    /// a string (bare or a TOML string literal), a colour "[r, g, b]" or "r,g,b". A bad value
-    /// throws UsageError whose where() is `where`, naming the expected type and unit.
+    /// a string or a choice's name (bare or a TOML string literal), a colour "[r, g, b]" or
+    /// "r,g,b". A bad value throws UsageError whose where() is `where`, naming the expected
+    /// type and unit (a choice: the known names).
     void Set(Record& record, std::string_view text, const std::string& where) const;
+    /// A Choice row's names, in order ("wcsph, dfsph"); "" for other rows.
+    std::string Choices() const;
     /// Whether the record uses this key (layer geometry keys apply to one top kind).
     bool UsedBy(const Record& record) const;
 };
@@ -58,6 +83,11 @@ std::span<const SceneParam> SceneParams();
 /// (layers[0]), its `top` or `top_raster`, or else lies the `thickness` of the layer above below
 /// that layer's top (StrataModel::TopOf).
 std::span<const LayerParam> LayerParams();
+
+/// Refuses a value of `config` outside its row's range: strata::UsageError naming the key
+/// ("sim.cfl: must be in (0, 1], not 2"), for configurations made in code (the parser refuses
+/// them where a preset or --set gives them).
+void CheckRanges(const SceneConfig& config);
 
 /// The scene row with this key, or nullptr.
 const SceneParam* FindSceneParam(std::string_view key);

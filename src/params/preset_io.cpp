@@ -12,8 +12,10 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
+#include "src/common/choice.h"
 #include "src/common/error.h"
 #include "src/params/builtin_presets.h"
 #include "src/params/param_table.h"
@@ -76,23 +78,16 @@ std::string Where(const std::string& source, const toml::source_region& region) 
     return source + ":" + std::to_string(region.begin.line);
 }
 
+constexpr Choice<toml::node_type> kNodeTypeNames[] = {
+    {"a string", toml::node_type::string},
+    {"an integer", toml::node_type::integer},
+    {"a floating-point number", toml::node_type::floating_point},
+    {"a boolean", toml::node_type::boolean},
+    {"an array", toml::node_type::array},
+    {"a table", toml::node_type::table}};
+
 std::string_view NodeTypeName(const toml::node& node) {
-    switch (node.type()) {
-        case toml::node_type::string:
-            return "a string";
-        case toml::node_type::integer:
-            return "an integer";
-        case toml::node_type::floating_point:
-            return "a floating-point number";
-        case toml::node_type::boolean:
-            return "a boolean";
-        case toml::node_type::array:
-            return "an array";
-        case toml::node_type::table:
-            return "a table";
-        default:
-            return "a date or time";
-    }
+    return ChoiceName(kNodeTypeNames, node.type(), "a date or time");
 }
 
 /// Assigns a TOML value to a field, checking its type (integers are accepted for doubles).
@@ -146,6 +141,10 @@ struct NodeAssigner {
         *v = colour;
         return true;
     }
+    /// A choice's name: Assign parses it (ParamRow::Set, which names the known ones).
+    template <class E>
+    requires std::is_enum_v<E>
+    bool operator()(E*) const { return false; }
 };
 
 template <class Record>
@@ -155,8 +154,19 @@ void Assign(const ParamRow<Record>& row, Record& record, const toml::node& node,
         *std::get<double*>(row.field(record)) = 0.0;
         return;
     }
-    if (std::visit(NodeAssigner{node}, row.field(record))) return;
-    std::string expected = std::string(TypeName(row.Type()));
+    if (row.Type() == ParamType::Choice && node.as_string()) {
+        row.Set(record, QuoteTomlString(node.as_string()->get()), Where(source, node.source()));
+        return;
+    }
+    if (std::visit(NodeAssigner{node}, row.field(record))) {
+        if (row.range && !row.range->Contains(*std::get<double*>(row.field(record))))
+            throw UsageError(Where(source, node.source()),
+                             "'" + key + "' must be " + row.range->Describe() + ", not " +
+                                 FormatDouble(*std::get<double*>(row.field(record))));
+        return;
+    }
+    std::string expected = row.Type() == ParamType::Choice ? "one of " + row.Choices()
+                                                           : std::string(TypeName(row.Type()));
     if (row.unit != "-") expected += " in " + std::string(row.unit);
     throw UsageError(Where(source, node.source()), "'" + key + "' must be " + expected + ", not " +
                                                        std::string(NodeTypeName(node)));

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "src/common/error.h"
+#include "src/common/format_number.h"
+#include "src/params/param_table.h"
 #include "src/scene/height_closure.h"
 #include "src/scene/hydrostatic_start.h"
 #include "src/scene/lattice.h"
@@ -35,11 +37,8 @@ namespace {
 
 constexpr uint8_t kFar = 255;
 
-std::string FormatMetres(double m) {
-    std::ostringstream s;
-    s << m << " m";
-    return s.str();
-}
+/// "0.3 m": six significant digits, as a stream writes a double.
+std::string FormatMetres(double m) { return FormatNumber(m, 6) + " m"; }
 
 /// The lattice, and for every simulated voxel its (26-connected, Chebyshev) distance in voxels:
 /// for rock, to the nearest open voxel; for open voxels, to the nearest rock.
@@ -108,36 +107,28 @@ std::vector<uint8_t> DistanceIntoRock(const RockLattice& L, int maxLevel) {
     return distance;
 }
 
-Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
-    Classified c;
-    RockLattice& L = c.lattice;
-    const double d = config.SoluteSpacing();
+/// Refuses the settings no scene can be built with, rock lattice spacing d: a spacing that is
+/// not positive, a value outside its parameter's range (CheckRanges: a configuration made in
+/// code; the parser refuses them in presets and --set), rock too coarse for the water's grid.
+void CheckSimSettings(const SceneConfig& config, double d) {
+    const SimSettings& sim = config.sim;
     if (!(d > 0)) throw UsageError("sim.spacing", "particle spacing must be positive");
-    if (!(config.sim.erosionDepth > 0)) throw UsageError("sim.erosion_depth", "must be positive");
+    CheckRanges(config);
     // The rock's components bond face neighbours (and rock touching the walls) through the
     // water's neighbour grid, whose cells are a support radius h = 2 sim.spacing wide.
-    const ComponentParams reach = FaceConnectedRock(float(d), float(config.sim.spacing));
-    if (std::max(reach.rockRadius, reach.wallReach) > 2.0 * config.sim.spacing)
+    const ComponentParams reach = FaceConnectedRock(float(d), float(sim.spacing));
+    if (std::max(reach.rockRadius, reach.wallReach) > 2.0 * sim.spacing)
         throw UsageError("sim.solute_spacing",
                          "rock spacing " + FormatMetres(d) + " is more than 1.67 x sim.spacing " +
-                             FormatMetres(config.sim.spacing) +
+                             FormatMetres(sim.spacing) +
                              ": rock neighbours would lie beyond the water's neighbour cells");
-    if (!(config.sim.cfl > 0 && config.sim.cfl <= 1))
-        throw UsageError("sim.cfl", "the CFL number must be in (0, 1]");
-    if (!(config.sim.dtMax > 0)) throw UsageError("sim.dt_max", "must be positive");
-    if (!(config.sim.rockDensity > 0) || std::isinf(config.sim.rockDensity))
-        throw UsageError("sim.rock_density", "must be a positive density in kg/m^3");
-    if (!(config.sim.checkpointInterval >= 0) || std::isinf(config.sim.checkpointInterval))
-        throw UsageError("sim.checkpoint_interval", "must be a finite number of seconds >= 0");
-    ParsePressureSolver(config.sim.solver, "sim.solver");
-    ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
-    if (!(config.sim.viscosity >= 0)) throw UsageError("sim.viscosity", "must be >= 0");
-    if (!(config.sim.artificialViscosity >= 0))
-        throw UsageError("sim.artificial_viscosity", "must be >= 0");
-    if (!(config.sim.faceFilterRadius >= 0))
-        throw UsageError("sim.face_filter_radius", "must be >= 0 (0: the SPH kernel's radius)");
-    if (!(config.sim.dissolutionRate > 0))
-        throw UsageError("sim.dissolution_rate", "must be positive");
+}
+
+/// The lattice's columns over `terrain` at spacing d: nx, ny and the surface height of each
+/// (plus `heightOffset`), nodata columns closed (CloseInvalidHeights). Returns the lowest and
+/// the highest valid height sampled.
+std::pair<double, double> SampleColumns(RockLattice& L, const Heightfield& terrain, double d,
+                                        double heightOffset) {
     const double sizeX = (terrain.width - 1) * terrain.cellSizeX;
     const double sizeY = (terrain.height - 1) * terrain.cellSizeY;
     L.spacing = d;
@@ -150,12 +141,21 @@ Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
     double lo = 1e30, hi = -1e30;
     for (int j = 0; j < L.ny; ++j)
         for (int i = 0; i < L.nx; ++i) {
-            const double s = SampleHeight(terrain, L.X(i), L.Y(j)) + config.input.heightOffset;
+            const double s = SampleHeight(terrain, L.X(i), L.Y(j)) + heightOffset;
             L.surface[L.Column(i, j)] = float(s);
             if (s == s) lo = std::min(lo, s), hi = std::max(hi, s);
         }
     if (lo > hi) throw Error(terrain.sourcePath, "the terrain has no valid heights to sample");
     L.closed = CloseInvalidHeights(L.surface, L.nx, L.ny);
+    return {lo, hi};
+}
+
+Classified Classify(const SceneConfig& config, const Heightfield& terrain) {
+    Classified c;
+    RockLattice& L = c.lattice;
+    const double d = config.SoluteSpacing();
+    CheckSimSettings(config, d);
+    auto [lo, hi] = SampleColumns(L, terrain, d, config.input.heightOffset);
     c.river = config.water.fill == "river";
     std::optional<GridColumn> lake;
     if (config.water.fill == "lake" && config.water.lakeXY)  // the column holding the seed
@@ -462,14 +462,13 @@ void ConfigureEngine(SimulationConfig& sc, HostParticles& p, const SceneConfig& 
     sc.sph.wallViscosity = float(config.sim.viscosity);
     sc.sph.cflNumber = float(config.sim.cfl);
     sc.sph.dtMax = float(config.sim.dtMax);
-    sc.sph.solver = ParsePressureSolver(config.sim.solver, "sim.solver");
+    sc.sph.solver = config.sim.solver;
     sc.sph.periodicX = periodic.x;
     sc.sph.periodicY = periodic.y;
     sc.dissolution.enabled = config.sim.dissolution;
     sc.dissolution.soluteSpacing = float(L.spacing);
     sc.dissolution.epsilon = float(config.sim.epsilon);
-    sc.dissolution.model =
-        ParseDissolutionModel(config.sim.dissolutionModel, "sim.dissolution_model");
+    sc.dissolution.model = config.sim.dissolutionModel;
     sc.dissolution.rate = float(config.sim.dissolutionRate);
     if (config.sim.faceFilterRadius > 0)
         sc.dissolution.faceFilter = MakeKernelConstants(float(config.sim.faceFilterRadius));
@@ -534,8 +533,8 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     }
     if (out) ConfigureEngine(out->sim, out->particles, config, L, f, domain, periodic);
     const size_t cells = EngineCells(L, f.df);
-    e.bytes = EngineBytes(e.Total(), cells, ParsePressureSolver(config.sim.solver, "sim.solver"),
-                          config.sim.faceFilterRadius > 2.0 * f.df);
+    e.bytes =
+        EngineBytes(e.Total(), cells, config.sim.solver, config.sim.faceFilterRadius > 2.0 * f.df);
     return e;
 }
 

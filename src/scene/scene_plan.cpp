@@ -8,6 +8,7 @@
 
 #include "cuda/engine.h"
 #include "src/common/error.h"
+#include "src/common/format_number.h"
 #include "src/scene/river_corridor.h"
 #include "src/scene/still_water_columns.h"
 
@@ -91,34 +92,20 @@ double KeptVoxels(double lowest, int band, double ds, double below, double above
     return std::max(0.0, above - std::max(below, lowest - band * ds)) / ds;
 }
 
-std::string Mib(double bytes) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(bytes < 10.0 * double(1 << 20) ? 1 : 0);  // small scenes: 0.7 MiB, not 1
-    s << bytes / double(1 << 20) << " MiB";
-    return s.str();
+std::string Mib(double bytes) {  // small scenes: 0.7 MiB, not 1
+    return FormatFixed(bytes / double(1 << 20), bytes < 10.0 * double(1 << 20) ? 1 : 0) + " MiB";
 }
 
 std::string Count(double n) {
-    std::ostringstream s;
-    s.precision(3);
-    if (n >= 1e6)
-        s << n / 1e6 << " M";
-    else if (n >= 1e4)
-        s << n / 1e3 << " k";
-    else
-        s << size_t(n);
-    return s.str();
+    if (n >= 1e6) return FormatNumber(n / 1e6, 3) + " M";
+    if (n >= 1e4) return FormatNumber(n / 1e3, 3) + " k";
+    return std::to_string(size_t(n));
 }
 
 /// Three significant digits, never in exponent form: "0.125 m", "12.5 m", "1076 m".
 std::string Metres(double m) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
     const double magnitude = std::fabs(m) > 0 ? std::floor(std::log10(std::fabs(m))) : 0.0;
-    s.precision(std::clamp(2 - int(magnitude), 0, 6));
-    s << m << " m";
-    return s.str();
+    return FormatFixed(m, std::clamp(2 - int(magnitude), 0, 6)) + " m";
 }
 
 /// A number for a --set suggestion: 4 significant digits, no exponent.
@@ -233,6 +220,27 @@ double ScenePlanner::WallCount(double reach, double zLow, double slabTop, double
     return walls;
 }
 
+namespace {
+/// Classify's memory: heights, closure, still water, reach and the highest neighbour per column
+/// (4 + 1 + 1 + 1 + 4 B), a distance byte per simulated voxel, and its queue: the open voxels
+/// touching rock (~2 per column) and the kept rock (8 B each).
+size_t LatticeBytes(size_t columnsX, size_t columnsY, int simLayers, double keptRock) {
+    const double columns = double(columnsX) * double(columnsY);
+    return size_t(columns * 11.0 + columns * simLayers + 8.0 * (2.0 * columns + keptRock));
+}
+
+/// The time step at the expected speed, fluid spacing d (Simulation::NextTimeStep's rules,
+/// c0 = 10 max_speed, h = 2 d): dfsph cfl d / vmax, wcsph cfl h / (c0 + vmax), at most dt_max.
+double ExpectedTimeStep(const SimSettings& sim, PressureSolver solver, double d) {
+    const double h = 2.0 * d;
+    const double vmax = std::max(sim.maxSpeed, 1e-3);
+    const double c0 = std::max(10.0 * sim.maxSpeed, 1.0);
+    const double dt =
+        solver == PressureSolver::Dfsph ? sim.cfl * d / vmax : sim.cfl * h / (c0 + vmax);
+    return std::min(dt, sim.dtMax);
+}
+}  // namespace
+
 ScenePlan ScenePlanner::Plan(double spacing) const {
     const SceneConfig& c = config_;
     const TerrainProfile& t = profile_;
@@ -298,21 +306,12 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     const double h = 2.0 * d;
     const double cells =
         std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) * std::ceil((slabTop - zLow) / h + 2);
-    const PressureSolver solver = ParsePressureSolver(c.sim.solver, "sim.solver");
+    const PressureSolver solver = c.sim.solver;
     p.counts.bytes =
         EngineBytes(p.counts.Total(), size_t(cells), solver, c.sim.faceFilterRadius > h);
-    // Classify: heights, closure, still water, reach and the highest neighbour per column
-    // (4 + 1 + 1 + 1 + 4 B), a distance byte per simulated voxel, and its queue: the open
-    // voxels touching rock (~2 per column) and the kept rock (8 B each).
-    const double columns = double(p.columnsX) * double(p.columnsY);
-    p.latticeBytes = size_t(columns * 11.0 + columns * p.simLayers + 8.0 * (2.0 * columns + kept));
+    p.latticeBytes = LatticeBytes(p.columnsX, p.columnsY, p.simLayers, kept);
     p.hostBytes = p.counts.Total() * kHostBytesPerParticle + p.latticeBytes;
-    // Time steps at the expected speed (Simulation::NextTimeStep's rules, c0 = 10 max_speed).
-    const double vmax = std::max(c.sim.maxSpeed, 1e-3);
-    const double c0 = std::max(10.0 * c.sim.maxSpeed, 1.0);
-    const double dt =
-        solver == PressureSolver::Dfsph ? c.sim.cfl * d / vmax : c.sim.cfl * h / (c0 + vmax);
-    p.timeStep = std::min(dt, c.sim.dtMax);
+    p.timeStep = ExpectedTimeStep(c.sim, solver, d);
     p.steps = c.sim.dissolution ? std::ceil(c.sim.duration / p.timeStep) : 0.0;
     return p;
 }

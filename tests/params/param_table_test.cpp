@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <clocale>
+#include <cmath>
 #include <set>
+#include <type_traits>
 
 #include "src/common/error.h"
+#include "tests/common/expect_error.h"
 
 namespace strata {
 namespace {
@@ -38,8 +41,12 @@ template <class Record>
 std::string OtherValue(const ParamRow<Record>& p) {
     Record r;
     switch (p.Type()) {
-        case ParamType::Double:
-            return FormatDouble(*std::get<double*>(p.field(r)) + 1.25);
+        case ParamType::Double: {  // within the row's range: halfway to a bound above
+            const double v = *std::get<double*>(p.field(r));
+            if constexpr (std::is_same_v<Record, SceneConfig>)
+                if (p.range && p.range->hi < 1e308) return FormatDouble(0.5 * (v + p.range->hi));
+            return FormatDouble(v + 1.25);
+        }
         case ParamType::Int:
             return std::to_string(*std::get<int*>(p.field(r)) + 2);
         case ParamType::UInt32:
@@ -50,6 +57,10 @@ std::string OtherValue(const ParamRow<Record>& p) {
             return QuoteTomlString(std::string(p.key) + " \"quoted\" \\ \t");
         case ParamType::Colour:
             return "[0.25, 0.5, 0.75]";
+        case ParamType::Choice: {  // the last name: the defaults are the first
+            const std::string names = p.Choices();
+            return QuoteTomlString(names.substr(names.rfind(", ") + 2));
+        }
     }
     return "";
 }
@@ -179,6 +190,59 @@ TEST(ParamTable, BadValuesNameKeyTypeAndUnit) {
     EXPECT_NE(message([&] { FindLayerParam("colour")->Set(l, "[2, 0, 0]", "c"); }), "no error");
     EXPECT_NE(message([&] { FindLayerParam("colour")->Set(l, "0.1, 0.2", "c"); }), "no error");
     EXPECT_EQ(c.water.level, SceneConfig{}.water.level);
+}
+
+// The solver and the dissolution model are enums, parsed once, where the preset or --set gives
+// them: by name, the bare or quoted word; another word names the known ones.
+TEST(ParamTable, ChoicesParseToTheirEnumAndRefuseOtherNames) {
+    SceneConfig c;
+    const SceneParam& solver = *FindSceneParam("sim.solver");
+    EXPECT_EQ(solver.Type(), ParamType::Choice);
+    EXPECT_EQ(solver.Choices(), "wcsph, dfsph");
+    EXPECT_EQ(FindSceneParam("sim.dissolution_model")->Choices(), "surface, paper");
+    EXPECT_EQ(FindSceneParam("sim.spacing")->Choices(), "");
+    EXPECT_EQ(solver.Default(), "\"wcsph\"");
+    solver.Set(c, "dfsph", "k");
+    EXPECT_EQ(c.sim.solver, PressureSolver::Dfsph);
+    EXPECT_EQ(solver.Get(c), "\"dfsph\"");
+    solver.Set(c, "\"wcsph\"", "k");
+    EXPECT_EQ(c.sim.solver, PressureSolver::Wcsph);
+    FindSceneParam("sim.dissolution_model")->Set(c, "paper", "k");
+    EXPECT_EQ(c.sim.dissolutionModel, DissolutionModel::Paper);
+    try {
+        solver.Set(c, "sph", "--set sim.solver");
+        ADD_FAILURE() << "no error for an unknown solver";
+    } catch (const UsageError& e) {
+        EXPECT_EQ(e.where(), "--set sim.solver");
+        EXPECT_EQ(std::string(e.what()),
+                  "--set sim.solver: unknown pressure solver 'sph' (known: wcsph, dfsph)");
+    }
+    EXPECT_EQ(c.sim.solver, PressureSolver::Wcsph);  // a refused name leaves the field
+}
+
+// Ranges live in the table: the parser refuses a value outside its row's, where it is given, and
+// CheckRanges a configuration made in code; every default is within.
+TEST(ParamTable, RangesRefuseValuesOutsideThem) {
+    SceneConfig c;
+    EXPECT_NO_THROW(CheckRanges(c));
+    const SceneParam& cfl = *FindSceneParam("sim.cfl");
+    ASSERT_TRUE(cfl.range);
+    EXPECT_EQ(cfl.range->Describe(), "in (0.0, 1.0]");
+    EXPECT_EQ(FindSceneParam("sim.dt_max")->range->Describe(), "> 0.0");
+    EXPECT_EQ(FindSceneParam("sim.viscosity")->range->Describe(), ">= 0.0");
+    cfl.Set(c, "1", "k");
+    EXPECT_EQ(c.sim.cfl, 1.0);
+    test::ExpectError([&] { cfl.Set(c, "1.5", "--set sim.cfl"); }, "--set sim.cfl",
+                      "must be in (0.0, 1.0], got '1.5'");
+    test::ExpectError([&] { cfl.Set(c, "0", "k"); }, "k", "must be in (0.0, 1.0]");
+    EXPECT_EQ(c.sim.cfl, 1.0);  // a refused value leaves the field
+    test::ExpectError([&] { FindSceneParam("sim.dt_max")->Set(c, "0", "k"); }, "k", "> 0.0");
+    FindSceneParam("sim.viscosity")->Set(c, "0", "k");  // >= 0: inviscid is allowed
+    EXPECT_EQ(c.sim.viscosity, 0.0);
+    c.sim.rockDensity = -1.0;  // made in code, as the validations make theirs
+    test::ExpectError([&] { CheckRanges(c); }, "sim.rock_density", "must be > 0.0, not -1.0");
+    c.sim.rockDensity = std::nan("");
+    EXPECT_THROW(CheckRanges(c), UsageError);
 }
 
 TEST(ParamTable, ParsingIgnoresTheLocale) {
