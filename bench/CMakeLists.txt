@@ -33,3 +33,11 @@ target_include_directories(strata_components_bench PRIVATE ${PROJECT_SOURCE_DIR}
 target_link_libraries(strata_components_bench PRIVATE strata_scene strata_core CLI11::CLI11)
 set_target_properties(strata_components_bench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The buoyancy validation's lift (issue 16): a box held still in its tank, its lift against
+# rho0 g V_sub, by part and under exact hydrostatics.
+add_executable(strata_buoyancy_probe buoyancy_probe.cpp)
+target_include_directories(strata_buoyancy_probe PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_buoyancy_probe PRIVATE strata_validation strata_scene strata_core
+  CLI11::CLI11)
+set_target_properties(strata_buoyancy_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
