@@ -92,6 +92,48 @@ void Depletion(const HostParticles& s, const Box& b, double w, double mass, doub
     for (int k = 0; k < 3; ++k) out[k] += vol[k];
 }
 
+/// The volume the water leaves to box `b` (m^3): the box grown by `w` on every side less the
+/// volume m / rho_i of the fluid particles whose centres lie in it (the box itself, its faces,
+/// edges and corners). At rest the lift is rho0 g times this (the water it displaces).
+double Excluded(const HostParticles& s, const Box& b, double w, double mass) {
+    double vol = double(b.hi.x - b.lo.x + 2 * w) * double(b.hi.y - b.lo.y + 2 * w) *
+                 double(b.hi.z - b.lo.z + 2 * w);
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (KindOf(s.pos[i]) != int(ParticleKind::Fluid)) continue;
+        const Vec4 x = s.pos[i];
+        if (x.x > b.lo.x - w && x.x < b.hi.x + w && x.y > b.lo.y - w && x.y < b.hi.y + w &&
+            x.z > b.lo.z - w && x.z < b.hi.z + w)
+            vol -= mass / double(s.density[i]);
+    }
+    return vol;
+}
+
+bool Far(Vec3 x, const Box& body, const Box& tank, float h);
+
+/// The free surface of the far water: the mean over its columns (cells d x d) of the highest
+/// particle's centre plus d/2 (m).
+double FarSurface(const HostParticles& s, const Box& body, const Box& tank, float h, float d) {
+    const int nx = int(std::lround((tank.hi.x - tank.lo.x) / d));
+    const int ny = int(std::lround((tank.hi.y - tank.lo.y) / d));
+    std::vector<float> top(size_t(nx) * size_t(ny), -1.0f);
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (KindOf(s.pos[i]) != int(ParticleKind::Fluid)) continue;
+        const Vec3 x = Xyz(s.pos[i]);
+        const int cx = std::clamp(int((x.x - tank.lo.x) / d), 0, nx - 1);
+        const int cy = std::clamp(int((x.y - tank.lo.y) / d), 0, ny - 1);
+        const Vec3 centre{tank.lo.x + (float(cx) + 0.5f) * d, tank.lo.y + (float(cy) + 0.5f) * d,
+                          x.z};
+        if (!Far(centre, body, tank, h)) continue;
+        float& t = top[size_t(cy) * size_t(nx) + size_t(cx)];
+        t = std::max(t, x.z);
+    }
+    double sum = 0;
+    long n = 0;
+    for (float t : top)
+        if (t >= 0.0f) sum += double(t) + 0.5 * d, ++n;
+    return n ? sum / double(n) : 0.0;
+}
+
 /// Far water: more than h from the body's box and from the tank's walls.
 bool Far(Vec3 x, const Box& body, const Box& tank, float h) {
     const bool overBody =
@@ -154,7 +196,7 @@ int main(int argc, char** argv) {
     std::vector<double> pSum(n, 0.0), zSum(n, 0.0);
     double lift = 0, part[3] = {0, 0, 0}, interval = 0, intervalN = 0, nextPrint = 0.5;
     long steps = 0, liftSteps = 0;
-    double missing[3] = {0, 0, 0};
+    double missing[3] = {0, 0, 0}, surface = 0, excluded = 0;
     while (sim.time() < time - 1e-9) {
         sim.Step(time);
         const double fz = nobody ? 0.0 : sim.BodyLoads()[0].force[2];
@@ -175,6 +217,8 @@ int main(int argc, char** argv) {
                 pSum[i] += s.pressure[i], zSum[i] += s.pos[i].z;
         if (!nobody) PartForces(s, sc, sc.boxIds[0], false, 0.0, part);
         Depletion(s, b, 2.0 * sc.spacing, sc.config.sph.particleMass, missing);
+        surface += FarSurface(s, b, sc.tank, h, float(d));
+        excluded += Excluded(s, b, 2.0 * d, sc.config.sph.particleMass);
     }
     lift /= double(liftSteps);
     for (double& f : part) f /= double(std::max(steps, 1L));
@@ -217,8 +261,11 @@ int main(int argc, char** argv) {
     std::printf(
         "res %d d %.5f body %.4f x %.4f x %.4f m bottom %.4f m (%zu particles), %ld steps\n", res,
         d, b.hi.x - b.lo.x, b.hi.y - b.lo.y, top, b.lo.z, sc.boxIds[0].size(), steps);
-    std::printf("levels: mass coordinate %.5f m, far water's pressure %.5f m (%+.3f d)\n",
-                massLevel, level, (level - massLevel) / d);
+    std::printf(
+        "levels: mass coordinate %.5f m, far water's pressure %.5f m (%+.3f d), far "
+        "surface %.5f m (%+.3f d)\n",
+        massLevel, level, (level - massLevel) / d, surface / double(std::max(steps, 1L)),
+        (surface / double(std::max(steps, 1L)) - massLevel) / d);
     std::printf(
         "lift %.4f N, rho0 g V_sub %.4f N (V_sub %.1f d^3 to the mass level): ratio "
         "%.4f, excess %.3f d of head over the bottom\n",
@@ -231,6 +278,11 @@ int main(int argc, char** argv) {
             missing[0] / steps / d3, missing[1] / steps / d3, missing[2] / steps / d3,
             (missing[0] + missing[1] + missing[2]) / steps / d3,
             (missing[0] + missing[1] + missing[2]) / steps / (area * d));
+        const double vx = excluded / double(steps);
+        std::printf(
+            "water excluded from the box grown by 2 d: %.2f d^3 (the box %.1f d^3); "
+            "rho0 g times it %.4f N, lift / that %.4f\n",
+            vx / d3, area * top / d3, rho0 * kG * vx, lift / (rho0 * kG * vx));
     }
     if (!nobody) {
         double exact[3] = {0, 0, 0};
