@@ -64,8 +64,10 @@ TEST(Validation, RigidFallComesToRest) {
 
 /// Issue 16's buoyancy at CI size (8 particles per 0.5 m: a 6 x 6 x 4 d raft, Archimedes draft
 /// 2 d; a 3 d cube). A guard, not the target: the raft floats upright but 0.21 d high, a 10.7 %
-/// draft error against the 5 % target (measured; the coupling's lift is 4 % above rho g V_sub
-/// for a raft held at its draft, a resolution-bound boundary error: README, `buoyancy`).
+/// draft error against the 5 % target (measured). The water's, not the coupling's: its interior
+/// pressure extrapolates to a level 0.16 d above the level its mass fills (the draft's
+/// reference; 0.16 d at 8 and at 12), and a raft held at its draft gets the lift of exact
+/// hydrostatics to that level (at 12, bench/buoyancy_probe.cpp; README, rigid bodies).
 TEST(Validation, BuoyancyRaftFloatsCubeSinksRegressionGuard) {
     const ValidationResult r = RunValidationAtCiSize("buoyancy");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
