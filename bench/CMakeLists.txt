@@ -41,3 +41,10 @@ target_include_directories(strata_buoyancy_probe PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_buoyancy_probe PRIVATE strata_validation strata_scene strata_core
   CLI11::CLI11)
 set_target_properties(strata_buoyancy_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The heavy cube's rest on the tank's floor (issue 16): what it rests on.
+add_executable(strata_cube_film_probe cube_film_probe.cpp)
+target_include_directories(strata_cube_film_probe PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_cube_film_probe PRIVATE strata_validation strata_coupling strata_scene
+  strata_core CLI11::CLI11)
+set_target_properties(strata_cube_film_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
