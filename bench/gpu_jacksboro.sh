@@ -4,7 +4,8 @@
 # capped so the call fits STRATA_GPU_DEADLINE (default 560 s). The device image has no GDAL: the
 # input is the tile warped to UTM 16N at 80 m (gdalwarp -t_srs EPSG:32616 -tr 80 80 -r bilinear,
 # then gdal_translate -of ENVI) as a raw .r32 of 387 x 408 cells, carried in .deps/dem.
-#   bash bench/gpu_jacksboro.sh [SPACING...]   (default: auto 30 20 14)
+#   bash bench/gpu_jacksboro.sh [SPACING...]   (default: auto 30 20 14; each run capped at
+#   STRATA_RUN_CAP seconds, default 240)
 set -uo pipefail
 deadline=${STRATA_GPU_DEADLINE:-560}
 source "$(dirname "$0")/gpu_build.sh"
@@ -19,7 +20,7 @@ spacings=("$@")
 for s in "${spacings[@]}"; do
   if [[ $s == auto ]]; then size=(--set sim.max_particles=100000); else size=(--set sim.spacing=$s); fi
   log "jacksboro river, spacing $s"
-  within 240 /usr/bin/time -f "wall %e s, max resident %M KB" ./build-gpu/strata -q erode "$dem" \
+  within "${STRATA_RUN_CAP:-240}" /usr/bin/time -f "wall %e s, max resident %M KB" ./build-gpu/strata -q erode "$dem" \
     "/tmp/jb_$s.r32" "${river[@]}" "${size[@]}" --device cuda 2>&1 |
     grep -E "particles|spacing|simulated|Mach|river|alluvium|sandstone|wall|error"
 done
