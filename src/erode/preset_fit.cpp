@@ -71,7 +71,8 @@ double FroudeExponent(std::string_view unit) {
     if (unit == "m") return 1.0;
     if (unit == "s" || unit == "m/s") return 0.5;
     // Densities stay: Froude similarity scales lengths and times, not the materials.
-    if (unit == "m/s^2" || unit == "degrees" || unit == "-" || unit == "kg/m^3") return 0.0;
+    if (unit == "m/s^2" || unit == "degrees" || unit == "-" || unit == "cells" || unit == "kg/m^3")
+        return 0.0;
     if (unit == "m^2/s") return 1.5;
     if (unit == "m^2/s^2") return 1.0;
     if (unit == "km^2") return 2.0;
