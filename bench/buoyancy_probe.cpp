@@ -174,19 +174,7 @@ int main(int argc, char** argv) {
     }
     Simulation sim(sc.config, sc.particles);
     const Box& b = sc.boxes[0];
-    if (!nobody) {
-        std::vector<int32_t> body(sc.particles.size(), -1);
-        std::vector<Vec4> offset(sc.particles.size(), Vec4{0, 0, 0, 0});
-        const Vec3 c = 0.5f * (b.lo + b.hi);
-        for (uint32_t id : sc.boxIds[0]) {
-            body[id] = 0;
-            offset[id] = MakeVec4(Xyz(sc.particles.pos[id]) - c, 0.0f);
-        }
-        sim.AttachBodies(body, offset, 1);
-        BodyPose pose;
-        pose.centre = c;
-        sim.SetBodyPoses({pose});
-    }
+    if (!nobody) AttachBoxAsBody(sim, sc, 0, 0.5f * (b.lo + b.hi));
     const double d = sc.spacing, rho0 = sc.config.sph.restDensity;
     const float h = sc.config.sph.supportRadius;
     const double area = double(b.hi.x - b.lo.x) * double(b.hi.y - b.lo.y);

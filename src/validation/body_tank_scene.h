@@ -29,4 +29,8 @@ struct BodyTankScene {
 BodyTankScene MakeBodyTankScene(float length, float width, float depth, int res,
                                 const std::vector<Box>& boxes, Backend backend);
 
+/// Attaches box k of `s` to `sim` (built from s.particles) as its only body, body 0, each
+/// particle at its offset from `centre`, and places it there at rest.
+void AttachBoxAsBody(Simulation& sim, const BodyTankScene& s, size_t k, Vec3 centre);
+
 }  // namespace strata

@@ -41,13 +41,7 @@ BodyPose SpinPose(Vec3 c, float t) {
 /// every step (prescribed, as the paper's; the water's torque is not fed back). The final state.
 HostParticles RunHeldSpinning(const BodyTankScene& s, Vec3 c) {
     Simulation sim(s.config, s.particles);
-    std::vector<int32_t> body(s.particles.size(), -1);
-    std::vector<Vec4> offset(s.particles.size(), Vec4{0, 0, 0, 0});
-    for (uint32_t id : s.boxIds[0]) {
-        body[id] = 0;
-        offset[id] = MakeVec4(Xyz(s.particles.pos[id]) - c, 0.0f);
-    }
-    sim.AttachBodies(body, offset, 1);
+    AttachBoxAsBody(sim, s, 0, c);
     sim.SetBodyPoses({SpinPose(c, 0.0f)});
     while (sim.time() < kDuration - 1e-9) {
         sim.Step(kDuration);

@@ -25,20 +25,29 @@ BodyTankScene SubmergedCube() {
                              {Box{{0.15f, 0.15f, 0.15f}, {0.35f, 0.35f, 0.35f}}}, Backend::Cpu);
 }
 
+/// A 0.5 m tank of 8 particles per 0.5 m with two 3 d cubes side by side at mid-depth.
+BodyTankScene TwoCubes() {
+    return MakeBodyTankScene(0.5f, 0.5f, 0.5f, 8,
+                             {Box{{0.0625f, 0.1875f, 0.1875f}, {0.1875f, 0.3125f, 0.3125f}},
+                              Box{{0.3125f, 0.1875f, 0.1875f}, {0.4375f, 0.3125f, 0.3125f}}},
+                             Backend::Cpu);
+}
+
+/// Box k of the scene as a rigid body of density 2500 from its particles where they start.
+RigidBody BoxBody(const BodyTankScene& s, size_t k) {
+    std::vector<Eigen::Vector3d> points;
+    for (uint32_t id : s.boxIds[k]) {
+        const Vec4& x = s.particles.pos[id];
+        points.emplace_back(x.x, x.y, x.z);
+    }
+    return RigidBody(points, s.spacing, 2500.0);
+}
+
 /// Body 0 = the cube's particles, offsets from the cube's centre; returns that centre.
 Vec3 AttachCube(Simulation& sim, const BodyTankScene& s) {
-    std::vector<int32_t> body(s.particles.size(), -1);
-    std::vector<Vec4> offset(s.particles.size(), Vec4{0, 0, 0, 0});
     const Box& b = s.boxes[0];
     const Vec3 c = 0.5f * (b.lo + b.hi);
-    for (uint32_t id : s.boxIds[0]) {
-        body[id] = 0;
-        offset[id] = MakeVec4(Xyz(s.particles.pos[id]) - c, 0.0f);
-    }
-    sim.AttachBodies(body, offset, 1);
-    BodyPose pose;
-    pose.centre = c;
-    sim.SetBodyPoses({pose});
+    AttachBoxAsBody(sim, s, 0, c);
     return c;
 }
 
@@ -141,12 +150,7 @@ TEST(BodyCoupling, HeavyCubeSinksToTheFloorAndStays) {
         0.5f, 0.5f, 0.5f, 8, {Box{{0.1875f, 0.1875f, 0.1875f}, {0.375f, 0.375f, 0.375f}}},
         Backend::Cpu);
     const double d = s.spacing;
-    std::vector<Eigen::Vector3d> points;
-    for (uint32_t id : s.boxIds[0]) {
-        const Vec4& x = s.particles.pos[id];
-        points.emplace_back(x.x, x.y, x.z);
-    }
-    const RigidBody cube(points, d, 2500.0);
+    const RigidBody cube = BoxBody(s, 0);
     RigidWorld world(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
     world.Add(cube, DesignContact(cube, 1.0, 9.81, 0.6));
     Simulation sim(s.config, s.particles);
@@ -182,12 +186,7 @@ TEST(BodyCoupling, ABodyInASceneWithARiversReserveMovesAsWithout) {
         withReserve.dissolvedAt.back() = 1e9f;  // emitted never
     }
     auto run = [&](const HostParticles& particles) {
-        std::vector<Eigen::Vector3d> points;
-        for (uint32_t id : s.boxIds[0]) {
-            const Vec4& x = particles.pos[id];
-            points.emplace_back(x.x, x.y, x.z);
-        }
-        const RigidBody cube(points, s.spacing, 2500.0);
+        const RigidBody cube = BoxBody(s, 0);
         RigidWorld world(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
         world.Add(cube, DesignContact(cube, 1.0, 9.81, 0.6));
         Simulation sim(s.config, particles);
@@ -205,23 +204,12 @@ TEST(BodyCoupling, ABodyInASceneWithARiversReserveMovesAsWithout) {
 /// the first one's particles have dissolved (the attach once refused them as "not solid",
 /// which stopped the Jacksboro river at 30 m when a second piece came loose).
 TEST(BodyCoupling, ASecondBodyAttachesAfterTheFirstHasPartlyDissolved) {
-    BodyTankScene s =
-        MakeBodyTankScene(0.5f, 0.5f, 0.5f, 8,
-                          {Box{{0.0625f, 0.1875f, 0.1875f}, {0.1875f, 0.3125f, 0.3125f}},
-                           Box{{0.3125f, 0.1875f, 0.1875f}, {0.4375f, 0.3125f, 0.3125f}}},
-                          Backend::Cpu);
+    BodyTankScene s = TwoCubes();
     s.config.dissolution.enabled = true;
     s.config.dissolution.model = DissolutionModel::Paper;
     for (uint32_t id : s.boxIds[0]) s.particles.activation[id] = 0.0f;  // goes at once
     for (uint32_t id : s.boxIds[1]) s.particles.activation[id] = 1e9f;  // never
-    auto body = [&](size_t k) {
-        std::vector<Eigen::Vector3d> points;
-        for (uint32_t id : s.boxIds[k]) {
-            const Vec4& x = s.particles.pos[id];
-            points.emplace_back(x.x, x.y, x.z);
-        }
-        return RigidBody(points, s.spacing, 2500.0);
-    };
+    auto body = [&](size_t k) { return BoxBody(s, k); };
     RigidWorld world(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
     Simulation sim(s.config, s.particles);
     FluidCoupling coupling(sim, world, {});
@@ -243,19 +231,8 @@ TEST(BodyCoupling, ASecondBodyAttachesAfterTheFirstHasPartlyDissolved) {
 /// as one attached by the constructor; and a second body attached after steps were taken
 /// leaves the first one's attachment whole (it goes on sinking) and starts moving itself.
 TEST(BodyCoupling, BodiesAttachedLaterMoveAsThoseAttachedAtTheStart) {
-    const BodyTankScene s =
-        MakeBodyTankScene(0.5f, 0.5f, 0.5f, 8,
-                          {Box{{0.0625f, 0.1875f, 0.1875f}, {0.1875f, 0.3125f, 0.3125f}},
-                           Box{{0.3125f, 0.1875f, 0.1875f}, {0.4375f, 0.3125f, 0.3125f}}},
-                          Backend::Cpu);
-    auto body = [&](size_t k) {
-        std::vector<Eigen::Vector3d> points;
-        for (uint32_t id : s.boxIds[k]) {
-            const Vec4& x = s.particles.pos[id];
-            points.emplace_back(x.x, x.y, x.z);
-        }
-        return RigidBody(points, s.spacing, 2500.0);
-    };
+    const BodyTankScene s = TwoCubes();
+    auto body = [&](size_t k) { return BoxBody(s, k); };
     auto world = [] {
         return RigidWorld(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
     };
