@@ -119,7 +119,7 @@ void DrawWater(const Water& water, const Bounds& bounds) {
     glVertex3f(x1, y0, top);
     glVertex3f(x1, y1, top);
     glVertex3f(x0, y1, top);
-    if (bottom < top) {
+    if (water.sides && bottom < top) {
         const float corners[5][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
         for (int k = 0; k < 4; ++k) {
             glVertex3f(corners[k][0], corners[k][1], bottom);

@@ -24,6 +24,9 @@ struct Water {
     double level = 0.0;  ///< z of the surface in metres (before vertical exaggeration)
     Color3 color{0.10f, 0.33f, 0.62f};
     float opacity = 0.55f;
+    /// The box's sides down to the floor too (a sea, which reaches the domain's edges); false:
+    /// the surface only (a lake, held inside the terrain).
+    bool sides = true;
 };
 
 /// One mesh and how to colour it: `volume` (per-pixel 3-D texture) if set, else the mesh's

@@ -73,8 +73,10 @@ class ErodeTimeLapse final : public ErodeFrames {
         view.camera.azimuthDeg = 210.0;
         view.camera.elevationDeg = 30.0;
         // A river's water is not one level (water.level is unused): none is drawn.
-        if (s.config.water.fill != "river")
+        if (s.config.water.fill != "river") {
             view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
+            view.water->sides = s.config.water.fill != "lake";  // a lake: its surface only
+        }
         return view;
     }
 
@@ -194,6 +196,7 @@ class FullIo final : public ErodeIo {
         if (solid) r.solid = solid->levelSet;
         if (s.config.water.fill != "river")
             r.waterLevel = s.config.water.level - s.config.input.heightOffset;
+        r.waterIsLake = s.config.water.fill == "lake";
         WriteErodeRenders(dir, r, written);
     }
 

@@ -19,7 +19,10 @@ void WriteErodeRenders(const std::string& dir, const ErodeRenderInputs& in,
     view.height = 720;
     view.camera.azimuthDeg = 210.0;
     view.camera.elevationDeg = 30.0;
-    if (in.waterLevel) view.water = render::Water{*in.waterLevel};
+    if (in.waterLevel) {
+        view.water = render::Water{*in.waterLevel};
+        view.water->sides = !in.waterIsLake;
+    }
 
     const std::string after = out("after.png");
     render::WritePng(after, render::RenderHeightfield(*in.after, view, in.strataColour));

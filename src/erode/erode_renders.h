@@ -19,6 +19,7 @@ struct ErodeRenderInputs {
     render::ColorFn strataColour;           ///< layer colour at a 3-D point
     openvdb::FloatGrid::ConstPtr solid;     ///< the eroded solid's level set (null: no render)
     std::optional<double> waterLevel;       ///< the still water drawn; none for a river
+    bool waterIsLake = false;               ///< a lake: its surface only, no sea box
 };
 
 /// Writes DIR/after.png, before_after.png, hillshade.png, dissolved.png (rock dissolved per
