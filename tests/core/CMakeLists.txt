@@ -6,7 +6,6 @@ target_include_directories(strata_core_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_core_tests PRIVATE strata_validation strata_scene strata_core
   strata_coupling GTest::gtest_main)
 strata_discover_tests(strata_core_tests TIMEOUT 900)
-strata_test_costs(test_costs.cmake)
 
 # The dissolution validations at CI size. One ctest entry for the whole binary: its scenes share
 # their simulation runs within the process (the shapes sweep feeds calibrate, sampling,
@@ -18,7 +17,7 @@ target_link_libraries(strata_dissolution_tests PRIVATE strata_validation strata_
 add_test(NAME strata_dissolution_tests COMMAND strata_dissolution_tests)
 # Passive OpenMP waiting as strata_discover_tests gives the others; the cost (measured wall
 # seconds) starts it first.
-set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 1800 COST 405
+set_tests_properties(strata_dissolution_tests PROPERTIES TIMEOUT 1800 COST 386
   ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 
 # The hard cases of issue 6 at CI size (violent waves, impact, degenerate strata, UTM, awkward
@@ -28,3 +27,6 @@ target_include_directories(strata_hard_case_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_hard_case_tests PRIVATE strata_validation strata_scene strata_core
   GTest::gtest_main)
 strata_discover_tests(strata_hard_case_tests TIMEOUT 600)
+
+# After every discovery above: the costs name tests of both gtest binaries.
+strata_test_costs(test_costs.cmake)
