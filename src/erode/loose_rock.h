@@ -52,7 +52,7 @@ struct LooseBody {
     /// Since when it has been at rest (s; kRestTolerance, kRestWindow): later than the end of
     /// the run minus kRestWindow when it is still moving.
     double restingSince = 0.0;
-    double deepest = 0.0;         ///< deepest penetration into the ground at any sub-step (m)
+    double deepest = 0.0;          ///< deepest penetration into the ground at any sub-step (m)
     std::vector<TrackPose> track;  ///< its path from when it came loose to the end of the run
 };
 
@@ -108,8 +108,8 @@ class LooseRock {
     std::vector<LooseBody> released_;
     std::vector<Eigen::Quaterniond> startOrientation_;
     std::vector<std::vector<TrackPose>> tracks_;  ///< per body: its path so far
-    double nextSample_ = 0.0;                    ///< when the paths are sampled next (s)
-    int bodyLabels_ = 0;                         ///< bodies the last labelling found
+    double nextSample_ = 0.0;                     ///< when the paths are sampled next (s)
+    int bodyLabels_ = 0;                          ///< bodies the last labelling found
     double labelSeconds_ = 0.0;
 };
 
