@@ -3,7 +3,6 @@
 #include "src/export/vdb_solid.h"
 
 #include <openvdb/io/File.h>
-#include <openvdb/tools/ParticlesToLevelSet.h>
 #include <openvdb/tools/TopologyToLevelSet.h>
 
 #include <algorithm>
@@ -20,16 +19,6 @@
 
 namespace strata {
 namespace {
-
-// Fluid particles as OpenVDB's ParticlesToLevelSet reads them.
-struct ParticleList {
-    using PosType = openvdb::Vec3R;
-    const std::vector<std::array<float, 3>>& points;
-    size_t size() const { return points.size(); }
-    void getPos(size_t n, openvdb::Vec3R& xyz) const {
-        xyz = openvdb::Vec3R(points[n][0], points[n][1], points[n][2]);
-    }
-};
 
 /// OpenVDB writes a random UUID into every file's header (io::Archive::writeHeader: after the
 /// 8-byte magic, the file and library versions and the grid-offsets flag, 36 characters), so
@@ -123,12 +112,6 @@ openvdb::math::Transform::Ptr LevelSetTransform(const OccupancyGrid& g, const op
     return xform;
 }
 
-bool Finite(const std::vector<std::array<float, 3>>& points) {
-    return std::all_of(points.begin(), points.end(), [](const std::array<float, 3>& p) {
-        return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-    });
-}
-
 }  // namespace
 
 // The solid is voxelised rather than splatted: every rock voxel is split into sub^3 level-set
@@ -165,26 +148,6 @@ openvdb::FloatGrid::Ptr SolidLevelSet(const OccupancyGrid& g, const VdbExportOpt
     AddMetadata(*solid, "strata solid rock: signed distance in metres, negative inside", g.voxel,
                 opts);
     return solid;
-}
-
-// Fluid particles move freely, so they are splatted as overlapping spheres (radius 0.75 spacing,
-// at least the 1.5 voxels OpenVDB needs to rasterise a particle).
-openvdb::FloatGrid::Ptr FluidLevelSet(const std::vector<std::array<float, 3>>& fluidPoints,
-                                      const openvdb::FloatGrid& solidLevelSet, double spacing,
-                                      const VdbExportOptions& opts, const std::string& where) {
-    if (!Finite(fluidPoints)) throw Error(where, "particle positions must be finite");
-    const double voxel = spacing / SubVoxels(spacing, opts, where);
-    const int halfWidth = HalfWidth(opts);
-    InitializeOpenVdb();
-    openvdb::FloatGrid::Ptr fluid =
-        openvdb::FloatGrid::create(static_cast<float>(voxel * halfWidth));
-    fluid->setTransform(solidLevelSet.transform().copy());
-    fluid->setGridClass(openvdb::GRID_LEVEL_SET);
-    const double radius = std::max(0.75 * spacing, 1.5 * voxel);
-    openvdb::tools::particlesToSdf(ParticleList{fluidPoints}, *fluid, radius);
-    fluid->setName("fluid");
-    AddMetadata(*fluid, "strata fluid: signed distance in metres, negative inside", spacing, opts);
-    return fluid;
 }
 
 void WriteVdb(const std::string& path, const openvdb::GridCPtrVec& grids) {

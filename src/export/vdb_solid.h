@@ -13,7 +13,7 @@
 
 namespace strata {
 
-/// Options of SolidLevelSet and FluidLevelSet.
+/// Options of SolidLevelSet.
 struct VdbExportOptions {
     /// Level-set voxel size in metres; 0 = spacing / 2. Rounded so that spacing / voxel is an
     /// integer between 1 and 8.
@@ -31,13 +31,6 @@ struct VdbExportOptions {
 /// strata::Error(where) for a solid without rock or bad options.
 openvdb::FloatGrid::Ptr SolidLevelSet(const OccupancyGrid& solid, const VdbExportOptions& opts,
                                       const std::string& where);
-
-/// Fluid particles (positions in the same frame) as a level set grid named "fluid" on the voxels
-/// of `solidLevelSet` (the grid SolidLevelSet made from a solid of voxel `spacing`). Throws
-/// strata::Error(where) for non-finite positions or bad options.
-openvdb::FloatGrid::Ptr FluidLevelSet(const std::vector<std::array<float, 3>>& fluidPoints,
-                                      const openvdb::FloatGrid& solidLevelSet, double spacing,
-                                      const VdbExportOptions& opts, const std::string& where);
 
 /// Writes `grids` to the .vdb file `path` atomically (a temporary file in the same directory,
 /// checked to read back whole, then renamed), the same grids giving the same bytes. Throws

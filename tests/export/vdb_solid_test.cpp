@@ -146,28 +146,19 @@ TEST_F(VdbSolid, InsideIsExactlyTheRockVoxels) {
     EXPECT_EQ(inside, 8 * int(std::count(g.solid.begin(), g.solid.end(), 1)));
 }
 
-TEST_F(VdbSolid, FluidGridAndNoTemporaryFiles) {
-    const std::string path = (dir_ / "both.vdb").string();
-    Points fluid;
-    for (int i = 0; i < 10; ++i) fluid.push_back({float(200 + 0.5 * i), 0.0f, 0.0f});
-    const openvdb::FloatGrid::Ptr solid = SolidLevelSet(LatticeSphere(), {}, path);
-    const openvdb::GridCPtrVec grids{solid, FluidLevelSet(fluid, *solid, kSpacing, {}, path)};
+TEST_F(VdbSolid, OverwritingLeavesNoTemporaryFiles) {
+    const std::string path = (dir_ / "solid.vdb").string();
+    const openvdb::GridCPtrVec grids{SolidLevelSet(LatticeSphere(), {}, path)};
     WriteVdb(path, grids);
     // Overwriting an existing file goes through the same temp-and-rename path.
     WriteVdb(path, grids);
-
-    openvdb::FloatGrid::Ptr f = Read(path, "fluid");
-    ASSERT_TRUE(f);
-    EXPECT_EQ(f->getGridClass(), openvdb::GRID_LEVEL_SET);
-    openvdb::tools::GridSampler<openvdb::FloatGrid, openvdb::tools::BoxSampler> sample(*f);
-    EXPECT_LT(sample.wsSample(openvdb::Vec3d(202, 0, 0)), 0.0f);
-    EXPECT_GT(sample.wsSample(openvdb::Vec3d(202, 3, 0)), 0.0f);
+    ASSERT_TRUE(Read(path, "solid"));
 
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_))
         names.push_back(e.path().filename().string());
     ASSERT_EQ(names.size(), 1u);
-    EXPECT_EQ(names[0], "both.vdb");
+    EXPECT_EQ(names[0], "solid.vdb");
 }
 
 TEST_F(VdbSolid, ReadableByVdbPrint) {
@@ -196,9 +187,6 @@ TEST_F(VdbSolid, ErrorsNameThePath) {
     VdbExportOptions tiny;
     tiny.voxel = kSpacing / 100;
     EXPECT_THROW(SolidLevelSet(LatticeSphere(), tiny, "tiny"), Error);
-    const Points nan{{NAN, 0.0f, 0.0f}};
-    EXPECT_THROW(
-        FluidLevelSet(nan, *SolidLevelSet(LatticeSphere(), {}, "nan"), kSpacing, {}, "nan"), Error);
     EXPECT_TRUE(fs::is_empty(dir_));
 }
 
