@@ -176,7 +176,7 @@ TEST(BodyCoupling, HeavyCubeSinksToTheFloorAndStays) {
 }
 
 /// A river's reserve water has creation ids too (after the rest of the scene): a body in a scene
-/// with a reserve is attached and moves as in one without (the coupling's per-id tables once
+/// with a reserve is attached and moves as in one without, to the bit (the coupling's per-id tables once
 /// stopped short of the reserve, and the CUDA run of the Jacksboro river at 30 m faulted).
 TEST(BodyCoupling, ABodyInASceneWithARiversReserveMovesAsWithout) {
     const BodyTankScene s = SubmergedCube();
@@ -197,7 +197,8 @@ TEST(BodyCoupling, ABodyInASceneWithARiversReserveMovesAsWithout) {
     };
     const Eigen::Vector3d plain = run(s.particles), reserved = run(withReserve);
     EXPECT_LT(plain.z(), 0.25 - 0.01 * s.spacing);  // it sank
-    EXPECT_NEAR(reserved.z(), plain.z(), 1e-3 * s.spacing);
+    // Reserve water is inert until emitted and sums skip it in a fixed order: the same bits.
+    EXPECT_EQ(reserved, plain);
 }
 
 /// A body keeps dissolving while other pieces come loose: a second body attaches after some of
