@@ -433,11 +433,6 @@ class EngineImpl final : public StepEngine {
         const std::vector<Vec4> pos = cur_.pos.Download(n);
         for (size_t i = 0; i < n; ++i) {
             if (body[i] < 0) continue;
-            if (body[i] >= bodies_)
-                throw Error("rigid bodies", "particle " + std::to_string(i) + " of " +
-                                                std::to_string(n) + " in cell order is in body " +
-                                                std::to_string(body[i]) + " of " +
-                                                std::to_string(bodies_));
             BodyLoad& l = loads[size_t(body[i])];
             const Vec3 c = poses_[size_t(body[i])].centre;
             const double f[3] = {force[i].x, force[i].y, force[i].z};

@@ -72,11 +72,7 @@ class ErodeTimeLapse final : public ErodeFrames {
         view.height = 480;
         view.camera.azimuthDeg = 210.0;
         view.camera.elevationDeg = 30.0;
-        // A river's water is not one level (water.level is unused): none is drawn.
-        if (s.config.water.fill != "river") {
-            view.water = render::Water{s.config.water.level - s.config.input.heightOffset};
-            view.water->sides = s.config.water.fill != "lake";  // a lake: its surface only
-        }
+        view.water = StillWaterDrawn(s.config);
         return view;
     }
 
@@ -194,9 +190,7 @@ class FullIo final : public ErodeIo {
         r.dissolvedThickness = ToInputGrid(s.terrain, eroded, eroded.dissolvedThickness, 0.0f);
         r.strataColour = StrataColour(s);
         if (solid) r.solid = solid->levelSet;
-        if (s.config.water.fill != "river")
-            r.waterLevel = s.config.water.level - s.config.input.heightOffset;
-        r.waterIsLake = s.config.water.fill == "lake";
+        r.water = StillWaterDrawn(s.config);
         WriteErodeRenders(dir, r, written);
     }
 

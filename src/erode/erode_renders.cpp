@@ -9,6 +9,13 @@
 
 namespace strata {
 
+std::optional<render::Water> StillWaterDrawn(const SceneConfig& config) {
+    if (config.water.fill == "river") return std::nullopt;
+    render::Water w{config.water.level - config.input.heightOffset};
+    w.sides = config.water.fill != "lake";
+    return w;
+}
+
 void WriteErodeRenders(const std::string& dir, const ErodeRenderInputs& in,
                        std::vector<std::string>& written) {
     namespace fs = std::filesystem;
@@ -19,10 +26,7 @@ void WriteErodeRenders(const std::string& dir, const ErodeRenderInputs& in,
     view.height = 720;
     view.camera.azimuthDeg = 210.0;
     view.camera.elevationDeg = 30.0;
-    if (in.waterLevel) {
-        view.water = render::Water{*in.waterLevel};
-        view.water->sides = !in.waterIsLake;
-    }
+    view.water = in.water;
 
     const std::string after = out("after.png");
     render::WritePng(after, render::RenderHeightfield(*in.after, view, in.strataColour));

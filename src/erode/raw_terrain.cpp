@@ -1,21 +1,12 @@
 // Raw .r16 / .r32 inputs: the [input] keys checked by name, then the raw reader.
 #include "src/erode/raw_terrain.h"
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "src/common/error.h"
 #include "src/terrain/raw_heightfield.h"
 
 namespace strata {
-
-bool IsRawHeightfieldPath(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext == ".r16" || ext == ".r32";
-}
 
 Heightfield ReadRawTerrain(const std::string& path, const InputSettings& input, bool windowed) {
     std::error_code ec;
@@ -28,7 +19,7 @@ Heightfield ReadRawTerrain(const std::string& path, const InputSettings& input, 
                              " has no header: give its size in cells, --set input.raw_width=W "
                              "--set input.raw_height=H (and input.cell_size, metres per cell)");
     std::optional<HeightRange> range;
-    const bool r16 = std::filesystem::path(path).extension().string().back() == '6';
+    const bool r16 = IsR16(path);
     if (r16) {
         if (!(input.verticalMax > input.verticalMin))
             throw UsageError("input.vertical_min",

@@ -7,11 +7,9 @@
 
 #include "src/scene/scene_config.h"
 #include "src/terrain/heightfield.h"
+#include "src/terrain/raw_heightfield.h"  // IsRawHeightfieldPath
 
 namespace strata {
-
-/// True when `path` names a headerless heightfield (.r16 or .r32, any case).
-bool IsRawHeightfieldPath(const std::string& path);
 
 /// Reads the raw heightfield at `path` with input.raw_width x input.raw_height cells of
 /// input.cell_size metres (row 0 first, little-endian; .r16 over input.vertical_min..max). A

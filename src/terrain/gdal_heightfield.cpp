@@ -430,8 +430,7 @@ void ReadSamples(Heightfield& hf, GDALRasterBand& band, int bandNumber,
 }  // namespace
 
 Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOptions& options) {
-    const std::string ext = LowerExtension(path);
-    if (ext == "r16" || ext == "r32") {
+    if (IsRawHeightfieldPath(path)) {
         if (options.srcWin || options.projWin) {
             throw Error(path, "srcWin/projWin are not supported for raw heightfields");
         }
@@ -471,10 +470,9 @@ HeightfieldWriteReport WriteHeightfield(const Heightfield& hf, const std::string
     CheckHeightfieldShape(hf, path);
     HeightfieldWriteReport report;
     report.path = path;
-    const std::string ext = LowerExtension(path);
-    if (options.format.empty() && (ext == "r16" || ext == "r32")) {
-        report.format = ext;
-        report.quantised = ext == "r16";
+    if (options.format.empty() && IsRawHeightfieldPath(path)) {
+        report.quantised = IsR16(path);
+        report.format = report.quantised ? "r16" : "r32";
         if (report.quantised) {
             const HeightRange range = ResolveQuantisationRange(hf, options.range, 65535, path);
             std::tie(report.rangeMin, report.rangeMax) = range;
@@ -525,8 +523,7 @@ HeightfieldWriteReport WriteHeightfield(const Heightfield& hf, const std::string
 }
 
 void CheckHeightfieldOutput(const std::string& path, const HeightfieldWriteOptions& options) {
-    const std::string ext = LowerExtension(path);
-    if (options.format.empty() && (ext == "r16" || ext == "r32")) return;
+    if (options.format.empty() && IsRawHeightfieldPath(path)) return;
     RegisterGdal();
     GDALDriver* driver = ChooseDriver(path, options.format);
     const CPLStringList list = CreationOptions(driver, options.creationOptions, path);

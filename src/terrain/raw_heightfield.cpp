@@ -25,18 +25,26 @@ constexpr int kMessageDigits = 10;
 constexpr double kMaxCellSize = 100000.0;  // 100 km
 constexpr unsigned kMaxR16 = 65535;
 
-/// True for a .r16 path, false for .r32; throws for anything else.
-bool IsR16(const std::string& path) {
+/// The extension of `path`, lower case (".r16").
+std::string LowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != ".r16" && ext != ".r32") {
-        throw Error(path, "a raw heightfield's name must end in .r16 or .r32");
-    }
-    return ext == ".r16";
+    return ext;
 }
 
 }  // namespace
+
+bool IsRawHeightfieldPath(const std::string& path) {
+    const std::string ext = LowerExtension(path);
+    return ext == ".r16" || ext == ".r32";
+}
+
+bool IsR16(const std::string& path) {
+    if (!IsRawHeightfieldPath(path))
+        throw Error(path, "a raw heightfield's name must end in .r16 or .r32");
+    return LowerExtension(path) == ".r16";
+}
 
 void CheckCellSize(double cellSize, const std::string& field, const std::string& where) {
     if (!(cellSize > 0.0 && cellSize <= kMaxCellSize)) {

@@ -15,6 +15,11 @@ namespace strata {
 /// A (min, max) height range in metres.
 using HeightRange = std::pair<double, double>;
 
+/// True when `path` names a headerless heightfield (.r16 or .r32, any case).
+bool IsRawHeightfieldPath(const std::string& path);
+/// True for a .r16 path, false for .r32; throws strata::Error(path) for anything else.
+bool IsR16(const std::string& path);
+
 /// Reads a headerless little-endian .r16 (uint16: height = min + v / 65535 * (max - min), so
 /// `verticalRange` is required) or .r32 (float32 metres) file of width x height cells, row 0
 /// first; verticalRange is an error for .r32. NaN and |z| > absurdHeight cells are masked out.
