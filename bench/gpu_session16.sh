@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# One device call (session 16): build (core-only + CUDA), the GPU tests, then issue 15's
+# Jacksboro river (bench/gpu_jacksboro.sh) at the spacings given in STRATA_JB_SPACINGS, each
+# run's whole report kept under $OUT (a run cut by its cap still leaves what it printed).
+set -uo pipefail
+deadline=${STRATA_GPU_DEADLINE:-560}
+source "$(dirname "$0")/gpu_build.sh"
+out=${OUT:-/tmp/strata-out}
+mkdir -p "$out"
+build_core_gpu "$out/logs" strata strata_core_tests
+if [[ ${STRATA_SKIP_TESTS:-0} != 1 ]]; then
+  log gpu tests
+  within 120 env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests \
+    --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*:SurfaceModel.*:BodyCoupling.*' \
+    > "$out/gpu_tests.txt" 2>&1
+  grep -E "FAILED|PASSED|SKIPPED \]" "$out/gpu_tests.txt" | tail -20
+fi
+dem=.deps/dem/jacksboro_utm16_80m.r32
+river=(--preset river-bed --set input.raw_width=387 --set input.raw_height=408
+  --set input.cell_size=80 --set water.fill=river --set water.river_width=400
+  --set water.river_depth=300 --set water.river_discharge=1e7 --set water.river_bank_width=150
+  --set sim.erosion_depth=150 --set water.splash_height=100 --set sim.duration=120)
+for s in ${STRATA_JB_SPACINGS:-30 20}; do
+  if [[ $s == auto ]]; then size=(--set sim.max_particles=100000); else size=(--set sim.spacing=$s); fi
+  log "jacksboro river, spacing $s"
+  within "${STRATA_RUN_CAP:-240}" /usr/bin/time -f "wall %e s, max resident %M KB" \
+    ./build-gpu/strata erode "$dem" "$out/jb_$s.r32" "${river[@]}" "${size[@]}" --device cuda \
+    > "$out/jb_$s.txt" 2>&1
+  echo "exit $?"
+  grep -vE "^wrote" "$out/jb_$s.txt" | tail -45
+done
+log done
