@@ -1,5 +1,7 @@
 # Command-line tests: run the built strata executable, check exit codes and output.
-set(STRATA_CLI_TEST_SOURCES cli_test.cpp)
+# The progress text is the executable's own (src/cli): compiled in for its unit test.
+set(STRATA_CLI_TEST_SOURCES cli_test.cpp progress_text_test.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/progress_bar.cpp)
 if(NOT STRATA_CORE_ONLY)
   list(APPEND STRATA_CLI_TEST_SOURCES info_test.cpp erode_cli_test.cpp checkpoint_cli_test.cpp
     resource_limits_test.cpp)
