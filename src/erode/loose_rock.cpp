@@ -141,15 +141,12 @@ void LooseRock::Update(bool newPieces) {
         for (uint32_t id : ids) bodyOf_[id] = next;
         ++next;
     }
-    std::unique_ptr<VoxelGround> ground = TerrainGround(scene_.lattice, now, bodyOf_);
+    UpdateGround(now);
+    if (pieces.empty()) return;
     const RockLattice& L = scene_.lattice;
     double lowest = INFINITY;  // the lowest ground any piece could fall to
-    if (!pieces.empty())
-        for (int j = 0; j < L.ny; ++j)
-            for (int i = 0; i < L.nx; ++i)
-                lowest = std::min(lowest, ground->Height(L.X(i), L.Y(j)));
-    world_.SetGround(std::move(ground));
-    if (pieces.empty()) return;
+    for (int j = 0; j < L.ny; ++j)
+        for (int i = 0; i < L.nx; ++i) lowest = std::min(lowest, ground_->Height(L.X(i), L.Y(j)));
     const SphParams& sph = sim_.config().sph;
     const double g =
         std::sqrt(double(sph.gravity.x) * sph.gravity.x + double(sph.gravity.y) * sph.gravity.y +
@@ -181,6 +178,29 @@ void LooseRock::Update(bool newPieces) {
         newIds.push_back(ids);
     }
     coupling_.Attach(newIds);
+}
+
+void LooseRock::UpdateGround(const HostParticles& now) {
+    const std::vector<int32_t>& voxelOf = scene_.lattice.voxelOfParticle;
+    auto solidInGround = [&](size_t id) {
+        return voxelOf[id] >= 0 && Solid(now, id) && !(id < bodyOf_.size() && bodyOf_[id] >= 0);
+    };
+    const size_t n = std::min(now.size(), voxelOf.size());
+    if (!ground_) {
+        std::unique_ptr<VoxelGround> ground = TerrainGround(scene_.lattice, now, bodyOf_);
+        ground_ = ground.get();
+        world_.SetGround(std::move(ground));
+        inGround_.assign(n, 0);
+        for (size_t id = 0; id < n; ++id) inGround_[id] = solidInGround(id);
+        return;
+    }
+    std::vector<size_t> gone;  // voxels whose rock dissolved or came loose since the last update
+    for (size_t id = 0; id < n; ++id)
+        if (inGround_[id] && !solidInGround(id)) {
+            inGround_[id] = 0;
+            gone.push_back(size_t(voxelOf[id]));
+        }
+    ground_->Clear(gone);
 }
 
 std::vector<LooseBody> LooseRock::Bodies(const HostParticles& now) const {

@@ -98,6 +98,8 @@ class LooseRock {
   private:
     /// New pieces into bodies (`rock` just labelled), and the ground as it is now.
     void Update(bool newPieces);
+    /// ground_ brought up to `now`: built on the first call, cleared where rock went after.
+    void UpdateGround(const HostParticles& now);
 
     Simulation& sim_;
     const BuiltScene& scene_;
@@ -105,6 +107,12 @@ class LooseRock {
     RigidWorld world_;
     FluidCoupling coupling_;
     std::vector<int32_t> bodyOf_;  ///< by creation id: the body of a particle, -1 for none
+    /// The terrain ground (owned by world_; null until the first body): built whole once, then
+    /// cleared where rock dissolved or came loose. A full build costs the whole lattice (37 M
+    /// voxels for the Jacksboro tile at 30 m, seconds), every labelling.
+    VoxelGround* ground_ = nullptr;
+    /// By creation id: the particle's voxel is solid in ground_.
+    std::vector<uint8_t> inGround_;
     std::vector<LooseBody> released_;
     std::vector<Eigen::Quaterniond> startOrientation_;
     std::vector<std::vector<TrackPose>> tracks_;  ///< per body: its path so far

@@ -1,6 +1,7 @@
 // VoxelGround: the summed sphere overlaps of a body particle with the rock voxels around it.
 #include "src/rigid/voxel_ground.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/common/error.h"
@@ -24,13 +25,34 @@ VoxelGround::VoxelGround(int nx, int ny, int nz, double x0, double y0, double z0
     near_.assign(solid_.size(), 0);
     for (int k = 0; k < nz_; ++k)
         for (int j = 0; j < ny_; ++j)
-            for (int i = 0; i < nx_; ++i) {
-                bool any = false;
-                for (int c = k - 1; c <= k + 1 && !any; ++c)
-                    for (int b = j - 1; b <= j + 1 && !any; ++b)
-                        for (int a = i - 1; a <= i + 1 && !any; ++a) any = Solid(a, b, c);
-                near_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)] = any;
-            }
+            for (int i = 0; i < nx_; ++i)
+                near_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)] =
+                    AnySolidAround(i, j, k);
+}
+
+bool VoxelGround::AnySolidAround(int i, int j, int k) const {
+    for (int c = k - 1; c <= k + 1; ++c)
+        for (int b = j - 1; b <= j + 1; ++b)
+            for (int a = i - 1; a <= i + 1; ++a)
+                if (Solid(a, b, c)) return true;
+    return false;
+}
+
+void VoxelGround::Clear(const std::vector<size_t>& voxels) {
+    for (const size_t v : voxels) {
+        if (v >= solid_.size()) throw Error("voxel ground", "voxel index off the grid");
+        solid_[v] = 0;
+    }
+    // Only the blocks around a cleared voxel can have lost their last solid voxel.
+    for (const size_t v : voxels) {
+        const int i = int(v % size_t(nx_)), j = int(v / size_t(nx_) % size_t(ny_));
+        const int k = int(v / (size_t(nx_) * size_t(ny_)));
+        for (int c = std::max(k - 1, 0); c <= std::min(k + 1, nz_ - 1); ++c)
+            for (int b = std::max(j - 1, 0); b <= std::min(j + 1, ny_ - 1); ++b)
+                for (int a = std::max(i - 1, 0); a <= std::min(i + 1, nx_ - 1); ++a)
+                    near_[(size_t(c) * size_t(ny_) + size_t(b)) * size_t(nx_) + size_t(a)] =
+                        AnySolidAround(a, b, c);
+    }
 }
 
 bool VoxelGround::Solid(int i, int j, int k) const {

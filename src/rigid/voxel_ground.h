@@ -28,8 +28,15 @@ class VoxelGround final : public ContactSurface {
     Eigen::Vector3d Normal(double, double) const override { return Eigen::Vector3d::UnitZ(); }
     GroundContact Touch(const Eigen::Vector3d& x, double half) const override;
     bool Solid(int i, int j, int k) const;
+    /// Empties the voxels of these indices ((k ny + j) nx + i; as if built without them), at a
+    /// cost of their 3 x 3 x 3 blocks, not of the grid: rock dissolving or coming loose during a
+    /// run updates the ground where it went. Throws strata::Error for an index off the grid.
+    void Clear(const std::vector<size_t>& voxels);
 
   private:
+    /// Some voxel of the 3 x 3 x 3 block around (i, j, k) is solid (the domain's sides too).
+    bool AnySolidAround(int i, int j, int k) const;
+
     int nx_, ny_, nz_;
     double x0_, y0_, z0_, voxel_;
     std::vector<uint8_t> solid_;

@@ -1,0 +1,66 @@
+// VoxelGround: the contact of a body particle with rock voxels, and clearing voxels as rock
+// dissolves or comes loose.
+#include "src/rigid/voxel_ground.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "src/common/error.h"
+
+namespace strata {
+namespace {
+
+constexpr double kVoxel = 0.5;
+
+TEST(VoxelGround, AParticleOnAFlatFaceTouchesAsOnAPlaneAtTheFace) {
+    // Two layers of voxels: the face at z = 1.
+    const int n = 6;
+    std::vector<uint8_t> solid(size_t(n) * n * n, 0);
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) solid[(size_t(k) * n + j) * n + i] = 1;
+    const VoxelGround ground(n, n, n, 0.0, 0.0, 0.0, kVoxel, solid);
+    const double half = 0.5 * kVoxel;
+    EXPECT_DOUBLE_EQ(ground.Height(1.3, 1.3), 1.0);
+    // A particle over a voxel centre, its face 0.1 below the rock's face: only the voxel below
+    // reaches it, 0.1 deep, straight up.
+    const GroundContact touch = ground.Touch({1.25, 1.25, 1.0 + half - 0.1}, half);
+    EXPECT_NEAR(touch.penetration, 0.1, 1e-12);
+    EXPECT_NEAR(touch.normal.z(), 1.0, 1e-12);
+    EXPECT_LT(ground.Touch({1.25, 1.25, 1.0 + half + 0.01}, half).penetration, 0.0);
+}
+
+TEST(VoxelGround, ClearingVoxelsGivesTheGroundBuiltWithoutThem) {
+    const int nx = 9, ny = 7, nz = 8;
+    std::mt19937 rng(16);
+    std::vector<uint8_t> solid(size_t(nx) * ny * nz);
+    for (uint8_t& s : solid) s = rng() % 3 != 0;
+    VoxelGround cleared(nx, ny, nz, 1.0, -2.0, 0.5, kVoxel, solid);
+    // Clear a third of the solid voxels in two batches, as two labellings would.
+    std::vector<size_t> first, second;
+    for (size_t v = 0; v < solid.size(); ++v)
+        if (solid[v] && rng() % 3 == 0) {
+            (first.size() <= second.size() ? first : second).push_back(v);
+            solid[v] = 0;
+        }
+    cleared.Clear(first);
+    cleared.Clear(second);
+    const VoxelGround built(nx, ny, nz, 1.0, -2.0, 0.5, kVoxel, solid);
+    std::uniform_real_distribution<double> x(0.5, 1.0 + (nx + 1) * kVoxel),
+        y(-2.5, -2.0 + (ny + 1) * kVoxel), z(0.0, 0.5 + (nz + 2) * kVoxel);
+    int touching = 0;
+    for (int p = 0; p < 20000; ++p) {
+        const Eigen::Vector3d at(x(rng), y(rng), z(rng));
+        const GroundContact a = cleared.Touch(at, 0.5 * kVoxel), b = built.Touch(at, 0.5 * kVoxel);
+        ASSERT_EQ(a.penetration, b.penetration) << "at " << at.transpose();
+        ASSERT_EQ(a.normal, b.normal);
+        ASSERT_EQ(cleared.Height(at.x(), at.y()), built.Height(at.x(), at.y()));
+        touching += a.penetration > 0.0;
+    }
+    EXPECT_GT(touching, 1000);  // the comparison saw contacts, not only empty space
+    EXPECT_THROW(cleared.Clear({solid.size()}), Error);
+}
+
+}  // namespace
+}  // namespace strata
