@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One device call (session 16): build (core-only + CUDA), the GPU tests, then issue 15's
 # Jacksboro river (bench/gpu_jacksboro.sh) at the spacings given in STRATA_JB_SPACINGS, each
-# run's whole report kept under $OUT (a run cut by its cap still leaves what it printed).
+# run's whole report kept under $OUT (a run cut by its cap still leaves what it printed); with
+# STRATA_JB_FINER (spacings, coarse to fine) also the finest of them predicted to fit the rest.
 set -uo pipefail
 deadline=${STRATA_GPU_DEADLINE:-560}
 source "$(dirname "$0")/gpu_build.sh"
@@ -20,13 +21,33 @@ river=(--preset river-bed --set input.raw_width=387 --set input.raw_height=408
   --set input.cell_size=80 --set water.fill=river --set water.river_width=400
   --set water.river_depth=300 --set water.river_discharge=1e7 --set water.river_bank_width=150
   --set sim.erosion_depth=150 --set water.splash_height=100 --set sim.duration=120)
-for s in ${STRATA_JB_SPACINGS:-30 20}; do
+# jacksboro SPACING CAP: one run, its report in $out/jb_SPACING.txt; sets $took (wall s) when
+# it finished within CAP, else leaves it empty.
+jacksboro() {
+  local s=$1 size
   if [[ $s == auto ]]; then size=(--set sim.max_particles=100000); else size=(--set sim.spacing=$s); fi
   log "jacksboro river, spacing $s"
-  within "${STRATA_RUN_CAP:-240}" /usr/bin/time -f "wall %e s, max resident %M KB" \
+  local t0=$SECONDS
+  within "$2" /usr/bin/time -f "wall %e s, max resident %M KB" \
     ./build-gpu/strata erode "$dem" "$out/jb_$s.r32" "${river[@]}" "${size[@]}" --device cuda \
     > "$out/jb_$s.txt" 2>&1
-  echo "exit $?"
+  local rc=$?
+  echo "exit $rc"
   grep -vE "^wrote" "$out/jb_$s.txt" | tail -45
-done
+  took=""
+  ((rc == 0)) && took=$((SECONDS - t0))
+}
+for s in ${STRATA_JB_SPACINGS:-30 20}; do jacksboro "$s" "${STRATA_RUN_CAP:-240}"; done
+# Then the finest spacing predicted to fit what is left of the call, from the last run's wall
+# time and cost ~ spacing^-4 (particles ~ s^-3 in a channel of fixed depth, steps ~ s^-1).
+if [[ -n ${STRATA_JB_FINER:-} && -n $took ]]; then
+  left=$((deadline - SECONDS - 10))
+  pick=""
+  for f in $STRATA_JB_FINER; do
+    predicted=$(python3 -c "print(int($took * ($s / $f) ** 4))")
+    ((predicted < left * 8 / 10)) && pick=$f
+  done
+  echo "last run ${took} s at $s m; ${left} s left; finest predicted to fit: ${pick:-none}"
+  [[ -n $pick ]] && jacksboro "$pick" "$left"
+fi
 log done
