@@ -44,7 +44,7 @@ if [[ -n ${STRATA_JB_FINER:-} && -n $took ]]; then
   left=$((deadline - SECONDS - 10))
   pick=""
   for f in $STRATA_JB_FINER; do
-    predicted=$(python3 -c "print(int($took * ($s / $f) ** 4))")
+    predicted=$(awk -v t="$took" -v a="$s" -v b="$f" 'BEGIN { printf "%d", t * (a / b) ^ 4 }')
     ((predicted < left * 8 / 10)) && pick=$f
   done
   echo "last run ${took} s at $s m; ${left} s left; finest predicted to fit: ${pick:-none}"
