@@ -34,6 +34,24 @@ template <class Exec, class T>
 void RunGather(Exec& ex, int n, const uint32_t* order, const T* src, T* dst) {
     ex.For(n, [=] STRATA_HD(int i) { dst[i] = src[order[i]]; });
 }
+/// indexOf[id[i]] = i: where each particle (by creation id) lies in cell order now.
+template <class Exec>
+void RunIndexOfId(Exec& ex, int n, const uint32_t* id, uint32_t* indexOf) {
+    ex.For(n, [=] STRATA_HD(int i) { indexOf[id[i]] = uint32_t(i); });
+}
+/// The body particles' (listed by id) index, body, fluid force and position, compacted.
+template <class Exec>
+void RunGatherBodyLoads(Exec& ex, int k, const uint32_t* ids, const uint32_t* indexOf,
+                        const int32_t* body, const Vec4* force, const Vec4* pos, uint32_t* outIndex,
+                        int32_t* outBody, Vec4* outForce, Vec4* outPos) {
+    ex.For(k, [=] STRATA_HD(int j) {
+        const uint32_t i = indexOf[ids[j]];
+        outIndex[j] = i;
+        outBody[j] = body[i];
+        outForce[j] = force[i];
+        outPos[j] = pos[i];
+    });
+}
 template <class Exec>
 void RunSolidVolumes(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, float cellVol,
                      bool fading) {
@@ -417,6 +435,15 @@ class EngineImpl final : public StepEngine {
         poses_.assign(size_t(bodies), BodyPose{});
         posesDevice_ = DeviceBuffer<BodyPose>(b, poses_);
         bodies_ = bodies;
+        std::vector<uint32_t> listed;  // the body particles by creation id, ascending
+        for (size_t id = 0; id < bodyById.size(); ++id)
+            if (bodyById[id] >= 0) listed.push_back(uint32_t(id));
+        bodyIds_ = DeviceBuffer<uint32_t>(b, listed);
+        indexOfId_ = DeviceBuffer<uint32_t>(b, size_t(n_));
+        loadIndex_ = DeviceBuffer<uint32_t>(b, listed.size());
+        loadBody_ = DeviceBuffer<int32_t>(b, listed.size());
+        loadForce_ = DeviceBuffer<Vec4>(b, listed.size());
+        loadPos_ = DeviceBuffer<Vec4>(b, listed.size());
     }
 
     void SetBodyPoses(const std::vector<BodyPose>& poses) override {
@@ -425,19 +452,35 @@ class EngineImpl final : public StepEngine {
         RunBodyPoses(ex_, n_, View(), Bodies());
     }
 
+    /// Only the body particles travel (compacted on the device by their id list, then put in
+    /// cell order): the sums run over the active particles in cell order, as a download of
+    /// every particle would give them, at the cost of the bodies' particles instead of all.
     std::vector<BodyLoad> BodyLoads() override {
         std::vector<BodyLoad> loads(static_cast<size_t>(bodies_));
-        const size_t n = size_t(active_);
-        const std::vector<int32_t> body = cur_.body.Download(n);
-        const std::vector<Vec4> force = bodyForce_.Download(n);
-        const std::vector<Vec4> pos = cur_.pos.Download(n);
-        for (size_t i = 0; i < n; ++i) {
-            if (body[i] < 0) continue;
-            BodyLoad& l = loads[size_t(body[i])];
-            const Vec3 c = poses_[size_t(body[i])].centre;
-            const double f[3] = {force[i].x, force[i].y, force[i].z};
-            const double r[3] = {double(pos[i].x) - c.x, double(pos[i].y) - c.y,
-                                 double(pos[i].z) - c.z};
+        const int k = int(bodyIds_.size());
+        RunIndexOfId(ex_, n_, cur_.id.data(), indexOfId_.data());
+        RunGatherBodyLoads(ex_, k, bodyIds_.data(), indexOfId_.data(), cur_.body.data(),
+                           bodyForce_.data(), cur_.pos.data(), loadIndex_.data(), loadBody_.data(),
+                           loadForce_.data(), loadPos_.data());
+        const std::vector<uint32_t> index = loadIndex_.Download();
+        const std::vector<int32_t> listedBody = loadBody_.Download();
+        const std::vector<Vec4> listedForce = loadForce_.Download(),
+                                listedPos = loadPos_.Download();
+        std::vector<uint32_t> inCellOrder;
+        inCellOrder.reserve(index.size());
+        for (size_t j = 0; j < index.size(); ++j)
+            if (index[j] < uint32_t(active_)) inCellOrder.push_back(uint32_t(j));
+        std::sort(inCellOrder.begin(), inCellOrder.end(),
+                  [&](uint32_t a, uint32_t b) { return index[a] < index[b]; });
+        for (const uint32_t j : inCellOrder) {
+            const int32_t bj = listedBody[j];
+            if (bj < 0) continue;
+            const Vec4& fj = listedForce[j];
+            const Vec4& pj = listedPos[j];
+            BodyLoad& l = loads[size_t(bj)];
+            const Vec3 c = poses_[size_t(bj)].centre;
+            const double f[3] = {fj.x, fj.y, fj.z};
+            const double r[3] = {double(pj.x) - c.x, double(pj.y) - c.y, double(pj.z) - c.z};
             for (int k = 0; k < 3; ++k) l.force[k] += f[k];
             l.torque[0] += r[1] * f[2] - r[2] * f[1];
             l.torque[1] += r[2] * f[0] - r[0] * f[2];
@@ -555,6 +598,11 @@ class EngineImpl final : public StepEngine {
     DeviceBuffer<Vec4> bodyForce_;
     std::vector<BodyPose> poses_;
     DeviceBuffer<BodyPose> posesDevice_;
+    DeviceBuffer<uint32_t> bodyIds_;    ///< the body particles' creation ids, ascending
+    DeviceBuffer<uint32_t> indexOfId_;  ///< by creation id: the particle's index in cell order
+    DeviceBuffer<uint32_t> loadIndex_;  ///< per listed body particle: BodyLoads' compaction
+    DeviceBuffer<int32_t> loadBody_;
+    DeviceBuffer<Vec4> loadForce_, loadPos_;
 };
 
 }  // namespace strata
