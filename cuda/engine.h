@@ -87,6 +87,12 @@ class StepEngine {
     /// array exists and no body pass runs.
     virtual void AttachBodies(const std::vector<int32_t>& bodyById,
                               const std::vector<Vec4>& offsetById, int bodies) = 0;
+    /// 1 where the particle of creation id `id` is rock still there (solute, not dissolved), 0
+    /// elsewhere: one byte per particle leaves the device, not the whole state (Download).
+    virtual std::vector<uint8_t> RockLeftById() = 0;
+    /// The positions (w: kind) of the particles of these creation ids, in their order. Throws
+    /// strata::Error for an id out of range.
+    virtual std::vector<Vec4> PositionsById(const std::vector<uint32_t>& ids) = 0;
     /// Moves every body particle to its body's pose (one per body) with its body's velocity.
     virtual void SetBodyPoses(const std::vector<BodyPose>& poses) = 0;
     /// The fluid's force and torque on each body from the last PrepareStep, summed on the host

@@ -39,6 +39,20 @@ template <class Exec>
 void RunIndexOfId(Exec& ex, int n, const uint32_t* id, uint32_t* indexOf) {
     ex.For(n, [=] STRATA_HD(int i) { indexOf[id[i]] = uint32_t(i); });
 }
+/// flags[id[i]] = 1 where particle i is rock still there (solute, not dissolved), else 0.
+template <class Exec>
+void RunRockLeftById(Exec& ex, int n, const Vec4* pos, const float* dissolvedAt, const uint32_t* id,
+                     uint8_t* flags) {
+    ex.For(n, [=] STRATA_HD(int i) {
+        flags[id[i]] = KindOf(pos[i]) == int(ParticleKind::Solute) && dissolvedAt[i] < 0.0f;
+    });
+}
+/// out[j] = pos of the particle of creation id ids[j] (indexOf: RunIndexOfId).
+template <class Exec>
+void RunPositionsById(Exec& ex, int k, const uint32_t* ids, const uint32_t* indexOf,
+                      const Vec4* pos, Vec4* out) {
+    ex.For(k, [=] STRATA_HD(int j) { out[j] = pos[indexOf[ids[j]]]; });
+}
 /// The body particles' (listed by id) index, body, fluid force and position, compacted.
 template <class Exec>
 void RunGatherBodyLoads(Exec& ex, int k, const uint32_t* ids, const uint32_t* indexOf,
@@ -444,6 +458,29 @@ class EngineImpl final : public StepEngine {
         loadBody_ = DeviceBuffer<int32_t>(b, listed.size());
         loadForce_ = DeviceBuffer<Vec4>(b, listed.size());
         loadPos_ = DeviceBuffer<Vec4>(b, listed.size());
+    }
+
+    std::vector<uint8_t> RockLeftById() override {
+        DeviceBuffer<uint8_t> flags(Exec::kBackend, size_t(n_));
+        RunRockLeftById(ex_, n_, cur_.pos.data(), cur_.dissolvedAt.data(), cur_.id.data(),
+                        flags.data());
+        return flags.Download();
+    }
+
+    std::vector<Vec4> PositionsById(const std::vector<uint32_t>& ids) override {
+        for (const uint32_t id : ids)
+            if (id >= uint32_t(n_))
+                throw Error("particles", "creation id " + std::to_string(id) + " of " +
+                                             std::to_string(n_) + " particles");
+        if (ids.empty()) return {};
+        const Backend b = Exec::kBackend;
+        if (indexOfId_.size() != size_t(n_)) indexOfId_ = DeviceBuffer<uint32_t>(b, size_t(n_));
+        RunIndexOfId(ex_, n_, cur_.id.data(), indexOfId_.data());
+        const DeviceBuffer<uint32_t> wanted(b, ids);
+        DeviceBuffer<Vec4> out(b, ids.size());
+        RunPositionsById(ex_, int(ids.size()), wanted.data(), indexOfId_.data(), cur_.pos.data(),
+                         out.data());
+        return out.Download();
     }
 
     void SetBodyPoses(const std::vector<BodyPose>& poses) override {

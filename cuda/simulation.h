@@ -68,6 +68,13 @@ class Simulation {
     double time() const { return stats_.time; }
     /// All particles in creation order (dissolved ones carry their dissolution time).
     HostParticles Snapshot() const;
+    /// By creation id: 1 where the rock is still there (solute, not dissolved). Cheaper than
+    /// Snapshot by the state's size: one byte per particle leaves the device.
+    std::vector<uint8_t> RockLeftById() const { return engine_->RockLeftById(); }
+    /// The positions (w: kind) of the particles of these creation ids, in their order.
+    std::vector<Vec4> PositionsById(const std::vector<uint32_t>& ids) const {
+        return engine_->PositionsById(ids);
+    }
     int ActiveCount() const { return engine_->ActiveCount(); }
     /// Rock volume still solid (m^3): under the `surface` model the undissolved fractions
     /// count, so this falls continuously.

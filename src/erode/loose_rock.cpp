@@ -78,15 +78,22 @@ std::vector<std::vector<double>> BodyTrackRows(const std::vector<LooseBody>& bod
     return rows;
 }
 
-std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& L, const HostParticles& now,
+std::vector<uint8_t> RockLeftById(const HostParticles& now) {
+    std::vector<uint8_t> left(now.size());
+    for (size_t id = 0; id < now.size(); ++id) left[id] = Solid(now, id);
+    return left;
+}
+
+std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& L,
+                                           const std::vector<uint8_t>& rockLeft,
                                            const std::vector<int32_t>& bodyOf) {
     std::vector<uint8_t> solid(size_t(L.nx) * L.ny * L.nz, 0);
     for (int k = 0; k < L.nz; ++k)
         for (int j = 0; j < L.ny; ++j)
             for (int i = 0; i < L.nx; ++i) solid[L.Voxel(i, j, k)] = L.Rock(i, j, k) ? 1 : 0;
-    for (size_t id = 0; id < now.size() && id < L.voxelOfParticle.size(); ++id) {
+    for (size_t id = 0; id < rockLeft.size() && id < L.voxelOfParticle.size(); ++id) {
         const int v = L.voxelOfParticle[id];
-        if (v >= 0 && (!Solid(now, id) || (id < bodyOf.size() && bodyOf[id] >= 0)))
+        if (v >= 0 && (!rockLeft[id] || (id < bodyOf.size() && bodyOf[id] >= 0)))
             solid[size_t(v)] = 0;
     }
     return std::make_unique<VoxelGround>(L.nx, L.ny, L.nz, 0.0, 0.0, L.zLow, L.spacing,
@@ -127,13 +134,15 @@ void LooseRock::Step(double timeLimit) {
 }
 
 void LooseRock::Update(bool newPieces) {
-    const HostParticles now = sim_.Snapshot();
+    // Which rock is left, one byte per particle: a snapshot of the whole state every labelling
+    // cost a river at 20 m (1.6 M particles) more than its GPU steps.
+    const std::vector<uint8_t> left = sim_.RockLeftById();
     // Pieces none of whose particles is a body's yet, in label order (deterministic).
     std::map<uint32_t, std::vector<uint32_t>> pieces;
     if (newPieces) {
         const RockComponents rock = sim_.RockLabels();
         for (size_t id = 0; id < rock.labelById.size(); ++id)
-            if (rock.labelById[id] < kTerrainLabel && bodyOf_[id] < 0 && Solid(now, id))
+            if (rock.labelById[id] < kTerrainLabel && bodyOf_[id] < 0 && left[id])
                 pieces[rock.labelById[id]].push_back(uint32_t(id));
     }
     int32_t next = int32_t(world_.size());
@@ -141,7 +150,7 @@ void LooseRock::Update(bool newPieces) {
         for (uint32_t id : ids) bodyOf_[id] = next;
         ++next;
     }
-    UpdateGround(now);
+    UpdateGround(left);
     if (pieces.empty()) return;
     const RockLattice& L = scene_.lattice;
     double lowest = INFINITY;  // the lowest ground any piece could fall to
@@ -152,11 +161,15 @@ void LooseRock::Update(bool newPieces) {
         std::sqrt(double(sph.gravity.x) * sph.gravity.x + double(sph.gravity.y) * sph.gravity.y +
                   double(sph.gravity.z) * sph.gravity.z);
     const double d = scene_.lattice.spacing;
+    std::vector<uint32_t> allIds;  // every new piece's particles, piece after piece
+    for (const auto& [label, ids] : pieces) allIds.insert(allIds.end(), ids.begin(), ids.end());
+    const std::vector<Vec4> at = sim_.PositionsById(allIds);
+    size_t cursor = 0;
     std::vector<std::vector<uint32_t>> newIds;
     for (const auto& [label, ids] : pieces) {
         std::vector<Eigen::Vector3d> points;
         points.reserve(ids.size());
-        for (uint32_t id : ids) points.push_back(At(now.pos[id]));
+        for (size_t k = 0; k < ids.size(); ++k) points.push_back(At(at[cursor++]));
         RigidBody body(points, d, density_);
         // The fastest a piece lands at: a free fall from its bottom to the lowest ground, or the
         // water's largest expected speed (c0 / 10), whichever is larger (DesignContact stops it
@@ -180,14 +193,14 @@ void LooseRock::Update(bool newPieces) {
     coupling_.Attach(newIds);
 }
 
-void LooseRock::UpdateGround(const HostParticles& now) {
+void LooseRock::UpdateGround(const std::vector<uint8_t>& rockLeft) {
     const std::vector<int32_t>& voxelOf = scene_.lattice.voxelOfParticle;
     auto solidInGround = [&](size_t id) {
-        return voxelOf[id] >= 0 && Solid(now, id) && !(id < bodyOf_.size() && bodyOf_[id] >= 0);
+        return voxelOf[id] >= 0 && rockLeft[id] && !(id < bodyOf_.size() && bodyOf_[id] >= 0);
     };
-    const size_t n = std::min(now.size(), voxelOf.size());
+    const size_t n = std::min(rockLeft.size(), voxelOf.size());
     if (!ground_) {
-        std::unique_ptr<VoxelGround> ground = TerrainGround(scene_.lattice, now, bodyOf_);
+        std::unique_ptr<VoxelGround> ground = TerrainGround(scene_.lattice, rockLeft, bodyOf_);
         ground_ = ground.get();
         world_.SetGround(std::move(ground));
         inGround_.assign(n, 0);

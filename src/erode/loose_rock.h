@@ -68,10 +68,15 @@ constexpr const char* kBodyTrackHeader = "body,time_s,x_m,y_m,z_m,qw,qx,qy,qz";
 
 /// The rock the loose pieces land on and lean against, as voxels of the rock lattice: every
 /// voxel below the terrain surface (sampled or not: rock out of the water's reach stays, still)
-/// but those whose particle dissolved or belongs to a body (`bodyOf` >= 0, by creation id).
+/// but those whose particle is no rock left (`rockLeft`, by creation id) or belongs to a body
+/// (`bodyOf` >= 0).
 /// Beside the lattice and below it the VoxelGround is solid: no piece leaves the domain.
-std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& lattice, const HostParticles& now,
+std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& lattice,
+                                           const std::vector<uint8_t>& rockLeft,
                                            const std::vector<int32_t>& bodyOf);
+/// By creation id: 1 where `now` holds rock still there (solute, not dissolved), as
+/// Simulation::RockLeftById gives it from the device.
+std::vector<uint8_t> RockLeftById(const HostParticles& now);
 
 /// Couples an erode run's Simulation to a rigid world of the rock it cuts loose. Every
 /// kLabelEvery steps in which rock dissolved, the rock's components are labelled
@@ -98,8 +103,9 @@ class LooseRock {
   private:
     /// New pieces into bodies (`rock` just labelled), and the ground as it is now.
     void Update(bool newPieces);
-    /// ground_ brought up to `now`: built on the first call, cleared where rock went after.
-    void UpdateGround(const HostParticles& now);
+    /// ground_ brought up to `rockLeft` (by id): built on the first call, cleared where rock
+    /// went after.
+    void UpdateGround(const std::vector<uint8_t>& rockLeft);
 
     Simulation& sim_;
     const BuiltScene& scene_;

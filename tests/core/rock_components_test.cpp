@@ -270,7 +270,8 @@ TEST(RockComponents, RockOnFixedRockIsTerrain) {
 // A pillar on fixed rock in still water, hard (E0 = 1e30) but for one particle of E0 = 0 near
 // its foot, which dissolves within a few steps at Z = 20 m/s: the step loop is told that a new
 // labelling is due, and the pillar above the cut is a body.
-TEST(RockComponents, DissolvingThePillarsNeckMakesTheTopABody) {
+/// A pillar on a bed, its neck weak: once it dissolves the top three particles are a body.
+void CheckPillarNeckDissolving(Backend backend) {
     const Box domain{{0, 0, 0}, {0.8f, 0.8f, 0.8f}};
     HostParticles p;
     AddLattice(p, {{0, 0, 0}, {0.8f, 0.8f, 0.1f}}, kSpacing, ParticleKind::Solute, 0,
@@ -289,6 +290,7 @@ TEST(RockComponents, DissolvingThePillarsNeckMakesTheTopABody) {
     config.sph = MakeSphParams(kSpacing, 1.0f, domain);
     config.dissolution.soluteSpacing = kSpacing;
     config.dissolution.rate = 20.0f;
+    config.backend = backend;
     Simulation sim(config, p);
     EXPECT_EQ(sim.LabelRock().bodies, 0);
     ASSERT_FALSE(sim.RockDissolvedSinceLabel());
@@ -304,6 +306,37 @@ TEST(RockComponents, DissolvingThePillarsNeckMakesTheTopABody) {
     EXPECT_EQ(c.labelById[neck], kNotRock);
     EXPECT_EQ(c.labelById[neck - 1], kTerrainLabel);
     for (uint32_t id = neck + 1; id < neck + 4; ++id) EXPECT_EQ(c.labelById[id], neck + 1);
+    // What the loose-rock pass reads instead of a snapshot: the rock left and the positions of
+    // chosen particles by id (the dissolved neck among them, sorted out of the active range).
+    const HostParticles now = sim.Snapshot();
+    const std::vector<uint8_t> left = sim.RockLeftById();
+    ASSERT_EQ(left.size(), now.size());
+    for (size_t id = 0; id < now.size(); ++id)
+        ASSERT_EQ(left[id],
+                  KindOf(now.pos[id]) == int(ParticleKind::Solute) && now.dissolvedAt[id] < 0.0f)
+            << "id " << id;
+    EXPECT_EQ(left[neck], 0);
+    EXPECT_EQ(left[neck + 1], 1);
+    const std::vector<uint32_t> ids = {neck + 3, neck, 0, uint32_t(now.size() - 1)};
+    const std::vector<Vec4> at = sim.PositionsById(ids);
+    ASSERT_EQ(at.size(), ids.size());
+    for (size_t k = 0; k < ids.size(); ++k) {
+        EXPECT_EQ(at[k].x, now.pos[ids[k]].x);
+        EXPECT_EQ(at[k].y, now.pos[ids[k]].y);
+        EXPECT_EQ(at[k].z, now.pos[ids[k]].z);
+        EXPECT_EQ(at[k].w, now.pos[ids[k]].w);
+    }
+    EXPECT_THROW(sim.PositionsById({uint32_t(now.size())}), Error);
+}
+
+TEST(RockComponents, DissolvingThePillarsNeckMakesTheTopABody) {
+    CheckPillarNeckDissolving(Backend::Cpu);
+}
+
+TEST(RockComponents, DissolvingThePillarsNeckMakesTheTopABodyOnCuda) {
+    std::string why;
+    if (!CudaUsable(&why)) GTEST_SKIP() << "no usable GPU, CUDA pillar not checked: " << why;
+    CheckPillarNeckDissolving(Backend::Cuda);
 }
 
 TEST(RockComponents, RefusesRockTooCoarseForTheNeighbourGrid) {

@@ -38,7 +38,7 @@ TEST(LooseRock, TheGroundIsTheRockLeftWithoutTheBodies) {
     HostParticles now = RockAt({{1.5f, 0.5f, 0.5f}, {1.5f, 0.5f, 1.5f}, {1.5f, 0.5f, 2.5f}});
     now.dissolvedAt[0] = 0.5f;
     L.voxelOfParticle = {int(L.Voxel(1, 0, 1)), int(L.Voxel(1, 0, 2)), int(L.Voxel(1, 0, 3))};
-    const auto ground = TerrainGround(L, now, {-1, 0, -1});
+    const auto ground = TerrainGround(L, RockLeftById(now), {-1, 0, -1});
     EXPECT_TRUE(ground->Solid(0, 0, 1));
     EXPECT_FALSE(ground->Solid(0, 0, 2));
     EXPECT_FALSE(ground->Solid(1, 0, 1));  // dissolved
