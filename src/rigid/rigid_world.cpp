@@ -2,8 +2,10 @@
 #include "src/rigid/rigid_world.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "src/common/error.h"
+#include "src/rigid/body_contact.h"
 
 namespace strata {
 
@@ -24,32 +26,96 @@ size_t RigidWorld::Add(RigidBody body, const ContactParams& contact) {
     return bodies_.size() - 1;
 }
 
+double RigidWorld::SubStep(const Entry& e) const {
+    // No particle moves more than d / 10: the contact sees every penetration grow.
+    const double speed =
+        e.body.Velocity().norm() + e.body.AngularVelocity().norm() * e.body.radius();
+    double h = e.stableStep;
+    if (speed > 0.0) h = std::min(h, 0.1 * e.body.spacing() / speed);
+    return h;
+}
+
+Wrench RigidWorld::OwnWrench(size_t b, double h, const std::vector<Wrench>& external) {
+    Entry& e = bodies_[b];
+    Wrench w = GravityWrench(e.body, gravity_);
+    w += ContactWrench(e.body, *ground_, e.contact, e.state, h, &e.report);
+    e.deepest = std::max(e.deepest, e.report.maxPenetration);
+    if (!external.empty()) w += external[b];
+    return w;
+}
+
+std::vector<std::vector<size_t>> RigidWorld::Islands(double dt) const {
+    const size_t n = bodies_.size();
+    std::vector<size_t> root(n);
+    for (size_t b = 0; b < n; ++b) root[b] = b;
+    auto find = [&](size_t b) {
+        while (root[b] != b) b = root[b] = root[root[b]];
+        return b;
+    };
+    // Within a step a body's particles stay within its radius plus what it can move in dt.
+    std::vector<double> reach(n);
+    for (size_t b = 0; b < n; ++b) {
+        const RigidBody& body = bodies_[b].body;
+        const double speed = body.Velocity().norm() + body.AngularVelocity().norm() * body.radius();
+        reach[b] = body.radius() + 0.5 * body.spacing() + speed * dt;
+    }
+    for (size_t a = 0; a < n; ++a)
+        for (size_t b = a + 1; b < n; ++b)
+            if ((bodies_[a].body.centre - bodies_[b].body.centre).norm() < reach[a] + reach[b])
+                root[find(b)] = find(a);
+    std::vector<std::vector<size_t>> islands;
+    std::vector<long> islandOf(n, -1);
+    for (size_t b = 0; b < n; ++b) {
+        const size_t r = find(b);
+        if (islandOf[r] < 0) {
+            islandOf[r] = long(islands.size());
+            islands.emplace_back();
+        }
+        islands[size_t(islandOf[r])].push_back(b);
+    }
+    return islands;
+}
+
+long RigidWorld::AdvanceIsland(const std::vector<size_t>& island, double dt,
+                               const std::vector<Wrench>& external) {
+    long substeps = 0;
+    std::vector<Wrench> w(island.size());
+    for (double done = 0.0; done < dt;) {
+        double h = INFINITY;
+        for (const size_t b : island) h = std::min(h, SubStep(bodies_[b]));
+        if (island.size() > 1) h *= 0.5;
+        h = std::min(h, dt - done);
+        if (dt - done - h < 1e-9 * dt) h = dt - done;  // no sliver of a last sub-step
+        for (size_t k = 0; k < island.size(); ++k) w[k] = OwnWrench(island[k], h, external);
+        for (size_t k = 0; k < island.size(); ++k)
+            for (size_t l = k + 1; l < island.size(); ++l) {
+                Entry& a = bodies_[island[k]];
+                Entry& b = bodies_[island[l]];
+                const PairWrench pair =
+                    BodyPairWrench(a.body, b.body,
+                                   PairContact(a.contact, a.body.particleMass(), b.contact,
+                                               b.body.particleMass()));
+                w[k] += pair.onA;
+                w[l] += pair.onB;
+                a.deepestOverlap = std::max(a.deepestOverlap, pair.maxPenetration);
+                b.deepestOverlap = std::max(b.deepestOverlap, pair.maxPenetration);
+            }
+        for (size_t k = 0; k < island.size(); ++k) StepRigidBody(bodies_[island[k]].body, w[k], h);
+        done += h;
+        ++substeps;
+    }
+    return substeps;
+}
+
 void RigidWorld::Advance(double dt, const std::vector<Wrench>& external) {
     if (!external.empty() && external.size() != bodies_.size())
         throw Error("rigid world", "one external wrench per body, or none");
-    // Bodies do not touch each other: each is advanced whole by one thread, so the result does
-    // not depend on the thread count.
+    // Each island is advanced whole by one thread, so the result does not depend on the thread
+    // count.
+    const std::vector<std::vector<size_t>> islands = Islands(dt);
     long substeps = 0;
-#pragma omp parallel for schedule(dynamic) reduction(+ : substeps) if (bodies_.size() > 1)
-    for (size_t b = 0; b < bodies_.size(); ++b) {
-        Entry& e = bodies_[b];
-        for (double done = 0.0; done < dt;) {
-            // No particle moves more than d / 10: the contact sees every penetration grow.
-            const double speed =
-                e.body.Velocity().norm() + e.body.AngularVelocity().norm() * e.body.radius();
-            double h = e.stableStep;
-            if (speed > 0.0) h = std::min(h, 0.1 * e.body.spacing() / speed);
-            h = std::min(h, dt - done);
-            if (dt - done - h < 1e-9 * dt) h = dt - done;  // no sliver of a last sub-step
-            Wrench w = GravityWrench(e.body, gravity_);
-            w += ContactWrench(e.body, *ground_, e.contact, e.state, h, &e.report);
-            e.deepest = std::max(e.deepest, e.report.maxPenetration);
-            if (!external.empty()) w += external[b];
-            StepRigidBody(e.body, w, h);
-            done += h;
-            ++substeps;
-        }
-    }
+#pragma omp parallel for schedule(dynamic) reduction(+ : substeps) if (islands.size() > 1)
+    for (size_t k = 0; k < islands.size(); ++k) substeps += AdvanceIsland(islands[k], dt, external);
     substeps_ += substeps;
 }
 

@@ -9,9 +9,13 @@
 
 namespace strata {
 
-/// Bodies under gravity resting on (or falling onto) a ground; bodies do not touch each other
-/// yet. Each body is sub-stepped on its own: within its StableContactStep, and so that no
-/// particle moves more than a tenth of a spacing in one sub-step.
+/// Bodies under gravity resting on (or falling onto) a ground and on each other
+/// (BodyPairWrench). Each body is sub-stepped on its own: within its StableContactStep, and so
+/// that no particle moves more than a tenth of a spacing in one sub-step. Bodies that may touch
+/// within a step (bounding spheres closer than their reach in that step) are advanced together
+/// as one island, at the smallest sub-step of its members, halved (a particle can press on a
+/// particle of another body and on the ground at once); the rest alone, so a body far from the
+/// others costs what it did without them.
 class RigidWorld {
   public:
     RigidWorld(std::unique_ptr<ContactSurface> ground, const Eigen::Vector3d& gravity);
@@ -26,11 +30,13 @@ class RigidWorld {
     const ContactReport& lastContact(size_t b) const { return bodies_[b].report; }
     /// The deepest penetration of body b at any sub-step since it was added (m).
     double deepestPenetration(size_t b) const { return bodies_[b].deepest; }
+    /// The deepest overlap of a particle of body b with one of another body, at any sub-step.
+    double deepestBodyOverlap(size_t b) const { return bodies_[b].deepestOverlap; }
     const ContactSurface& ground() const { return *ground_; }
     /// Replaces the ground (the terrain as it is when more rock comes loose); the bodies keep
     /// their state. Throws strata::Error for none.
     void SetGround(std::unique_ptr<ContactSurface> ground);
-    /// Sub-steps taken so far, over all bodies.
+    /// Sub-steps taken so far, over all islands (bodies advanced together count once).
     long substeps() const { return substeps_; }
 
     /// Advances every body by dt. `external[b]` (empty: none) is a wrench on body b held over
@@ -46,7 +52,18 @@ class RigidWorld {
         ContactState state;
         ContactReport report;
         double deepest = 0.0;
+        double deepestOverlap = 0.0;
     };
+    /// Groups of bodies that may touch during a step of dt (each group in index order, groups by
+    /// their first body): a body alone is a group of one.
+    std::vector<std::vector<size_t>> Islands(double dt) const;
+    /// The sub-step of body b now: its contact step, and at most d / 10 of motion.
+    double SubStep(const Entry& e) const;
+    /// Gravity, the ground and the external wrench on body b over a sub-step h.
+    Wrench OwnWrench(size_t b, double h, const std::vector<Wrench>& external);
+    /// Advances the bodies of one island together by dt; returns the sub-steps taken.
+    long AdvanceIsland(const std::vector<size_t>& island, double dt,
+                       const std::vector<Wrench>& external);
     std::unique_ptr<ContactSurface> ground_;
     Eigen::Vector3d gravity_;
     std::vector<Entry> bodies_;
