@@ -93,6 +93,11 @@ class StepEngine {
     /// The positions (w: kind) of the particles of these creation ids, in their order. Throws
     /// strata::Error for an id out of range.
     virtual std::vector<Vec4> PositionsById(const std::vector<uint32_t>& ids) = 0;
+    /// Gives the particles of creation ids `ids` (attached already) the body body[k] (-1: none
+    /// any more) and the body-frame offset offsets[k]: a body reshaped as its rock dissolves.
+    virtual void UpdateBodyParticles(const std::vector<uint32_t>& ids,
+                                     const std::vector<int32_t>& body,
+                                     const std::vector<Vec4>& offsets) = 0;
     /// Moves every body particle to its body's pose (one per body) with its body's velocity.
     virtual void SetBodyPoses(const std::vector<BodyPose>& poses) = 0;
     /// The fluid's force and torque on each body from the last PrepareStep, summed on the host

@@ -53,6 +53,17 @@ void RunPositionsById(Exec& ex, int k, const uint32_t* ids, const uint32_t* inde
                       const Vec4* pos, Vec4* out) {
     ex.For(k, [=] STRATA_HD(int j) { out[j] = pos[indexOf[ids[j]]]; });
 }
+/// The body and offset of the particles of creation ids ids[j] (indexOf: RunIndexOfId).
+template <class Exec>
+void RunUpdateBodyParticles(Exec& ex, int k, const uint32_t* ids, const uint32_t* indexOf,
+                            const int32_t* body, const Vec4* offsets, int32_t* bodyOut,
+                            Vec4* offsetOut) {
+    ex.For(k, [=] STRATA_HD(int j) {
+        const uint32_t i = indexOf[ids[j]];
+        bodyOut[i] = body[j];
+        offsetOut[i] = offsets[j];
+    });
+}
 /// The body particles' (listed by id) index, body, fluid force and position, compacted.
 template <class Exec>
 void RunGatherBodyLoads(Exec& ex, int k, const uint32_t* ids, const uint32_t* indexOf,
@@ -481,6 +492,26 @@ class EngineImpl final : public StepEngine {
         RunPositionsById(ex_, int(ids.size()), wanted.data(), indexOfId_.data(), cur_.pos.data(),
                          out.data());
         return out.Download();
+    }
+
+    void UpdateBodyParticles(const std::vector<uint32_t>& ids, const std::vector<int32_t>& body,
+                             const std::vector<Vec4>& offsets) override {
+        if (body.size() != ids.size() || offsets.size() != ids.size())
+            throw Error("rigid bodies", "one body and one offset per particle id expected");
+        if (bodies_ == 0) throw Error("rigid bodies", "no bodies attached");
+        for (size_t j = 0; j < ids.size(); ++j)
+            if (ids[j] >= uint32_t(n_) || body[j] < -1 || body[j] >= bodies_)
+                throw Error("rigid bodies", "particle id " + std::to_string(ids[j]) + " or body " +
+                                                std::to_string(body[j]) + " out of range");
+        if (ids.empty()) return;
+        const Backend b = Exec::kBackend;
+        RunIndexOfId(ex_, n_, cur_.id.data(), indexOfId_.data());
+        const DeviceBuffer<uint32_t> idsDevice(b, ids);
+        const DeviceBuffer<int32_t> bodyDevice(b, body);
+        const DeviceBuffer<Vec4> offsetDevice(b, offsets);
+        RunUpdateBodyParticles(ex_, int(ids.size()), idsDevice.data(), indexOfId_.data(),
+                               bodyDevice.data(), offsetDevice.data(), cur_.body.data(),
+                               cur_.bodyOffset.data());
     }
 
     void SetBodyPoses(const std::vector<BodyPose>& poses) override {

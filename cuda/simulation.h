@@ -101,6 +101,14 @@ class Simulation {
     /// input. Scenes that never call this run no body pass and hold no body array.
     void AttachBodies(const std::vector<int32_t>& bodyById, const std::vector<Vec4>& offsetById,
                       int bodies);
+    /// A reshaped body's particles (RigidWorld::Reshape): the particles of creation ids `ids`
+    /// get the body body[k] (-1: no body any more, a dissolved one) and offset offsets[k]; call
+    /// SetBodyPoses after. Throws strata::Error before AttachBodies or for ids or bodies out of
+    /// range.
+    void UpdateBodyParticles(const std::vector<uint32_t>& ids, const std::vector<int32_t>& body,
+                             const std::vector<Vec4>& offsets) {
+        engine_->UpdateBodyParticles(ids, body, offsets);
+    }
     /// Places each body's particles at its pose and moves them with its velocity (one pose per
     /// body, in body order); call before the step that should see them there.
     void SetBodyPoses(const std::vector<BodyPose>& poses);

@@ -151,6 +151,7 @@ void LooseRock::Update(bool newPieces) {
         ++next;
     }
     UpdateGround(left);
+    ReshapeBodies(left, int32_t(world_.size()));
     if (pieces.empty()) return;
     const RockLattice& L = scene_.lattice;
     double lowest = INFINITY;  // the lowest ground any piece could fall to
@@ -191,6 +192,39 @@ void LooseRock::Update(bool newPieces) {
         newIds.push_back(ids);
     }
     coupling_.Attach(newIds);
+}
+
+void LooseRock::ReshapeBodies(const std::vector<uint8_t>& rockLeft, int32_t bodies) {
+    std::vector<FluidCoupling::Cut> cuts;
+    std::vector<RigidBody> before;
+    for (int32_t b = 0; b < bodies; ++b) {
+        if (world_.retired(size_t(b))) continue;
+        const std::vector<uint32_t>& ids = coupling_.particleIds(size_t(b));
+        std::vector<uint8_t> keep(ids.size());
+        for (size_t k = 0; k < ids.size(); ++k) keep[k] = rockLeft[ids[k]];
+        if (std::all_of(keep.begin(), keep.end(), [](uint8_t k) { return k != 0; })) continue;
+        cuts.push_back({size_t(b), std::move(keep)});
+        before.push_back(world_.body(size_t(b)));
+    }
+    if (cuts.empty()) return;
+    coupling_.Reshape(cuts);
+    for (size_t c = 0; c < cuts.size(); ++c) {
+        const size_t b = cuts[c].body;
+        if (world_.retired(b)) continue;
+        // The path so far, re-expressed for the new body's centre and frame: at every pose the
+        // new centre lay at c + q delta (delta: its offset in the old frame), the new frame at
+        // q B (B: the old frame to the new), so the turn and the rest are measured on one frame.
+        const RigidBody& after = world_.body(b);
+        const Eigen::Vector3d delta =
+            before[c].orientation.conjugate() * (after.centre - before[c].centre);
+        const Eigen::Quaterniond frame = before[c].orientation.conjugate() * after.orientation;
+        for (TrackPose& pose : tracks_[b]) {
+            pose.centre += pose.orientation * delta;
+            pose.orientation = (pose.orientation * frame).normalized();
+        }
+        startOrientation_[b] = (startOrientation_[b] * frame).normalized();
+        released_[b].start = tracks_[b].front().centre;
+    }
 }
 
 void LooseRock::UpdateGround(const std::vector<uint8_t>& rockLeft) {

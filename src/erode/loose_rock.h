@@ -103,6 +103,10 @@ class LooseRock {
   private:
     /// New pieces into bodies (`rock` just labelled), and the ground as it is now.
     void Update(bool newPieces);
+    /// The first `bodies` bodies without their particles no longer in `rockLeft` (dissolved):
+    /// their mass, centre and inertia follow the rock they still hold (FluidCoupling::Reshape);
+    /// a body dissolved away is retired.
+    void ReshapeBodies(const std::vector<uint8_t>& rockLeft, int32_t bodies);
     /// ground_ brought up to `rockLeft` (by id): built on the first call, cleared where rock
     /// went after.
     void UpdateGround(const std::vector<uint8_t>& rockLeft);

@@ -57,6 +57,36 @@ void FluidCoupling::Attach(const std::vector<std::vector<uint32_t>>& newIds) {
     }
     sim_.AttachBodies(bodyById_, offsetById_, int(world_.size()));
     fluid_.resize(world_.size());
+    ids_.insert(ids_.end(), newIds.begin(), newIds.end());
+    UploadPoses();
+}
+
+void FluidCoupling::Reshape(const std::vector<Cut>& cuts) {
+    std::vector<uint32_t> ids;
+    std::vector<int32_t> body;
+    std::vector<Vec4> offsets;
+    for (const auto& [b, keep] : cuts) {
+        if (b >= ids_.size() || keep.size() != ids_[b].size())
+            throw Error("fluid coupling",
+                        "one keep flag per particle of body " + std::to_string(b));
+        world_.Reshape(b, keep);
+        const bool gone = world_.retired(b);
+        std::vector<uint32_t> kept;
+        const std::vector<Eigen::Vector3d>& frame = world_.body(b).offsets();
+        for (size_t k = 0; k < keep.size(); ++k) {
+            const uint32_t id = ids_[b][k];
+            const bool stays = keep[k] && !gone;
+            bodyById_[id] = stays ? int32_t(b) : -1;
+            offsetById_[id] = stays ? MakeVec4(ToVec3(frame[kept.size()]), 0.0f) : Vec4{};
+            ids.push_back(id);
+            body.push_back(bodyById_[id]);
+            offsets.push_back(offsetById_[id]);
+            if (stays) kept.push_back(id);
+        }
+        ids_[b] = std::move(kept);
+    }
+    if (ids.empty()) return;
+    sim_.UpdateBodyParticles(ids, body, offsets);
     UploadPoses();
 }
 

@@ -27,6 +27,17 @@ class FluidCoupling {
     /// Attaches the bodies added to the world since the last attachment: newIds[k] holds the
     /// creation ids of the first of them plus k, as in the constructor. Throws as it does.
     void Attach(const std::vector<std::vector<uint32_t>>& newIds);
+    /// Each body b of `cuts` without its particles whose keep flag (in the body's particle
+    /// order) is 0, those dissolved: RigidWorld::Reshape, the kept particles' offsets in its new
+    /// frame and the rest out of every body in `sim` (one update for all), the poses uploaded
+    /// again. Throws as RigidWorld::Reshape.
+    struct Cut {
+        size_t body;
+        std::vector<uint8_t> keep;
+    };
+    void Reshape(const std::vector<Cut>& cuts);
+    /// Creation ids of body b's particles, in its particle order (offsets()).
+    const std::vector<uint32_t>& particleIds(size_t b) const { return ids_[b]; }
     /// One water step, then the bodies over the same dt.
     void Step(double timeLimit = 1e30);
     /// Steps until `time`; `onStep` (may be empty) is called after each and may return false.
@@ -43,8 +54,9 @@ class FluidCoupling {
     RigidWorld& world_;
     std::vector<Wrench> fluid_;
     double bodySeconds_ = 0.0;
-    std::vector<int32_t> bodyById_;  ///< by creation id: the world body, -1 for none
-    std::vector<Vec4> offsetById_;   ///< by creation id: the offset in its body's frame
+    std::vector<int32_t> bodyById_;           ///< by creation id: the world body, -1 for none
+    std::vector<Vec4> offsetById_;            ///< by creation id: the offset in its body's frame
+    std::vector<std::vector<uint32_t>> ids_;  ///< per body: its particles' ids, in body order
 };
 
 /// A body's pose for the particle core: its centre, rotation, velocity and angular velocity.

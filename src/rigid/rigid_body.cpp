@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "src/common/error.h"
 #include "src/rigid/mass_properties.h"
 
 namespace strata {
@@ -75,6 +76,19 @@ double RigidBody::KineticEnergy() const {
 void RigidBody::SetVelocity(const Eigen::Vector3d& v, const Eigen::Vector3d& omega) {
     momentum = mass_ * v;
     angularMomentum = InertiaWorld() * omega;
+}
+
+RigidBody RigidBody::Without(const std::vector<uint8_t>& keep) const {
+    if (keep.size() != offsets_.size())
+        throw Error("rigid body", "one keep flag per particle expected");
+    std::vector<Eigen::Vector3d> points;
+    for (size_t i = 0; i < keep.size(); ++i)
+        if (keep[i]) points.push_back(ParticlePosition(i));
+    if (points.empty()) throw Error("rigid body", "no particle left");
+    RigidBody left(points, spacing_, mass_ / (double(offsets_.size()) * std::pow(spacing_, 3)));
+    const Eigen::Vector3d omega = AngularVelocity();
+    left.SetVelocity(PointVelocity(left.centre), omega);
+    return left;
 }
 
 }  // namespace strata

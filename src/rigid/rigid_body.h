@@ -52,6 +52,12 @@ class RigidBody {
     double KineticEnergy() const;
     /// Sets the velocities from v and omega (world frame): P = M v, L = I_world omega.
     void SetVelocity(const Eigen::Vector3d& v, const Eigen::Vector3d& omega);
+    /// The body left when only the particles with keep[i] != 0 remain (the rest dissolved): its
+    /// particles where they are now (in their order), its own mass, centre and principal frame,
+    /// and every kept particle moving as before (v + omega x r at its place; omega unchanged:
+    /// the matter that left took its own momentum with it). Throws strata::Error unless keep
+    /// has one flag per particle and keeps one at least.
+    RigidBody Without(const std::vector<uint8_t>& keep) const;
 
   private:
     double mass_ = 0.0, spacing_ = 0.0, radius_ = 0.0;

@@ -26,6 +26,21 @@ size_t RigidWorld::Add(RigidBody body, const ContactParams& contact) {
     return bodies_.size() - 1;
 }
 
+void RigidWorld::Reshape(size_t b, const std::vector<uint8_t>& keep) {
+    Entry& e = bodies_.at(b);
+    if (keep.size() != e.body.size())
+        throw Error("rigid world", "one keep flag per particle of the body expected");
+    if (std::none_of(keep.begin(), keep.end(), [](uint8_t k) { return k != 0; })) {
+        e.retired = true;
+        return;
+    }
+    std::vector<Eigen::Vector3d> springs;
+    for (size_t i = 0; i < keep.size(); ++i)
+        if (keep[i]) springs.push_back(e.state.shear[i]);
+    e.body = e.body.Without(keep);
+    e.state.shear = std::move(springs);
+}
+
 double RigidWorld::SubStep(const Entry& e) const {
     // No particle moves more than d / 10: the contact sees every penetration grow.
     const double speed =
@@ -55,17 +70,20 @@ std::vector<std::vector<size_t>> RigidWorld::Islands(double dt) const {
     // Within a step a body's particles stay within its radius plus what it can move in dt.
     std::vector<double> reach(n);
     for (size_t b = 0; b < n; ++b) {
+        if (bodies_[b].retired) continue;
         const RigidBody& body = bodies_[b].body;
         const double speed = body.Velocity().norm() + body.AngularVelocity().norm() * body.radius();
         reach[b] = body.radius() + 0.5 * body.spacing() + speed * dt;
     }
     for (size_t a = 0; a < n; ++a)
         for (size_t b = a + 1; b < n; ++b)
-            if ((bodies_[a].body.centre - bodies_[b].body.centre).norm() < reach[a] + reach[b])
+            if (!bodies_[a].retired && !bodies_[b].retired &&
+                (bodies_[a].body.centre - bodies_[b].body.centre).norm() < reach[a] + reach[b])
                 root[find(b)] = find(a);
     std::vector<std::vector<size_t>> islands;
     std::vector<long> islandOf(n, -1);
     for (size_t b = 0; b < n; ++b) {
+        if (bodies_[b].retired) continue;
         const size_t r = find(b);
         if (islandOf[r] < 0) {
             islandOf[r] = long(islands.size());

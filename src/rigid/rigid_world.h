@@ -36,6 +36,12 @@ class RigidWorld {
     /// Replaces the ground (the terrain as it is when more rock comes loose); the bodies keep
     /// their state. Throws strata::Error for none.
     void SetGround(std::unique_ptr<ContactSurface> ground);
+    /// Body b without the particles whose keep flag is 0 (dissolved): RigidBody::Without, the
+    /// kept particles' tangential springs kept, its contact as it was. With none kept the body
+    /// is retired instead: it stays where it is and no longer moves or touches anything.
+    /// Throws strata::Error unless keep has one flag per particle of b.
+    void Reshape(size_t b, const std::vector<uint8_t>& keep);
+    bool retired(size_t b) const { return bodies_[b].retired; }
     /// Sub-steps taken so far, over all islands (bodies advanced together count once).
     long substeps() const { return substeps_; }
 
@@ -53,6 +59,7 @@ class RigidWorld {
         ContactReport report;
         double deepest = 0.0;
         double deepestOverlap = 0.0;
+        bool retired = false;  ///< dissolved away: out of the world
     };
     /// Groups of bodies that may touch during a step of dt (each group in index order, groups by
     /// their first body): a body alone is a group of one.

@@ -176,8 +176,8 @@ TEST(BodyCoupling, HeavyCubeSinksToTheFloorAndStays) {
 }
 
 /// A river's reserve water has creation ids too (after the rest of the scene): a body in a scene
-/// with a reserve is attached and moves as in one without, to the bit (the coupling's per-id tables once
-/// stopped short of the reserve, and the CUDA run of the Jacksboro river at 30 m faulted).
+/// with a reserve is attached and moves as in one without, to the bit (the coupling's per-id tables
+/// once stopped short of the reserve, and the CUDA run of the Jacksboro river at 30 m faulted).
 TEST(BodyCoupling, ABodyInASceneWithARiversReserveMovesAsWithout) {
     const BodyTankScene s = SubmergedCube();
     HostParticles withReserve = s.particles;
@@ -225,6 +225,46 @@ TEST(BodyCoupling, ASecondBodyAttachesAfterTheFirstHasPartlyDissolved) {
     ASSERT_NO_THROW(coupling.Attach({s.boxIds[1]}));
     for (int k = 0; k < 20; ++k) coupling.Step();
     EXPECT_LT(world.body(1).centre.z(), body(1).centre.z());  // it sinks
+}
+
+/// A body that loses particles (dissolved) is reshaped: its kept particles stay where they are
+/// and go on moving with it in its new frame, the lost ones belong to no body any more (the
+/// poses no longer move them), and the body's mass is that of what is left; a body dissolved
+/// away is retired.
+TEST(BodyCoupling, AReshapedBodyKeepsItsParticlesInPlaceAndLosesTheRest) {
+    const BodyTankScene s = SubmergedCube();
+    const RigidBody cube = BoxBody(s, 0);
+    RigidWorld world(std::make_unique<FloorPlane>(0.0), Eigen::Vector3d(0, 0, -9.81));
+    world.Add(cube, DesignContact(cube, 1.0, 9.81, 0.6));
+    Simulation sim(s.config, s.particles);
+    FluidCoupling coupling(sim, world, s.boxIds);
+    for (int k = 0; k < 10; ++k) coupling.Step();
+    const std::vector<uint32_t>& ids = s.boxIds[0];
+    std::vector<uint8_t> keep(ids.size());
+    for (size_t k = 0; k < ids.size(); ++k) keep[k] = s.particles.pos[ids[k]].z < 0.25f;
+    const HostParticles before = sim.Snapshot();
+    const double mass = world.body(0).mass();
+    coupling.Reshape({{0, keep}});
+    EXPECT_NEAR(world.body(0).mass(), 0.5 * mass, 1e-9 * mass);
+    EXPECT_EQ(coupling.particleIds(0).size(), ids.size() / 2);
+    const HostParticles after = sim.Snapshot();
+    for (size_t k = 0; k < ids.size(); ++k) {
+        const Vec4 a = before.pos[ids[k]], b = after.pos[ids[k]];
+        EXPECT_NEAR(a.x, b.x, 1e-5f);
+        EXPECT_NEAR(a.z, b.z, 1e-5f);
+    }
+    for (int k = 0; k < 10; ++k) coupling.Step();
+    const HostParticles later = sim.Snapshot();
+    for (size_t k = 0; k < ids.size(); ++k) {
+        if (keep[k]) continue;  // the lost half stays where the poses left it
+        EXPECT_EQ(later.pos[ids[k]].z, after.pos[ids[k]].z) << "particle " << ids[k];
+    }
+    const double z = world.body(0).centre.z();
+    EXPECT_LT(z, 0.25);  // the lower half, heavier than water, sinks on
+    coupling.Reshape({{0, std::vector<uint8_t>(ids.size() / 2, 0)}});
+    EXPECT_TRUE(world.retired(0));
+    for (int k = 0; k < 5; ++k) coupling.Step();
+    EXPECT_EQ(world.body(0).centre.z(), z);  // out of the world
 }
 
 /// Bodies may come later (rock cut loose during a run): a coupling made with no body runs the

@@ -128,5 +128,42 @@ TEST(RigidBody, PrincipalFrameDiagonalisesTheInertia) {
     EXPECT_LT((moving.PointVelocity(x) - (v + w.cross(x - moving.centre))).norm(), 1e-12);
 }
 
+// A turned, moving block loses its upper half (dissolved): what is left has the mass, centre
+// and inertia of that half, its particles stay where they were and move as they did.
+TEST(RigidBody, WhatIsLeftOfABodyIsTheBodyOfItsRemainingParticles) {
+    const double d = 0.2;
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+    const std::vector<Eigen::Vector3d> pts = LatticeBox(4, 3, 4, d, Eigen::Vector3d(2, 1, 0), r);
+    RigidBody body(pts, d, 2500.0);
+    body.SetVelocity({0.5, -1.0, 0.2}, {0.4, 0.3, -0.8});
+    std::vector<uint8_t> keep(pts.size());
+    std::vector<Eigen::Vector3d> kept;
+    for (size_t i = 0; i < pts.size(); ++i) {
+        keep[i] = i < pts.size() / 2;  // the lower two layers
+        if (keep[i]) kept.push_back(pts[i]);
+    }
+    const RigidBody left = body.Without(keep);
+    const MassProperties want = LatticeMassProperties(kept, d, 2500.0);
+    EXPECT_EQ(left.size(), kept.size());
+    EXPECT_NEAR(left.mass(), 0.5 * body.mass(), 1e-9 * body.mass());
+    EXPECT_LT((left.centre - want.centre).norm(), 1e-12);
+    EXPECT_LT((left.InertiaWorld() - want.inertia).norm(), 1e-10 * want.inertia.norm());
+    EXPECT_LT((left.AngularVelocity() - body.AngularVelocity()).norm(), 1e-12);
+    for (size_t k = 0, i = 0; i < pts.size(); ++i) {
+        if (!keep[i]) continue;
+        EXPECT_LT((left.ParticlePosition(k) - body.ParticlePosition(i)).norm(), 1e-12);
+        EXPECT_LT((left.PointVelocity(left.ParticlePosition(k)) -
+                   body.PointVelocity(body.ParticlePosition(i)))
+                      .norm(),
+                  1e-12);
+        ++k;
+    }
+    // The cut face is surface now: every kept particle of the lower half is on it or was.
+    EXPECT_EQ(left.surfaceParticles().size(), kept.size());
+    EXPECT_THROW(body.Without(std::vector<uint8_t>(pts.size(), 0)), Error);
+    EXPECT_THROW(body.Without({1}), Error);
+}
+
 }  // namespace
 }  // namespace strata
