@@ -401,27 +401,6 @@ void Georeference(Heightfield& hf, GDALDataset& ds, const HeightfieldReadOptions
     SetCellSize(hf, srs, options, path);
 }
 
-/// While it lives, the rasters GDAL opens decode the blocks of one read on every core
-/// (GDAL_NUM_THREADS = ALL_CPUS for this thread; GTiff since GDAL 3.6), unless the user set
-/// GDAL_NUM_THREADS: an 8192^2 DEFLATE GeoTIFF reads in 3.0 s instead of 3.8 s on the 2-core
-/// machine. Decoding in parallel gives the same samples.
-class ParallelDecode {
-  public:
-    ParallelDecode() {
-        if (CPLGetConfigOption("GDAL_NUM_THREADS", nullptr) != nullptr) return;
-        active_ = true;
-        CPLSetThreadLocalConfigOption("GDAL_NUM_THREADS", "ALL_CPUS");
-    }
-    ~ParallelDecode() {
-        if (active_) CPLSetThreadLocalConfigOption("GDAL_NUM_THREADS", nullptr);
-    }
-    ParallelDecode(const ParallelDecode&) = delete;
-    ParallelDecode& operator=(const ParallelDecode&) = delete;
-
-  private:
-    bool active_ = false;
-};
-
 /// The band's samples as float32 into hf.z (hf sized already), its nodata mask into hf.valid
 /// and its nodata value into hf.nodata. bandNumber names the band in errors.
 void ReadSamples(Heightfield& hf, GDALRasterBand& band, int bandNumber,
@@ -463,7 +442,6 @@ Heightfield ReadHeightfield(const std::string& path, const HeightfieldReadOption
 
     RegisterGdal();
     GdalErrorCapture errors;
-    const ParallelDecode parallel;  // GTiff takes its thread count when it opens
     DatasetPtr ds(
         GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
     if (!ds) throw Error(path, "cannot read as a raster: " + errors.Message());
