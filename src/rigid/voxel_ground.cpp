@@ -28,6 +28,14 @@ VoxelGround::VoxelGround(int nx, int ny, int nz, double x0, double y0, double z0
             for (int i = 0; i < nx_; ++i)
                 near_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)] =
                     AnySolidAround(i, j, k);
+    top_.assign(size_t(nx_) * size_t(ny_), -1);
+    for (int j = 0; j < ny_; ++j)
+        for (int i = 0; i < nx_; ++i)
+            for (int k = nz_ - 1; k >= 0; --k)
+                if (Solid(i, j, k)) {
+                    top_[size_t(j) * size_t(nx_) + size_t(i)] = k;
+                    break;
+                }
 }
 
 bool VoxelGround::AnySolidAround(int i, int j, int k) const {
@@ -43,10 +51,14 @@ void VoxelGround::Clear(const std::vector<size_t>& voxels) {
         if (v >= solid_.size()) throw Error("voxel ground", "voxel index off the grid");
         solid_[v] = 0;
     }
-    // Only the blocks around a cleared voxel can have lost their last solid voxel.
+    // Only the blocks around a cleared voxel can have lost their last solid voxel, and only
+    // its column its top.
     for (const size_t v : voxels) {
         const int i = int(v % size_t(nx_)), j = int(v / size_t(nx_) % size_t(ny_));
         const int k = int(v / (size_t(nx_) * size_t(ny_)));
+        int& top = top_[size_t(j) * size_t(nx_) + size_t(i)];
+        if (top == k)
+            while (top >= 0 && !Solid(i, j, top)) --top;
         for (int c = std::max(k - 1, 0); c <= std::min(k + 1, nz_ - 1); ++c)
             for (int b = std::max(j - 1, 0); b <= std::min(j + 1, ny_ - 1); ++b)
                 for (int a = std::max(i - 1, 0); a <= std::min(i + 1, nx_ - 1); ++a)
@@ -63,9 +75,8 @@ bool VoxelGround::Solid(int i, int j, int k) const {
 
 double VoxelGround::Height(double x, double y) const {
     const int i = int(std::floor((x - x0_) / voxel_)), j = int(std::floor((y - y0_) / voxel_));
-    for (int k = nz_ - 1; k >= 0; --k)
-        if (Solid(i, j, k)) return z0_ + (k + 1) * voxel_;
-    return z0_;
+    if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return z0_ + nz_ * voxel_;  // beside: all solid
+    return z0_ + (top_[size_t(j) * size_t(nx_) + size_t(i)] + 1) * voxel_;
 }
 
 GroundContact VoxelGround::Touch(const Eigen::Vector3d& x, double half) const {

@@ -42,6 +42,9 @@ class VoxelGround final : public ContactSurface {
     std::vector<uint8_t> solid_;
     /// Per voxel: some voxel of its 3 x 3 x 3 block is solid (else nothing in it can touch).
     std::vector<uint8_t> near_;
+    /// Per column (j nx + i): its highest solid voxel's k, -1 for none (Height in O(1), kept by
+    /// Clear: the loose-rock pass asks every column's height whenever a piece comes loose).
+    std::vector<int> top_;
 };
 
 }  // namespace strata
