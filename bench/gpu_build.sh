@@ -33,3 +33,11 @@ cuda_erode() {
 }
 # summary: an erode run's report without the files it wrote and strata's messages.
 summary() { grep -vE "^wrote|^strata:"; }
+
+# The README's Jacksboro river (bench/gpu_jacksboro.sh, gpu_session16.sh): the tile warped to
+# UTM 16N at 80 m as a raw .r32 (the device has no GDAL; carried in .deps/dem) and its flags.
+JACKSBORO_DEM=.deps/dem/jacksboro_utm16_80m.r32
+JACKSBORO_RIVER=(--preset river-bed --set input.raw_width=387 --set input.raw_height=408
+  --set input.cell_size=80 --set water.fill=river --set water.river_width=400
+  --set water.river_depth=300 --set water.river_discharge=1e7 --set water.river_bank_width=150
+  --set sim.erosion_depth=150 --set water.splash_height=100 --set sim.duration=120)

@@ -10,18 +10,13 @@ set -uo pipefail
 deadline=${STRATA_GPU_DEADLINE:-560}
 source "$(dirname "$0")/gpu_build.sh"
 build_core_gpu /tmp/strata-gpu-logs strata
-dem=.deps/dem/jacksboro_utm16_80m.r32
-river=(--preset river-bed --set input.raw_width=387 --set input.raw_height=408
-  --set input.cell_size=80 --set water.fill=river --set water.river_width=400
-  --set water.river_depth=300 --set water.river_discharge=1e7 --set water.river_bank_width=150
-  --set sim.erosion_depth=150 --set water.splash_height=100 --set sim.duration=120)
 spacings=("$@")
 ((${#spacings[@]})) || spacings=(auto 30 20 14)
 for s in "${spacings[@]}"; do
   if [[ $s == auto ]]; then size=(--set sim.max_particles=100000); else size=(--set sim.spacing=$s); fi
   log "jacksboro river, spacing $s"
-  within "${STRATA_RUN_CAP:-240}" /usr/bin/time -f "wall %e s, max resident %M KB" ./build-gpu/strata -q erode "$dem" \
-    "/tmp/jb_$s.r32" "${river[@]}" "${size[@]}" --device cuda 2>&1 |
+  within "${STRATA_RUN_CAP:-240}" /usr/bin/time -f "wall %e s, max resident %M KB" ./build-gpu/strata -q erode "$JACKSBORO_DEM" \
+    "/tmp/jb_$s.r32" "${JACKSBORO_RIVER[@]}" "${size[@]}" --device cuda 2>&1 |
     grep -E "particles|spacing|simulated|Mach|river|alluvium|sandstone|wall|error"
 done
 log done

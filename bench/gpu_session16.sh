@@ -16,11 +16,6 @@ if [[ ${STRATA_SKIP_TESTS:-0} != 1 ]]; then
     > "$out/gpu_tests.txt" 2>&1
   grep -E "FAILED|PASSED|SKIPPED \]" "$out/gpu_tests.txt" | tail -20
 fi
-dem=.deps/dem/jacksboro_utm16_80m.r32
-river=(--preset river-bed --set input.raw_width=387 --set input.raw_height=408
-  --set input.cell_size=80 --set water.fill=river --set water.river_width=400
-  --set water.river_depth=300 --set water.river_discharge=1e7 --set water.river_bank_width=150
-  --set sim.erosion_depth=150 --set water.splash_height=100 --set sim.duration=120)
 # jacksboro SPACING CAP: one run, its report in $out/jb_SPACING.txt; sets $took (wall s) when
 # it finished within CAP, else leaves it empty.
 jacksboro() {
@@ -29,7 +24,7 @@ jacksboro() {
   log "jacksboro river, spacing $s"
   local t0=$SECONDS
   within "$2" /usr/bin/time -f "wall %e s, max resident %M KB" \
-    ./build-gpu/strata erode "$dem" "$out/jb_$s.r32" "${river[@]}" "${size[@]}" --device cuda \
+    ./build-gpu/strata erode "$JACKSBORO_DEM" "$out/jb_$s.r32" "${JACKSBORO_RIVER[@]}" "${size[@]}" --device cuda \
     > "$out/jb_$s.txt" 2>&1
   local rc=$?
   echo "exit $rc"

@@ -401,6 +401,7 @@ class EngineImpl final : public StepEngine {
         cur_.id.Upload(s.id);
         lastDt_ = s.lastDt;
         sorted_ = false;  // the cell ranges index the constructor's order, not this one
+        indexOfIdCurrent_ = false;
     }
 
     int ActiveCount() const override { return active_; }
@@ -464,7 +465,6 @@ class EngineImpl final : public StepEngine {
         for (size_t id = 0; id < bodyById.size(); ++id)
             if (bodyById[id] >= 0) listed.push_back(uint32_t(id));
         bodyIds_ = DeviceBuffer<uint32_t>(b, listed);
-        indexOfId_ = DeviceBuffer<uint32_t>(b, size_t(n_));
         loadIndex_ = DeviceBuffer<uint32_t>(b, listed.size());
         loadBody_ = DeviceBuffer<int32_t>(b, listed.size());
         loadForce_ = DeviceBuffer<Vec4>(b, listed.size());
@@ -485,11 +485,9 @@ class EngineImpl final : public StepEngine {
                                              std::to_string(n_) + " particles");
         if (ids.empty()) return {};
         const Backend b = Exec::kBackend;
-        if (indexOfId_.size() != size_t(n_)) indexOfId_ = DeviceBuffer<uint32_t>(b, size_t(n_));
-        RunIndexOfId(ex_, n_, cur_.id.data(), indexOfId_.data());
         const DeviceBuffer<uint32_t> wanted(b, ids);
         DeviceBuffer<Vec4> out(b, ids.size());
-        RunPositionsById(ex_, int(ids.size()), wanted.data(), indexOfId_.data(), cur_.pos.data(),
+        RunPositionsById(ex_, int(ids.size()), wanted.data(), IndexOfId(), cur_.pos.data(),
                          out.data());
         return out.Download();
     }
@@ -505,11 +503,10 @@ class EngineImpl final : public StepEngine {
                                                 std::to_string(body[j]) + " out of range");
         if (ids.empty()) return;
         const Backend b = Exec::kBackend;
-        RunIndexOfId(ex_, n_, cur_.id.data(), indexOfId_.data());
         const DeviceBuffer<uint32_t> idsDevice(b, ids);
         const DeviceBuffer<int32_t> bodyDevice(b, body);
         const DeviceBuffer<Vec4> offsetDevice(b, offsets);
-        RunUpdateBodyParticles(ex_, int(ids.size()), idsDevice.data(), indexOfId_.data(),
+        RunUpdateBodyParticles(ex_, int(ids.size()), idsDevice.data(), IndexOfId(),
                                bodyDevice.data(), offsetDevice.data(), cur_.body.data(),
                                cur_.bodyOffset.data());
     }
@@ -526,8 +523,7 @@ class EngineImpl final : public StepEngine {
     std::vector<BodyLoad> BodyLoads() override {
         std::vector<BodyLoad> loads(static_cast<size_t>(bodies_));
         const int k = int(bodyIds_.size());
-        RunIndexOfId(ex_, n_, cur_.id.data(), indexOfId_.data());
-        RunGatherBodyLoads(ex_, k, bodyIds_.data(), indexOfId_.data(), cur_.body.data(),
+        RunGatherBodyLoads(ex_, k, bodyIds_.data(), IndexOfId(), cur_.body.data(),
                            bodyForce_.data(), cur_.pos.data(), loadIndex_.data(), loadBody_.data(),
                            loadForce_.data(), loadPos_.data());
         const std::vector<uint32_t> index = loadIndex_.Download();
@@ -617,6 +613,17 @@ class EngineImpl final : public StepEngine {
                       scalars_.data());
         active_ = n_ > 0 ? ex_.ReadInt(scalars_.data()) : 0;
         sorted_ = true;
+        indexOfIdCurrent_ = false;
+    }
+
+    /// By creation id: the particle's index in cell order, made once per order (the sort and a
+    /// restored state change it; the body loads, reshapes and position reads share it).
+    const uint32_t* IndexOfId() {
+        if (indexOfId_.size() != size_t(n_))
+            indexOfId_ = DeviceBuffer<uint32_t>(Exec::kBackend, size_t(n_));
+        if (!indexOfIdCurrent_) RunIndexOfId(ex_, n_, cur_.id.data(), indexOfId_.data());
+        indexOfIdCurrent_ = true;
+        return indexOfId_.data();
     }
 
     ParticleView View() {
@@ -667,7 +674,8 @@ class EngineImpl final : public StepEngine {
     std::vector<BodyPose> poses_;
     DeviceBuffer<BodyPose> posesDevice_;
     DeviceBuffer<uint32_t> bodyIds_;    ///< the body particles' creation ids, ascending
-    DeviceBuffer<uint32_t> indexOfId_;  ///< by creation id: the particle's index in cell order
+    DeviceBuffer<uint32_t> indexOfId_;  ///< by creation id: the particle's index (IndexOfId)
+    bool indexOfIdCurrent_ = false;     ///< indexOfId_ holds the present order
     DeviceBuffer<uint32_t> loadIndex_;  ///< per listed body particle: BodyLoads' compaction
     DeviceBuffer<int32_t> loadBody_;
     DeviceBuffer<Vec4> loadForce_, loadPos_;

@@ -78,12 +78,6 @@ std::vector<std::vector<double>> BodyTrackRows(const std::vector<LooseBody>& bod
     return rows;
 }
 
-std::vector<uint8_t> RockLeftById(const HostParticles& now) {
-    std::vector<uint8_t> left(now.size());
-    for (size_t id = 0; id < now.size(); ++id) left[id] = Solid(now, id);
-    return left;
-}
-
 std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& L,
                                            const std::vector<uint8_t>& rockLeft,
                                            const std::vector<int32_t>& bodyOf) {
@@ -196,7 +190,7 @@ void LooseRock::Update(bool newPieces) {
 
 void LooseRock::ReshapeBodies(const std::vector<uint8_t>& rockLeft, int32_t bodies) {
     std::vector<FluidCoupling::Cut> cuts;
-    std::vector<RigidBody> before;
+    std::vector<TrackPose> before;  // each cut body's centre and frame before it
     for (int32_t b = 0; b < bodies; ++b) {
         if (world_.retired(size_t(b))) continue;
         const std::vector<uint32_t>& ids = coupling_.particleIds(size_t(b));
@@ -204,7 +198,8 @@ void LooseRock::ReshapeBodies(const std::vector<uint8_t>& rockLeft, int32_t bodi
         for (size_t k = 0; k < ids.size(); ++k) keep[k] = rockLeft[ids[k]];
         if (std::all_of(keep.begin(), keep.end(), [](uint8_t k) { return k != 0; })) continue;
         cuts.push_back({size_t(b), std::move(keep)});
-        before.push_back(world_.body(size_t(b)));
+        const RigidBody& body = world_.body(size_t(b));
+        before.push_back({sim_.time(), body.centre, body.orientation});
     }
     if (cuts.empty()) return;
     coupling_.Reshape(cuts);

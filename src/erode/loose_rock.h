@@ -68,15 +68,13 @@ constexpr const char* kBodyTrackHeader = "body,time_s,x_m,y_m,z_m,qw,qx,qy,qz";
 
 /// The rock the loose pieces land on and lean against, as voxels of the rock lattice: every
 /// voxel below the terrain surface (sampled or not: rock out of the water's reach stays, still)
-/// but those whose particle is no rock left (`rockLeft`, by creation id) or belongs to a body
+/// but those whose particle is no rock left (`rockLeft`, by creation id, as
+/// Simulation::RockLeftById gives it) or belongs to a body
 /// (`bodyOf` >= 0).
 /// Beside the lattice and below it the VoxelGround is solid: no piece leaves the domain.
 std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& lattice,
                                            const std::vector<uint8_t>& rockLeft,
                                            const std::vector<int32_t>& bodyOf);
-/// By creation id: 1 where `now` holds rock still there (solute, not dissolved), as
-/// Simulation::RockLeftById gives it from the device.
-std::vector<uint8_t> RockLeftById(const HostParticles& now);
 
 /// Couples an erode run's Simulation to a rigid world of the rock it cuts loose. Every
 /// kLabelEvery steps in which rock dissolved, the rock's components are labelled

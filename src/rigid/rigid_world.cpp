@@ -9,6 +9,13 @@
 
 namespace strata {
 
+namespace {
+/// An upper bound of the speed of any point of the body: |v| + |omega| r.
+double FastestPointSpeed(const RigidBody& body) {
+    return body.Velocity().norm() + body.AngularVelocity().norm() * body.radius();
+}
+}  // namespace
+
 RigidWorld::RigidWorld(std::unique_ptr<ContactSurface> ground, const Eigen::Vector3d& gravity)
     : ground_(std::move(ground)), gravity_(gravity) {
     if (!ground_) throw Error("rigid world", "no ground");
@@ -43,8 +50,7 @@ void RigidWorld::Reshape(size_t b, const std::vector<uint8_t>& keep) {
 
 double RigidWorld::SubStep(const Entry& e) const {
     // No particle moves more than d / 10: the contact sees every penetration grow.
-    const double speed =
-        e.body.Velocity().norm() + e.body.AngularVelocity().norm() * e.body.radius();
+    const double speed = FastestPointSpeed(e.body);
     double h = e.stableStep;
     if (speed > 0.0) h = std::min(h, 0.1 * e.body.spacing() / speed);
     return h;
@@ -72,8 +78,7 @@ std::vector<std::vector<size_t>> RigidWorld::Islands(double dt) const {
     for (size_t b = 0; b < n; ++b) {
         if (bodies_[b].retired) continue;
         const RigidBody& body = bodies_[b].body;
-        const double speed = body.Velocity().norm() + body.AngularVelocity().norm() * body.radius();
-        reach[b] = body.radius() + 0.5 * body.spacing() + speed * dt;
+        reach[b] = body.radius() + 0.5 * body.spacing() + FastestPointSpeed(body) * dt;
     }
     for (size_t a = 0; a < n; ++a)
         for (size_t b = a + 1; b < n; ++b)

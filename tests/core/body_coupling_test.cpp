@@ -248,11 +248,11 @@ TEST(BodyCoupling, AReshapedBodyKeepsItsParticlesInPlaceAndLosesTheRest) {
     EXPECT_NEAR(world.body(0).mass(), 0.5 * mass, 1e-9 * mass);
     EXPECT_EQ(coupling.particleIds(0).size(), ids.size() / 2);
     const HostParticles after = sim.Snapshot();
-    for (size_t k = 0; k < ids.size(); ++k) {
-        const Vec4 a = before.pos[ids[k]], b = after.pos[ids[k]];
-        EXPECT_NEAR(a.x, b.x, 1e-5f);
-        EXPECT_NEAR(a.z, b.z, 1e-5f);
-    }
+    float moved = 0.0f;  // float poses: centre + R o rounds at ~1e-7 m in a 0.5 m tank
+    for (size_t k = 0; k < ids.size(); ++k)
+        moved = std::max(moved, std::sqrt(Norm2(Xyz(after.pos[ids[k]]) - Xyz(before.pos[ids[k]]))));
+    std::printf("reshape: the particles moved by at most %.2e m\n", moved);
+    EXPECT_LT(moved, 1e-6f);
     for (int k = 0; k < 10; ++k) coupling.Step();
     const HostParticles later = sim.Snapshot();
     for (size_t k = 0; k < ids.size(); ++k) {

@@ -17,12 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-HostParticles RockAt(const std::vector<Vec3>& points) {
-    HostParticles p;
-    for (const Vec3& x : points) p.Add(x, ParticleKind::Solute, 0, 1.0f);
-    return p;
-}
-
 /// A 3 x 1 x 4 lattice (d = 1, bottom at z = -1). Column 0: rock up to z = 1; column 1 up to
 /// z = 3, its particle at z = 0.5 dissolved and the one at 1.5 a body's (an overhang at 2.5
 /// above them); column 2: no rock sampled below its surface at z = 2 (rock out of the water's
@@ -35,10 +29,9 @@ TEST(LooseRock, TheGroundIsTheRockLeftWithoutTheBodies) {
     L.spacing = 1.0;
     L.zLow = -1.0;
     L.surface = {1.0f, 3.0f, 2.0f};
-    HostParticles now = RockAt({{1.5f, 0.5f, 0.5f}, {1.5f, 0.5f, 1.5f}, {1.5f, 0.5f, 2.5f}});
-    now.dissolvedAt[0] = 0.5f;
     L.voxelOfParticle = {int(L.Voxel(1, 0, 1)), int(L.Voxel(1, 0, 2)), int(L.Voxel(1, 0, 3))};
-    const auto ground = TerrainGround(L, RockLeftById(now), {-1, 0, -1});
+    // Particles 0-2 in column 1 at z = 0.5, 1.5, 2.5: rock left by id, and the body of each.
+    const auto ground = TerrainGround(L, {0, 1, 1}, {-1, 0, -1});
     EXPECT_TRUE(ground->Solid(0, 0, 1));
     EXPECT_FALSE(ground->Solid(0, 0, 2));
     EXPECT_FALSE(ground->Solid(1, 0, 1));  // dissolved

@@ -9,6 +9,7 @@
 
 #include "src/common/error.h"
 #include "src/rigid/rigid_world.h"
+#include "tests/rigid/lattice_block.h"
 
 namespace strata {
 namespace {
@@ -16,16 +17,8 @@ namespace {
 constexpr double kG = 9.81;
 constexpr double kD = 0.2;
 
-/// An n x n x n block of particles of spacing kD with its lowest corner's particle cube at
-/// `corner`.
-RigidBody Cube(int n, const Eigen::Vector3d& corner) {
-    std::vector<Eigen::Vector3d> p;
-    for (int k = 0; k < n; ++k)
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i)
-                p.push_back(corner + kD * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5));
-    return RigidBody(p, kD, 2500.0);
-}
+/// An n x n x n block of spacing kD with its lowest corner's particle cube at `corner`.
+RigidBody Cube(int n, const Eigen::Vector3d& corner) { return LatticeBlock(n, n, n, kD, corner); }
 
 TEST(BodyPairWrench, OverlappingParticlesPushApartEquallyAndOppositely) {
     RigidBody a({{0.0, 0.0, 0.0}}, kD, 2500.0);

@@ -12,23 +12,15 @@
 
 #include "src/common/error.h"
 #include "src/rigid/rigid_world.h"
+#include "tests/rigid/lattice_block.h"
 
 namespace strata {
 namespace {
 
-RigidBody Block(int nx, int ny, int nz, double d, const Eigen::Vector3d& origin) {
-    std::vector<Eigen::Vector3d> p;
-    for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i)
-                p.push_back(origin + d * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5));
-    return RigidBody(p, d, 2500.0);
-}
-
 // Symplectic Euler under constant g: v_n = v_0 + n h g and x_n = x_0 + n h v_0 + h^2 g n(n+1)/2,
 // whatever the step count; what is left is rounding.
 TEST(StepRigidBody, FreeFallIsExactToRounding) {
-    RigidBody body = Block(3, 2, 2, 0.1, Eigen::Vector3d(5, 5, 100));
+    RigidBody body = LatticeBlock(3, 2, 2, 0.1, Eigen::Vector3d(5, 5, 100));
     const Eigen::Vector3d x0 = body.centre, v0(0.3, -0.2, 1.5), g(0, 0, -9.81);
     const Eigen::Quaterniond q0 = body.orientation;
     body.SetVelocity(v0, Eigen::Vector3d::Zero());
@@ -54,7 +46,7 @@ struct SpinRecord {
 // A 6 x 4 x 2 block (principal moments in the ratio 20 : 40 : 52) spun at 5 rad/s about its
 // intermediate axis, 0.2 % off it: the spin flips over and back again and again.
 SpinRecord Spin(double dt, double duration) {
-    RigidBody body = Block(6, 4, 2, 0.1, Eigen::Vector3d(0, 0, 0));
+    RigidBody body = LatticeBlock(6, 4, 2, 0.1, Eigen::Vector3d(0, 0, 0));
     const Eigen::Vector3d omegaBody(0.01, 5.0, 0.01);
     body.angularMomentum = body.orientation * body.principalMoments().cwiseProduct(omegaBody);
     const Eigen::Vector3d L = body.angularMomentum;
@@ -110,7 +102,7 @@ struct PrecessionRecord {
 // e_3 turns about the fixed L at |L| / I_1 on a cone of constant angle (Landau & Lifshitz,
 // Mechanics, section 33).
 PrecessionRecord Precess(double dt, double duration) {
-    RigidBody body = Block(2, 2, 5, 0.1, Eigen::Vector3d(0, 0, 0));
+    RigidBody body = LatticeBlock(2, 2, 5, 0.1, Eigen::Vector3d(0, 0, 0));
     body.SetVelocity(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 4.0));
     const Eigen::Vector3d& m = body.principalMoments();
     int axis = 0;  // the moment unlike the other two
@@ -155,7 +147,7 @@ TEST(StepRigidBody, SymmetricTopPrecessesAtLOverTheTransverseMoment) {
 }
 
 TEST(ParticleForcesWrench, SumsForcesAndTorquesAboutTheCentre) {
-    RigidBody body = Block(3, 3, 2, 0.2, Eigen::Vector3d(1, 2, 3));
+    RigidBody body = LatticeBlock(3, 3, 2, 0.2, Eigen::Vector3d(1, 2, 3));
     body.orientation =
         Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ())) * body.orientation;
     std::mt19937 rng(3);
@@ -180,7 +172,7 @@ TEST(ParticleForcesWrench, SumsForcesAndTorquesAboutTheCentre) {
 
 TEST(RigidWorld, OneExternalWrenchPerBodyOrNone) {
     RigidWorld world(std::make_unique<FloorPlane>(-100.0), Eigen::Vector3d(0, 0, -9.81));
-    RigidBody body = Block(2, 2, 2, 0.1, Eigen::Vector3d::Zero());
+    RigidBody body = LatticeBlock(2, 2, 2, 0.1, Eigen::Vector3d::Zero());
     world.Add(body, DesignContact(body, 5.0, 9.81, 0.5));
     EXPECT_THROW(world.Advance(0.01, {Wrench{}, Wrench{}}), Error);
     world.Advance(0.01, {Wrench{}});
