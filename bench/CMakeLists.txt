@@ -48,3 +48,10 @@ target_include_directories(strata_cube_film_probe PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_cube_film_probe PRIVATE strata_validation strata_coupling strata_scene
   strata_core CLI11::CLI11)
 set_target_properties(strata_cube_film_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The area law's geometry (issue 13): time to a dissolved fraction against the depth a face
+# receding at one speed must reach, per shape of the rotating tank.
+add_executable(strata_recession_probe recession_probe.cpp)
+target_include_directories(strata_recession_probe PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_recession_probe PRIVATE strata_calibrate strata_core CLI11::CLI11)
+set_target_properties(strata_recession_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -68,4 +68,52 @@ DissolutionFit FitDissolutionTime(const std::vector<DissolutionSample>& samples)
     return fit;
 }
 
+double RecessionFit::Time(double activation, double depth) const {
+    return depth * std::exp(alpha * activation) / speed;
+}
+
+double RecessionFit::Activation(double time, double depth) const {
+    return std::log(time * speed / depth) / alpha;
+}
+
+double RecessionFit::SpeedAt(double activation) const {
+    return speed * std::exp(-alpha * activation);
+}
+
+RecessionFit FitRecession(const std::vector<DissolutionSample>& samples) {
+    std::set<double> energies;
+    for (const DissolutionSample& s : samples) {
+        if (!(s.time > 0.0) || !(s.depth > 0.0))
+            throw Error("calibration", "dissolution times and recession depths must be positive");
+        energies.insert(s.activation);
+    }
+    if (energies.size() < 2)
+        throw Error("calibration", "the fit needs at least two different activation energies");
+    // y = log(T / D) = alpha E0 + c: a straight line by least squares, c = -log w0.
+    const double n = double(samples.size());
+    double mx = 0, my = 0, mt = 0;
+    for (const DissolutionSample& s : samples) {
+        mx += s.activation / n;
+        my += std::log(s.time / s.depth) / n;
+        mt += std::log(s.time) / n;
+    }
+    double sxx = 0, sxy = 0;
+    for (const DissolutionSample& s : samples) {
+        sxx += (s.activation - mx) * (s.activation - mx);
+        sxy += (s.activation - mx) * (std::log(s.time / s.depth) - my);
+    }
+    RecessionFit fit;
+    fit.samples = int(samples.size());
+    fit.alpha = sxy / sxx;
+    fit.speed = std::exp(fit.alpha * mx - my);
+    double residual = 0, total = 0;
+    for (const DissolutionSample& s : samples) {
+        const double r = std::log(s.time) - std::log(fit.Time(s.activation, s.depth));
+        residual += r * r;
+        total += (std::log(s.time) - mt) * (std::log(s.time) - mt);
+    }
+    fit.r2 = total > 0 ? 1.0 - residual / total : 1.0;
+    return fit;
+}
+
 }  // namespace strata

@@ -14,6 +14,9 @@ struct DissolutionSample {
     double surface = 0.0;
     double time = 0.0;
     double timeStandardError = 0.0;  ///< of a mean over realizations (NaN for one run)
+    /// How deep (units of L) the rock's faces must recede, at one speed everywhere, to dissolve
+    /// the fraction T measures, on the rock's own lattice (RecessionCurve); 0 where unknown.
+    double depth = 0.0;
 };
 
 /// T = exp(alpha E0) / (theta S^beta), fitted by least squares on
@@ -37,5 +40,28 @@ struct DissolutionFit {
 /// Least-squares fit of Eq. 7 (beta free with two or more surfaces); throws strata::Error with
 /// fewer than two distinct E0 values or a non-positive time or surface.
 DissolutionFit FitDissolutionTime(const std::vector<DissolutionSample>& samples);
+
+/// Eq. 6's area law integrated over the whole dissolution instead of its start: every face
+/// recedes at one speed w = w0 exp(-alpha E0), so the time to a dissolved fraction is
+/// T = D exp(alpha E0) / w0 with D the recession depth to that fraction (recession_depth.h).
+/// Early on D = f V / S and this is Eq. 7 with beta = 1; by 95 % D follows the shape's
+/// thickness (a thin plate's faces meet at half its thickness), which 1 / S does not.
+struct RecessionFit {
+    double alpha = 0.0;  ///< s^2/m^2, as Eq. 7's
+    double speed = 0.0;  ///< w0: the faces' recession speed at E0 = 0, in L/s
+    double r2 = 0.0;     ///< of the fitted log T over all samples
+    int samples = 0;
+
+    /// The time to the fraction whose recession depth is `depth` (units of L).
+    double Time(double activation, double depth) const;
+    /// The inverse: E0 = ln(T w0 / D) / alpha.
+    double Activation(double time, double depth) const;
+    /// The recession speed at E0 (L/s).
+    double SpeedAt(double activation) const;
+};
+
+/// Least-squares fit of log T - log D = alpha E0 - log w0; throws strata::Error with fewer than
+/// two distinct E0 values or a non-positive time or depth.
+RecessionFit FitRecession(const std::vector<DissolutionSample>& samples);
 
 }  // namespace strata

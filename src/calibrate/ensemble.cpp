@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "src/calibrate/recession_depth.h"
 #include "src/common/error.h"
 #include "src/common/format_number.h"
 
@@ -112,8 +113,12 @@ std::vector<DissolutionSample> MeasureDissolutionTimes(
             c.resolution = resolution;
             c.backend = backend;
             c.stirring = stirring;
-            const Estimate t = SimulateEnsemble(runs, c, realizations).TimeToFraction(fraction);
-            samples.push_back({e0, UnitSurfaceArea(shape), t.mean, t.standardError});
+            const Ensemble e = SimulateEnsemble(runs, c, realizations);
+            const Estimate t = e.TimeToFraction(fraction);
+            const DissolutionRun& run = e.run(0);  // realizations share their rock
+            const double depth =
+                RecessionCurve(run.rockPos, run.soluteSpacing).DepthAt(fraction) / kRockLength;
+            samples.push_back({e0, UnitSurfaceArea(shape), t.mean, t.standardError, depth});
         }
     return samples;
 }

@@ -1,6 +1,7 @@
 // `strata calibrate`: runs the stirred tank for the given shapes and activation energies, fits
 // the paper's Eq. 7, T = exp(alpha E0) / (theta S^beta) (beta fitted when the shapes differ),
-// and inverts it for a target time.
+// and the recession law, T = D exp(alpha E0) / w0 (src/calibrate/calibration.h), and inverts
+// them for a target time.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "src/calibrate/calibration.h"
 #include "src/calibrate/ensemble.h"
+#include "src/calibrate/recession_depth.h"
 #include "src/calibrate/stirred_tank.h"
 #include "src/cli/commands.h"
 #include "src/cli/option_checks.h"
@@ -59,7 +61,9 @@ void AddCalibrateOptions(CLI::App* sub, CalibrateOptions& opts) {
                     "S / V^(2/3) of your own rock, instead of --target-shape")
         ->check(kNonNegative)
         ->excludes(shapeOpt);
-    sub->add_option("--csv", opts.csv, "Write E0, S and T of every run to this CSV file");
+    sub->add_option(
+        "--csv", opts.csv,
+        "Write E0, S, T and D (recession depth, units of L) of every run to this CSV file");
 }
 
 /// Runs every shape at every E0, printing each T as it comes (unless quiet); throws when a
@@ -88,19 +92,36 @@ std::vector<DissolutionSample> MeasureSamples(const CalibrateOptions& opts,
     return samples;
 }
 
-/// The fit, and the E0 of the target time at `targetSurface` when one is asked for.
-void PrintFit(const DissolutionFit& fit, const CalibrateOptions& opts, double targetSurface) {
-    std::cout << "fit: alpha = " << fit.alpha << " s^2/m^2, beta = " << fit.beta
+/// Both fits, and the E0 of the target time by each when one is asked for: by Eq. 7 at the
+/// target's S; by the recession law (a face receding at one speed everywhere) at the target
+/// shape's recession depth to 95 %, when the target is a shape (a user's S alone does not say
+/// how thick the rock is).
+void PrintFits(const std::vector<DissolutionSample>& samples, const CalibrateOptions& opts,
+               double targetSurface) {
+    const DissolutionFit fit = FitDissolutionTime(samples);
+    const RecessionFit recession = FitRecession(samples);
+    std::cout << "fit (Eq. 7): alpha = " << fit.alpha << " s^2/m^2, beta = " << fit.beta
               << (fit.betaFitted ? "" : " (one surface: Eq. 6's)") << ", theta = " << fit.theta
               << " 1/s, R^2 of log T = " << fit.r2 << " (" << fit.samples << " runs)\n";
-    if (opts.targetTime > 0.0) {
-        const double e0 = fit.Activation(opts.targetTime, targetSurface);
-        const auto [lo, hi] = std::minmax_element(opts.activations.begin(), opts.activations.end());
-        std::cout << "E0 = " << e0 << " m^2/s^2 for T = " << opts.targetTime
-                  << " s at S = " << targetSurface
-                  << (e0 < *lo || e0 > *hi ? " (outside the calibrated E0 range)" : "")
-                  << std::endl;
-    }
+    std::cout << "fit (recession law, T = D exp(alpha E0) / w0): alpha = " << recession.alpha
+              << " s^2/m^2, w0 = " << recession.speed * kRockLength
+              << " m/s, R^2 of log T = " << recession.r2 << "\n";
+    if (opts.targetTime <= 0.0) return;
+    const auto [lo, hi] = std::minmax_element(opts.activations.begin(), opts.activations.end());
+    const auto range = [&](double e0) {
+        return e0 < *lo || e0 > *hi ? " (outside the calibrated E0 range)" : "";
+    };
+    const double e0 = fit.Activation(opts.targetTime, targetSurface);
+    std::cout << "E0 = " << e0 << " m^2/s^2 for T = " << opts.targetTime
+              << " s at S = " << targetSurface << " by Eq. 7" << range(e0) << std::endl;
+    if (opts.surface > 0.0) return;
+    const RockShape shape = ParseRockShape(opts.targetShape);
+    const double depth =
+        RecessionCurve::OfShape(shape, opts.resolution).DepthAt(kDissolvedFraction);
+    const double e0d = recession.Activation(opts.targetTime, depth);
+    std::cout << "E0 = " << e0d << " m^2/s^2 for T = " << opts.targetTime << " s of the "
+              << RockShapeName(shape) << " (D = " << depth << " L to 95 %) by the recession law"
+              << range(e0d) << std::endl;
 }
 
 /// The command: its option refusals, the runs (and their CSV), then the fit.
@@ -120,10 +141,10 @@ void CalibrateAndFit(const CalibrateOptions& opts, bool quiet) {
     if (!opts.csv.empty()) {
         std::vector<std::vector<double>> rows;
         for (const DissolutionSample& s : samples)
-            rows.push_back({s.activation, s.surface, s.time});
-        WriteCsv(opts.csv, "E0,S,T", rows);
+            rows.push_back({s.activation, s.surface, s.time, s.depth});
+        WriteCsv(opts.csv, "E0,S,T,D", rows);
     }
-    PrintFit(FitDissolutionTime(samples), opts, targetSurface);
+    PrintFits(samples, opts, targetSurface);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include "src/calibrate/calibration.h"
 #include "src/calibrate/ensemble.h"
+#include "src/calibrate/recession_depth.h"
 #include "src/calibrate/stirred_tank.h"
 #include "src/common/csv_file.h"
 #include "src/validation/dissolution_checks.h"
@@ -102,6 +103,11 @@ DissolutionFit WriteFits(std::ostream& t, const Sweep& sw,
     t << "  fit of log T = c + alpha E0 - beta log S: alpha = " << fit.alpha
       << " s^2/m^2, beta = " << fit.beta << " (Eq. 6: 1), theta = " << fit.theta
       << " 1/s; R^2 of log T = " << fit.r2 << "\n";
+    const RecessionFit recession = FitRecession(samples);
+    t << "  recession law, T = D exp(alpha E0) / w0 with D the depth to "
+      << 100 * kDissolvedFraction << " % (sphere / cube / spiky: " << samples[0].depth << " / "
+      << samples[n].depth << " / " << samples[2 * n].depth << " L): alpha = " << recession.alpha
+      << " s^2/m^2, w0 = " << recession.speed << " L/s, R^2 of log T = " << recession.r2 << "\n";
     t << "  T_sphere > T_cube > T_spiky, each step beyond its standard error, at " << ordered
       << " of " << n << " E0 values (" << OrderedSteps(samples, n) << " of " << 2 * n
       << " steps)\n";
@@ -176,17 +182,27 @@ ValidationResult RunShapes(const ValidationOptions& options) {
 }
 
 namespace {
-/// Eq. 7 fitted on the sweep's three shapes at the time to `fraction` dissolved, inverted for
-/// the E0 that should make the plate dissolve in the sweep's geometric-mean time (the centre of
-/// the calibrated range), and the plate simulated at that E0.
+/// The sweep's three shapes at the time to `fraction` dissolved, fitted by Eq. 7 and by the
+/// recession law; each fit inverted for the E0 that should make the plate dissolve in the
+/// sweep's geometric-mean time (the centre of the calibrated range), and the plate simulated at
+/// that E0.
 struct PlatePrediction {
     std::vector<DissolutionSample> samples;
     DissolutionFit fit;
+    RecessionFit recession;
     double target = 0.0;  ///< s
-    float e0 = 0.0f;      ///< m^2/s^2
-    std::optional<Ensemble> plate;
-    Estimate simulated;
-    double err = 1.0;  ///< |simulated - target| / target; 1 where the sweep did not finish
+    double depth = 0.0;   ///< the plate's recession depth to `fraction` (units of L)
+    /// By Eq. 7 (1 / S^beta) and by the recession law (D): E0, the plate's time at it and the
+    /// relative error (1 where the sweep did not finish).
+    struct Outcome {
+        float e0 = 0.0f;
+        std::optional<Ensemble> plate;
+        Estimate simulated;
+        double err = 1.0;
+    } bySurface, byDepth;
+    /// The error of a prediction blind to the shape (the sweep's mean depth for the plate's):
+    /// large when the held-out shape tests the geometry.
+    double shapeBlindErr = 0.0;
 };
 
 PlatePrediction PredictPlate(const ValidationOptions& options, int res, int k, double fraction) {
@@ -199,23 +215,67 @@ PlatePrediction PredictPlate(const ValidationOptions& options, int res, int k, d
         meanLog += std::log(s.time) / double(p.samples.size());
     if (!std::isfinite(meanLog)) return p;
     p.fit = FitDissolutionTime(p.samples);
+    p.recession = FitRecession(p.samples);
     p.target = std::exp(meanLog);
-    p.e0 = float(p.fit.Activation(p.target, UnitSurfaceArea(RockShape::Plate)));
-    p.plate = SimulateEnsemble(
-        ShapeRunsOf(options),
-        {RockShape::Plate, p.e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
-    p.simulated = p.plate->TimeToFraction(fraction);
-    const double err = std::fabs(p.simulated.mean - p.target) / p.target;
-    p.err = std::isfinite(err) ? err : 1.0;
+    // The plate's rock is the tank's: the fluid cells of the shape at this resolution.
+    p.depth = RecessionCurve::OfShape(RockShape::Plate, res).DepthAt(fraction);
+    const auto simulate = [&](float e0) {
+        PlatePrediction::Outcome o;
+        o.e0 = e0;
+        o.plate = SimulateEnsemble(
+            ShapeRunsOf(options),
+            {RockShape::Plate, e0, res, 1, 1.0f, options.backend, 0, kShapeSweepStirring}, k);
+        o.simulated = o.plate->TimeToFraction(fraction);
+        const double err = std::fabs(o.simulated.mean - p.target) / p.target;
+        o.err = std::isfinite(err) ? err : 1.0;
+        return o;
+    };
+    p.bySurface = simulate(float(p.fit.Activation(p.target, UnitSurfaceArea(RockShape::Plate))));
+    p.byDepth = simulate(float(p.recession.Activation(p.target, p.depth)));
+    // What a fit blind to the shape predicts at the plate's E0: the sweep's mean depth.
+    double meanLogDepth = 0.0;
+    for (const DissolutionSample& s : p.samples)
+        meanLogDepth += std::log(s.depth) / double(p.samples.size());
+    const double blind = p.recession.Time(p.byDepth.e0, std::exp(meanLogDepth));
+    p.shapeBlindErr = std::fabs(p.byDepth.simulated.mean - blind) / p.byDepth.simulated.mean;
     return p;
+}
+
+/// One prediction's line: E0, the plate's simulated time and its error.
+void WriteOutcome(std::ostream& t, const char* by, const PlatePrediction& p,
+                  const PlatePrediction::Outcome& o) {
+    t << "    " << by << ": E0 = " << o.e0 << " m^2/s^2, simulated T = " << o.simulated.Format()
+      << " s, rel_error = " << o.err;
+    if (std::isfinite(o.simulated.standardError))
+        t << " +- " << o.simulated.standardError / p.target;
+    t << "\n";
+}
+
+/// Both fits of one fraction and what each predicted for the plate.
+void WritePrediction(std::ostream& t, double fraction, const PlatePrediction& p) {
+    t << "  T = time to " << 100 * fraction << " % dissolved; the plate's target T = " << p.target
+      << " s (the sweep's geometric mean)\n";
+    t << "    Eq. 7: alpha = " << p.fit.alpha << " s^2/m^2, beta = " << p.fit.beta
+      << ", theta = " << p.fit.theta << " 1/s, R^2 of log T = " << p.fit.r2 << "\n";
+    t << "    recession law: alpha = " << p.recession.alpha
+      << " s^2/m^2, w0 = " << p.recession.speed << " L/s, R^2 of log T = " << p.recession.r2
+      << "; sweep depths D = " << p.samples[0].depth << " / "
+      << p.samples[SweepActivations().size()].depth << " / "
+      << p.samples[2 * SweepActivations().size()].depth
+      << " L (sphere / cube / spiky), the plate's " << p.depth << " L\n";
+    WriteOutcome(t, "by Eq. 7, S = 8.19", p, p.bySurface);
+    WriteOutcome(t, "by the recession law", p, p.byDepth);
+    t << "    blind to the shape (the sweep's mean depth): rel_error = " << p.shapeBlindErr << "\n";
 }
 }  // namespace
 
-// `calibrate`: Eq. 7 fitted on the sweep's three shapes, then inverted for the E0 that should
-// make a shape not in the fit dissolve in a target time: the centre of the calibrated range. The
-// held-out shape is a thin plate (side 5x its thickness, lying flat), S = 8.19: 1.3x the
-// sweep's mean surface, so a fit in which T does not follow S mispredicts it. It is simulated
-// at that E0 and its time compared.
+// `calibrate`: the sweep's three shapes fitted, the fit inverted for the E0 that should make a
+// shape not in the fit dissolve in a target time (the centre of the calibrated range), that shape
+// simulated at that E0 and its time compared. The held-out shape is a thin plate (side 5x its
+// thickness, lying flat): S = 8.19, 1.3x the sweep's mean surface, and half as deep a recession
+// to 95 % dissolved as the cube's, so a fit in which T does not follow the geometry mispredicts
+// it. Two fits: Eq. 7 (T ~ 1 / S^beta) and the recession law (T ~ D, recession_depth.h), which
+// is what an area law gives at 95 %; the verdict is the recession law's at T95.
 ValidationResult RunCalibrate(const ValidationOptions& options) {
     const int res = SceneResolution(options, "calibrate");
     const int k = SceneRealizations(options, "calibrate");
@@ -224,41 +284,30 @@ ValidationResult RunCalibrate(const ValidationOptions& options) {
     r.name = "calibrate";
     r.metric = "rel_error";
     r.target = "<=0.15";
-    if (!p.plate) {
+    if (!p.byDepth.plate) {
         r.table = "calibrate: a rock of the sweep did not dissolve within the run\n";
         return r;
     }
     std::ostringstream t;
     t.precision(4);
-    t << "calibrate: Eq. 7 fitted on sphere, cube and spiky cube (" << p.samples.size()
-      << " cases x " << k << " realizations, L/d = " << res << "), device "
-      << DeviceDescription(options.backend) << "\n";
-    t << "  fit: alpha = " << p.fit.alpha << " s^2/m^2, beta = " << p.fit.beta
-      << ", theta = " << p.fit.theta << " 1/s, R^2 of log T = " << p.fit.r2 << "\n";
-    t << "  held-out plate: S = " << UnitSurfaceArea(RockShape::Plate)
-      << ", target T = " << p.target << " s -> E0 = ln(T theta S^beta) / alpha = " << p.e0
-      << " m^2/s^2\n";
-    t << "  simulated T = " << p.simulated.Format() << " s, rel_error = " << p.err;
-    if (std::isfinite(p.simulated.standardError))
-        t << " +- " << p.simulated.standardError / p.target;
-    t << "\n";
-    t << "  plate: " << p.plate->run(0).Describe() << "\n";
-    // The same at kEarlyFraction, where an exact area law predicts the plate (T S / f agrees
-    // across the four shapes within 2.5 %; at 95 % it cannot: the plate's T S is 32 % below the
-    // sphere's, see kEarlyFraction).
+    t << "calibrate: sphere, cube and spiky cube (" << p.samples.size() << " cases x " << k
+      << " realizations, L/d = " << res << "), device " << DeviceDescription(options.backend)
+      << "; held-out plate\n";
+    WritePrediction(t, kDissolvedFraction, p);
+    t << "    plate: " << p.byDepth.plate->run(0).Describe() << "\n";
+    // The same at kEarlyFraction, where D = f V / S and both fits are area laws.
     const PlatePrediction early = PredictPlate(options, res, k, kEarlyFraction);
-    t << "  at " << 100 * kEarlyFraction
-      << " % dissolved (the area-law regime): beta = " << early.fit.beta
-      << ", target T = " << early.target << " s -> E0 = " << early.e0
-      << " m^2/s^2, simulated T = " << early.simulated.Format() << " s, rel_error = " << early.err
-      << "\n";
+    if (early.byDepth.plate) WritePrediction(t, kEarlyFraction, early);
     r.table = t.str();
-    r.figures = {{"rel_error_early", early.err}};
-    r.value = p.err;
-    r.pass = p.err <= 0.15;
+    r.figures = {{"rel_error_eq7", p.bySurface.err},
+                 {"rel_error_shape_blind", p.shapeBlindErr},
+                 {"rel_error_early", early.byDepth.err},
+                 {"rel_error_early_eq7", early.bySurface.err}};
+    r.value = p.byDepth.err;
+    r.pass = p.byDepth.err <= 0.15;
     if (!options.csvPath.empty()) {
         WriteCsv(options.csvPath, "t,mean_dissolved_fraction,standard_error",
-                 p.plate->FractionSeries(101));
+                 p.byDepth.plate->FractionSeries(101));
     }
     return r;
 }

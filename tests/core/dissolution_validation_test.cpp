@@ -67,10 +67,10 @@ ShapeRuns& TankRuns() {
 // shapes and calibrate in the isotropic rotating tank): shapes R^2 = 0.999 and the order
 // T_sphere > T_cube > T_spiky at all 4 E0 (at E0 = 0.2 by 0.3 %: cube 0.949 s, spiky 0.946 s;
 // the filter summed particle by particle ties there, 7 of 8 steps), beta = 0.16 (Eq. 6: 1);
-// calibrate's held-out plate 58.6 % (target 15 %); sampling 1.9 % +- 0.2 % (target 3.4 %);
-// resolution 8 against 4 5.9 % +- 0.5 % (target 10 %); timestep 0.04 % +- 0.16 % (3 %). The
-// targets not met stay in the scenes (`strata validate` prints FAIL); the tests named
-// RegressionGuard hold the values measured, so a regression fails.
+// calibrate's held-out plate 8.7 % by the recession law (58.6 % by Eq. 7; target 15 %);
+// sampling 1.9 % +- 0.2 % (target 3.4 %); resolution 8 against 4 5.9 % +- 0.5 % (target 10 %);
+// timestep 0.04 % +- 0.16 % (3 %). The targets not met stay in the scenes (`strata validate` prints
+// FAIL); the tests named RegressionGuard hold the values measured, so a regression fails.
 TEST(DissolutionValidation, ShapesFitEq7AndOrder) {
     const ValidationResult r = RunValidationAtCiSize("shapes", &TankRuns());
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
@@ -78,10 +78,15 @@ TEST(DissolutionValidation, ShapesFitEq7AndOrder) {
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();       // and the order at every E0
 }
 
-TEST(DissolutionValidation, CalibrationHeldOutPlateRegressionGuard) {
+// The target itself (15 %), by the recession law: measured 8.7 % at CI size (one realization;
+// 7.7 % +- 0.8 % over 3). The plate tests the geometry: a prediction blind to the shape misses
+// it by far more than the target, and Eq. 7's 1 / S^beta by 59 %.
+TEST(DissolutionValidation, CalibrationPredictsAHeldOutPlate) {
     const ValidationResult r = RunValidationAtCiSize("calibrate", &TankRuns());
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
-    EXPECT_LE(r.value, 0.60) << r.table << r.Verdict();
+    EXPECT_LE(r.value, 0.15) << r.table << r.Verdict();
+    EXPECT_TRUE(r.pass) << r.table << r.Verdict();
+    EXPECT_GT(r.Figure("rel_error_shape_blind"), 0.15) << r.table;
 }
 
 // The target itself (the paper's 3.4 %): measured 1.9 % +- 0.2 % at CI size with the tank's
