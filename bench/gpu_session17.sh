@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# One device call (session 17): build (core-only + CUDA), the GPU tests (the rigid-body CUDA
-# paths that had not run on a GPU: RockLeftById, PositionsById, UpdateBodyParticles), then
-# `calibrate` with the recession law at L/d 16 (issue 13), arch-collapse at 0.3 m on CUDA
-# (issue 16). Each stage is capped so the call fits STRATA_GPU_DEADLINE (default 560 s); the
-# reports are kept under $OUT. The Jacksboro river is bench/gpu_session16.sh's (a second call
-# on the warm machine reuses build-gpu).
+# Device calls of session 17: build (core-only + CUDA), then the stages named in STRATA_STAGES
+# (default "tests jacksboro calibrate"), each capped so the call fits STRATA_GPU_DEADLINE
+# (default 560 s), reports kept under $OUT:
+#   tests      the GPU tests (the rigid-body CUDA paths RockLeftById, PositionsById and
+#              UpdateBodyParticles had not run on a GPU)
+#   jacksboro  issue 15's Jacksboro river at STRATA_JB_SPACING (default 20 m)
+#   calibrate  `calibrate` by the recession law at L/d STRATA_CAL_RES (default 16; issue 13)
+#   arch       arch-collapse at STRATA_ARCH_SPACINGS (default 0.3 and 0.2 m) on CUDA (issue 16)
 set -uo pipefail
 deadline=${STRATA_GPU_DEADLINE:-560}
 source "$(dirname "$0")/gpu_build.sh"
@@ -12,16 +14,34 @@ out=${OUT:-/tmp/strata-out}
 mkdir -p "$out"
 build_core_gpu "$out/logs" strata strata_core_tests
 S=./build-gpu/strata
-log gpu tests
-within 120 env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests \
-  --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*:SurfaceModel.*:BodyCoupling.*' \
-  > "$out/gpu_tests.txt" 2>&1
-grep -E "FAILED|PASSED|SKIPPED \]" "$out/gpu_tests.txt" | tail -20
-log "calibrate, L/d ${STRATA_CAL_RES:-16}"
-within 200 $S validate calibrate --device cuda --resolution "${STRATA_CAL_RES:-16}" \
-  > "$out/calibrate.txt" 2>&1
-tail -16 "$out/calibrate.txt"
-log "arch-collapse 0.3 m"
-cuda_erode 100 "$out/ac" --preset arch-collapse > "$out/arch_collapse.txt" 2>&1
-summary < "$out/arch_collapse.txt" | tail -30
+for stage in ${STRATA_STAGES:-tests jacksboro calibrate}; do
+  case $stage in
+    tests)
+      log gpu tests
+      within 120 env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests \
+        --gtest_filter='*Determinism*:Neigh*:*Cuda*:*Gpu*:SurfaceModel.*:BodyCoupling.*' \
+        > "$out/gpu_tests.txt" 2>&1
+      grep -E "FAILED|PASSED|SKIPPED \]" "$out/gpu_tests.txt" | tail -20 ;;
+    jacksboro)
+      s=${STRATA_JB_SPACING:-20}
+      log "jacksboro river, spacing $s m"
+      within "${STRATA_JB_CAP:-300}" /usr/bin/time -f "wall %e s, max resident %M KB" \
+        $S erode "$JACKSBORO_DEM" "$out/jb_$s.r32" "${JACKSBORO_RIVER[@]}" \
+        --set sim.spacing="$s" --device cuda > "$out/jb_$s.txt" 2>&1
+      echo "exit $?"
+      grep -vE "^wrote" "$out/jb_$s.txt" | tail -30 ;;
+    calibrate)
+      log "calibrate, L/d ${STRATA_CAL_RES:-16}"
+      within 200 $S validate calibrate --device cuda --resolution "${STRATA_CAL_RES:-16}" \
+        > "$out/calibrate.txt" 2>&1
+      tail -16 "$out/calibrate.txt" ;;
+    arch)
+      for a in ${STRATA_ARCH_SPACINGS:-0.3 0.2}; do
+        log "arch-collapse $a m"
+        cuda_erode 120 "$out/ac_$a" --preset arch-collapse --set sim.spacing="$a" \
+          > "$out/arch_collapse_$a.txt" 2>&1
+        summary < "$out/arch_collapse_$a.txt" | tail -8
+      done ;;
+  esac
+done
 log done

@@ -260,13 +260,16 @@ void ExportErode(ErodeSummary& summary, const ErodeOptions& o, const ErodePaths&
     }
     if (!p.masksDir.empty()) {
         fs::create_directories(p.masksDir);
-        auto mask = [&](const std::vector<float>& perColumn, float outside,
-                        const std::string& name) {
+        auto write = [&](const std::vector<float>& onInputGrid, const std::string& name) {
             const std::string path = (fs::path(p.masksDir) / (name + io.MaskExtension())).string();
-            io.WriteMask(terrain, ToInputGrid(terrain, e, perColumn, outside), path, shares.Next());
+            io.WriteMask(terrain, onInputGrid, path, shares.Next());
             summary.written.push_back(path);
         };
-        mask(e.surfaceLowering, 0.0f, "erosion_depth");
+        auto mask = [&](const std::vector<float>& perColumn, float outside,
+                        const std::string& name) {
+            write(ToInputGrid(terrain, e, perColumn, outside), name);
+        };
+        write(ErosionDepth(terrain, eroded), "erosion_depth");
         mask(e.dissolvedThickness, 0.0f, "dissolved_thickness");
         mask(e.exposedLayer, -1.0f, "exposed_layer");
         for (size_t l = 0; l + 1 < e.dissolvedPerLayer.size(); ++l)

@@ -67,6 +67,7 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
     e.surfaceLowering.assign(columns, 0.0f);
     e.dissolvedThickness.assign(columns, 0.0f);
     e.exposedLayer.assign(columns, NAN);
+    e.latticeSurface.assign(L.surface.begin(), L.surface.begin() + long(columns));
     e.dissolvedPerLayer.assign(size_t(strata.count()), std::vector<float>(columns, 0.0f));
     // The solid grid gets one empty voxel of padding on every side (the topology needs the
     // outside air to be one connected region).
@@ -135,12 +136,57 @@ std::vector<float> ToInputGrid(const Heightfield& input, const ErodedSurface& e,
     return out;
 }
 
+namespace {
+/// The lattice column that stands for the input cell at (x, y) with height z: of the (up to)
+/// four columns whose centres are nearest, the one whose height is nearest z, the cell's own
+/// column on a tie. At a cliff a cell can lie metres above or below its own column's centre
+/// (0.25 m cells on a 0.3 m lattice), and a column at the cell's height holds its rock.
+/// -1 off the lattice.
+long ColumnFor(const ErodedSurface& e, double x, double y, float z) {
+    const int i = int(std::floor(x / e.spacing)), j = int(std::floor(y / e.spacing));
+    if (i < 0 || j < 0 || i >= e.nx || j >= e.ny) return -1;
+    long best = long(j) * e.nx + i;
+    float gap = std::fabs(e.latticeSurface[size_t(best)] - z);
+    const int i2 = x - (i + 0.5) * e.spacing < 0 ? i - 1 : i + 1;
+    const int j2 = y - (j + 0.5) * e.spacing < 0 ? j - 1 : j + 1;
+    for (int b : {j, j2})
+        for (int a : {i, i2}) {
+            if (a < 0 || b < 0 || a >= e.nx || b >= e.ny) continue;
+            const long c = long(b) * e.nx + a;
+            const float g = std::fabs(e.latticeSurface[size_t(c)] - z);
+            if (g < gap) best = c, gap = g;
+        }
+    return best;
+}
+}  // namespace
+
 Heightfield ErodedHeightfield(const Heightfield& input, const ErodedSurface& e) {
     Heightfield out = input;
-    const std::vector<float> lowering = ToInputGrid(input, e, e.surfaceLowering, 0.0f);
-    for (size_t c = 0; c < out.CellCount(); ++c)
-        if (out.valid[c] && lowering[c] != 0.0f) out.z[c] = input.z[c] - lowering[c];
+    const float half = float(0.5 * e.spacing);
+    for (int row = 0; row < input.height; ++row)
+        for (int col = 0; col < input.width; ++col) {
+            const size_t c = input.Index(col, row);
+            if (!input.valid[c]) continue;
+            const long k = ColumnFor(e, col * input.cellSizeX,
+                                     (input.height - 1 - row) * input.cellSizeY, input.z[c]);
+            if (k < 0) continue;
+            const float lowering = e.surfaceLowering[size_t(k)],
+                        column = e.latticeSurface[size_t(k)];
+            if (lowering == 0.0f || lowering != lowering) continue;
+            const float top = column - lowering;  // the column's new top
+            if (lowering < 0.0f)  // a piece at rest: its top, with the cell's detail
+                out.z[c] = top + std::clamp(input.z[c] - column, -half, half);
+            else  // eroded: the cell goes down with its column, not below its new top
+                out.z[c] = std::min(input.z[c], std::max(input.z[c] - lowering, top - half));
+        }
     return out;
+}
+
+std::vector<float> ErosionDepth(const Heightfield& input, const Heightfield& eroded) {
+    std::vector<float> depth(input.CellCount(), 0.0f);
+    for (size_t c = 0; c < depth.size(); ++c)
+        if (input.valid[c]) depth[c] = input.z[c] - eroded.z[c];
+    return depth;
 }
 
 }  // namespace strata

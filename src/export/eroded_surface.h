@@ -28,6 +28,7 @@ struct ErodedSurface {
     std::vector<float> surfaceLowering;
     std::vector<float> dissolvedThickness;  ///< m of rock dissolved in the column (undercuts too)
     std::vector<float> exposedLayer;        ///< layer id at the new surface (NaN: no terrain)
+    std::vector<float> latticeSurface;      ///< m, the terrain height the column was built at
     std::vector<std::vector<float>> dissolvedPerLayer;  ///< per layer: m dissolved per column
     std::vector<LayerTally> layers;
     OccupancyGrid solid;  ///< the eroded solid, from the lowest sampled rock to the terrain top
@@ -42,10 +43,19 @@ struct ErodedSurface {
 /// that moved (a loose piece, more than a quarter spacing from its lattice point) lies now.
 ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles& final);
 
-/// The eroded heightmap on the input's own grid: original height minus the surface lowering,
-/// interpolated from the rock lattice (a loose piece resting on it raises it); cells with no
-/// change keep their original bits.
+/// The eroded heightmap on the input's own grid. An input cell can lie metres above or below
+/// the centre of the lattice column it falls in (at a cliff), so each cell follows the one of
+/// its four nearest columns whose height is nearest its own, and: under a loose piece at rest
+/// a cell takes the piece's top plus at most half a spacing of its own offset from the column
+/// (carrying the whole offset put cells beside the fallen arch of arch-collapse 1.3 m above the
+/// terrain's top); where rock dissolved a cell goes down with its column but not more than half
+/// a spacing below the column's new top (it went below the non-erodible bedrock) and never up.
+/// Cells with no change keep their original bits.
 Heightfield ErodedHeightfield(const Heightfield& input, const ErodedSurface& e);
+
+/// How far each cell of the input's grid went down from `input` to `eroded` (m; negative under a
+/// piece at rest, 0 where unchanged): the erosion_depth mask.
+std::vector<float> ErosionDepth(const Heightfield& input, const Heightfield& eroded);
 
 /// A per-column lattice quantity carried to the input's grid (nearest column), NaN-free:
 /// cells off the lattice or invalid get `fill`.
