@@ -197,7 +197,7 @@ SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& conf
     if (loose) {
         out.bodies = loose->Bodies(out.final);
         out.bodySeconds = loose->bodySeconds();
-        out.labelSeconds = loose->labelSeconds();
+        out.labelCost = loose->labelCost();
     }
     return out;
 }
@@ -209,7 +209,7 @@ void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
     summary.detached = DescribeDetachedRock(run.rock, scene.lattice.spacing, run.bodiesOff);
     summary.bodies = run.bodies;
     summary.bodySeconds = run.bodySeconds;
-    summary.labelSeconds = run.labelSeconds;
+    summary.labelCost = run.labelCost;
     if (scene.sim.forces.openRiver.enabled)
         summary.river = MeasureRiverBalance(run.final, scene.counts.fluid, scene.counts.reserve,
                                             scene.sim.sph.spacing);
@@ -370,8 +370,11 @@ std::string ErodeSummary::Text() const {
     s << "detached rock: " << detached.Summary() << "\n";
     if (!bodies.empty())
         s << LooseBodiesText(bodies, steps.time) << "  their cost: " << bodySeconds
-          << " s wall for their motion and coupling, " << labelSeconds
-          << " s for labelling the rock and the ground\n";
+          << " s wall for their motion and coupling, " << labelCost.Total()
+          << " s for labelling the rock and the ground (" << labelCost.labellings
+          << " labellings: the components " << labelCost.components
+          << " s, the rock left, the ground and the bodies' reshapes " << labelCost.update
+          << " s, new pieces " << labelCost.pieces << " s)\n";
     for (const std::string& w : written) s << "wrote " << w << "\n";
     return s.str();
 }

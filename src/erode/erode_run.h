@@ -62,7 +62,7 @@ struct ErodeSummary {
     DetachedRock detached;             ///< rock cut loose by the erosion, as it ended
     std::vector<LooseBody> bodies;     ///< the loose pieces that moved (sim.rigid_bodies)
     double bodySeconds = 0.0;          ///< wall s of the bodies' motion and coupling
-    double labelSeconds = 0.0;         ///< wall s of labelling the rock as it dissolved
+    LabelCost labelCost;               ///< wall s of labelling the rock as it dissolved
     RiverReport river;                 ///< water.fill = river: the volume balance
     std::vector<std::string> written;  ///< every file written
     std::string Text() const;          ///< the run summary (also written beside the outputs)
@@ -88,7 +88,8 @@ struct SimulationOutcome {
     /// Why loose rock stayed where it came loose (empty: it moved, or none came loose).
     std::string bodiesOff;
     /// Wall seconds of the bodies' motion and coupling, and of labelling the rock (LooseRock).
-    double bodySeconds = 0.0, labelSeconds = 0.0;
+    double bodySeconds = 0.0;
+    LabelCost labelCost;
 };
 
 // The job's stages, in order (RunErode calls them; tests may call any).

@@ -14,6 +14,10 @@ namespace strata {
 namespace {
 Eigen::Vector3d At(const Vec4& p) { return {p.x, p.y, p.z}; }
 
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 /// Rock that is still there: solid, not dissolved.
 bool Solid(const HostParticles& p, size_t id) {
     return KindOf(p.pos[id]) == int(ParticleKind::Solute) && p.dissolvedAt[id] < 0.0f;
@@ -118,16 +122,17 @@ void LooseRock::Step(double timeLimit) {
     if (sim_.stats().steps % kLabelEvery != 0 || !sim_.RockDissolvedSinceLabel()) return;
     const auto start = std::chrono::steady_clock::now();
     const RockComponentCounts counts = sim_.LabelRock();
+    labelCost_.components += SecondsSince(start);
+    ++labelCost_.labellings;
     // A piece comes loose only where the bodies grew in number (a body dissolving in two also
     // adds one: then nothing is new); the ground changes whenever rock dissolved.
     const bool more = counts.bodies > bodyLabels_;
     bodyLabels_ = counts.bodies;
     if (more || world_.size() > 0) Update(more);
-    labelSeconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void LooseRock::Update(bool newPieces) {
+    const auto start = std::chrono::steady_clock::now();
     // Which rock is left, one byte per particle: a snapshot of the whole state every labelling
     // cost a river at 20 m (1.6 M particles) more than its GPU steps.
     const std::vector<uint8_t> left = sim_.RockLeftById();
@@ -146,7 +151,9 @@ void LooseRock::Update(bool newPieces) {
     }
     UpdateGround(left);
     ReshapeBodies(left, int32_t(world_.size()));
+    labelCost_.update += SecondsSince(start);
     if (pieces.empty()) return;
+    const auto piecesStart = std::chrono::steady_clock::now();
     const RockLattice& L = scene_.lattice;
     double lowest = INFINITY;  // the lowest ground any piece could fall to
     for (int j = 0; j < L.ny; ++j)
@@ -186,6 +193,7 @@ void LooseRock::Update(bool newPieces) {
         newIds.push_back(ids);
     }
     coupling_.Attach(newIds);
+    labelCost_.pieces += SecondsSince(piecesStart);
 }
 
 void LooseRock::ReshapeBodies(const std::vector<uint8_t>& rockLeft, int32_t bodies) {

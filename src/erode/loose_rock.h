@@ -83,6 +83,15 @@ std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& lattice,
 /// on TerrainGround, which is brought up to date at every such labelling while bodies exist. A
 /// body keeps the particles it came loose with and keeps dissolving; a body that dissolves in
 /// two stays one body.
+/// Wall seconds of the labelling passes, by part (the run summary prints them).
+struct LabelCost {
+    int labellings = 0;
+    double components = 0.0;  ///< the rock's components (on the run's device)
+    double update = 0.0;      ///< which rock is left, the ground cleared, the bodies reshaped
+    double pieces = 0.0;      ///< new pieces made bodies and attached to the water
+    double Total() const { return components + update + pieces; }
+};
+
 class LooseRock {
   public:
     static constexpr int kLabelEvery = 10;
@@ -96,7 +105,7 @@ class LooseRock {
     /// Wall-clock seconds the bodies cost: their motion and coupling, and the labelling of the
     /// rock with the ground's updates.
     double bodySeconds() const { return coupling_.bodySeconds(); }
-    double labelSeconds() const { return labelSeconds_; }
+    const LabelCost& labelCost() const { return labelCost_; }
 
   private:
     /// New pieces into bodies (`rock` just labelled), and the ground as it is now.
@@ -126,7 +135,7 @@ class LooseRock {
     std::vector<std::vector<TrackPose>> tracks_;  ///< per body: its path so far
     double nextSample_ = 0.0;                     ///< when the paths are sampled next (s)
     int bodyLabels_ = 0;                          ///< bodies the last labelling found
-    double labelSeconds_ = 0.0;
+    LabelCost labelCost_;
 };
 
 }  // namespace strata

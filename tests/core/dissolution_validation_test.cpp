@@ -107,9 +107,8 @@ TEST(DissolutionValidation, WholeResolutionPreviewConverges) {
     EXPECT_TRUE(r.pass) << r.table << r.Verdict();
 }
 
-// The change of the mean T95 under dt/2 must not be significantly above the 3 % target: the
-// standard error of a difference of 4-run means is itself about 3 % here (8 runs, the scene's
-// default: 4.3 % +- 3.0 %), so a 3 % target cannot be resolved by fewer runs.
+// The change of the mean T95 under dt/2 must not be significantly above the 3 % target (CI:
+// 4 runs each, 0.04 % +- 0.16 %; the scene's default of 8: 0.18 % +- 0.12 %, session 17).
 TEST(DissolutionValidation, TimeStepIndependence) {
     const ValidationResult r = RunValidationAtCiSize("timestep", &TankRuns());
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
