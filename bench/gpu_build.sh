@@ -14,6 +14,15 @@ build_core_gpu() {
   echo "build ok (t = ${SECONDS} s)"
 }
 
+# start_gpu_call TARGET...: the common start of a device script: $deadline (STRATA_GPU_DEADLINE,
+# default 560 s), $out ($OUT, where the reports go; /tmp/strata-out without one) and the build.
+start_gpu_call() {
+  deadline=${STRATA_GPU_DEADLINE:-560}
+  out=${OUT:-/tmp/strata-out}
+  mkdir -p "$out"
+  build_core_gpu "$out/logs" "$@"
+}
+
 # log WHAT: a stage header with the seconds since the script started.
 log() { echo "== $* (t = ${SECONDS} s)"; }
 # within N CMD...: runs CMD for at most N seconds, and never past $deadline (seconds; default

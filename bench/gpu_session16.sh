@@ -4,11 +4,8 @@
 # run's whole report kept under $OUT (a run cut by its cap still leaves what it printed); with
 # STRATA_JB_FINER (spacings, coarse to fine) also the finest of them predicted to fit the rest.
 set -uo pipefail
-deadline=${STRATA_GPU_DEADLINE:-560}
 source "$(dirname "$0")/gpu_build.sh"
-out=${OUT:-/tmp/strata-out}
-mkdir -p "$out"
-build_core_gpu "$out/logs" strata strata_core_tests
+start_gpu_call strata strata_core_tests
 if [[ ${STRATA_SKIP_TESTS:-0} != 1 ]]; then
   log gpu tests
   within 120 env STRATA_CUDA_SYNC=1 ./build-gpu/tests/core/strata_core_tests \

@@ -8,11 +8,8 @@
 #   calibrate  `calibrate` by the recession law at L/d STRATA_CAL_RES (default 16; issue 13)
 #   arch       arch-collapse at STRATA_ARCH_SPACINGS (default 0.3 and 0.2 m) on CUDA (issue 16)
 set -uo pipefail
-deadline=${STRATA_GPU_DEADLINE:-560}
 source "$(dirname "$0")/gpu_build.sh"
-out=${OUT:-/tmp/strata-out}
-mkdir -p "$out"
-build_core_gpu "$out/logs" strata strata_core_tests
+start_gpu_call strata strata_core_tests
 S=./build-gpu/strata
 for stage in ${STRATA_STAGES:-tests jacksboro calibrate}; do
   case $stage in
