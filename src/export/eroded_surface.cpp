@@ -67,7 +67,7 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
     e.surfaceLowering.assign(columns, 0.0f);
     e.dissolvedThickness.assign(columns, 0.0f);
     e.exposedLayer.assign(columns, NAN);
-    e.latticeSurface.assign(L.surface.begin(), L.surface.begin() + long(columns));
+    e.latticeSurface.assign(columns, NAN);  // NaN where closed: never a cell's stand-in
     e.dissolvedPerLayer.assign(size_t(strata.count()), std::vector<float>(columns, 0.0f));
     // The solid grid gets one empty voxel of padding on every side (the topology needs the
     // outside air to be one connected region).
@@ -85,6 +85,7 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
             const size_t col = L.Column(i, j);
             const float s = L.surface[col];
             if (L.closed[col]) continue;  // nodata: stays nodata, its closure is not terrain
+            e.latticeSurface[col] = s;
             int top = -1, surfaceVoxel = -1;
             for (int k = 0; k < L.nz; ++k) {
                 const size_t v = L.Voxel(i, j, k);
@@ -121,32 +122,18 @@ ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles&
     return e;
 }
 
-std::vector<float> ToInputGrid(const Heightfield& input, const ErodedSurface& e,
-                               const std::vector<float>& values, float fill) {
-    std::vector<float> out(input.CellCount(), fill);
-    for (int row = 0; row < input.height; ++row)
-        for (int col = 0; col < input.width; ++col) {
-            if (!input.IsValid(col, row)) continue;
-            const double x = col * input.cellSizeX, y = (input.height - 1 - row) * input.cellSizeY;
-            const int i = int(std::floor(x / e.spacing)), j = int(std::floor(y / e.spacing));
-            if (i < 0 || j < 0 || i >= e.nx || j >= e.ny) continue;
-            const float v = values[size_t(j) * e.nx + i];
-            if (v == v) out[input.Index(col, row)] = v;
-        }
-    return out;
-}
-
 namespace {
-/// The lattice column that stands for the input cell at (x, y) with height z: of the (up to)
-/// four columns whose centres are nearest, the one whose height is nearest z, the cell's own
-/// column on a tie. At a cliff a cell can lie metres above or below its own column's centre
-/// (0.25 m cells on a 0.3 m lattice), and a column at the cell's height holds its rock.
-/// -1 off the lattice.
+/// The lattice column that stands for the input cell at (x, y) with height z: its own column,
+/// unless that column's height is more than half a spacing from z (at a cliff a cell can lie
+/// metres above or below its column's centre: 0.25 m cells on a 0.3 m lattice); then of the
+/// four columns whose centres are nearest, the one whose height is nearest z, which holds the
+/// cell's rock. -1 off the lattice.
 long ColumnFor(const ErodedSurface& e, double x, double y, float z) {
     const int i = int(std::floor(x / e.spacing)), j = int(std::floor(y / e.spacing));
     if (i < 0 || j < 0 || i >= e.nx || j >= e.ny) return -1;
     long best = long(j) * e.nx + i;
     float gap = std::fabs(e.latticeSurface[size_t(best)] - z);
+    if (!(gap > float(0.5 * e.spacing))) return best;  // near its own column (or closed)
     const int i2 = x - (i + 0.5) * e.spacing < 0 ? i - 1 : i + 1;
     const int j2 = y - (j + 0.5) * e.spacing < 0 ? j - 1 : j + 1;
     for (int b : {j, j2})
@@ -159,6 +146,22 @@ long ColumnFor(const ErodedSurface& e, double x, double y, float z) {
     return best;
 }
 }  // namespace
+
+std::vector<float> ToInputGrid(const Heightfield& input, const ErodedSurface& e,
+                               const std::vector<float>& values, float fill) {
+    std::vector<float> out(input.CellCount(), fill);
+    for (int row = 0; row < input.height; ++row)
+        for (int col = 0; col < input.width; ++col) {
+            if (!input.IsValid(col, row)) continue;
+            const size_t c = input.Index(col, row);
+            const long k = ColumnFor(e, col * input.cellSizeX,
+                                     (input.height - 1 - row) * input.cellSizeY, input.z[c]);
+            if (k < 0) continue;
+            const float v = values[size_t(k)];
+            if (v == v) out[c] = v;
+        }
+    return out;
+}
 
 Heightfield ErodedHeightfield(const Heightfield& input, const ErodedSurface& e) {
     Heightfield out = input;

@@ -28,7 +28,8 @@ struct ErodedSurface {
     std::vector<float> surfaceLowering;
     std::vector<float> dissolvedThickness;  ///< m of rock dissolved in the column (undercuts too)
     std::vector<float> exposedLayer;        ///< layer id at the new surface (NaN: no terrain)
-    std::vector<float> latticeSurface;      ///< m, the terrain height the column was built at
+    std::vector<float>
+        latticeSurface;  ///< m, the terrain height the column was built at (NaN: closed)
     std::vector<std::vector<float>> dissolvedPerLayer;  ///< per layer: m dissolved per column
     std::vector<LayerTally> layers;
     OccupancyGrid solid;  ///< the eroded solid, from the lowest sampled rock to the terrain top
@@ -44,8 +45,9 @@ struct ErodedSurface {
 ErodedSurface ComputeErodedSurface(const BuiltScene& scene, const HostParticles& final);
 
 /// The eroded heightmap on the input's own grid. An input cell can lie metres above or below
-/// the centre of the lattice column it falls in (at a cliff), so each cell follows the one of
-/// its four nearest columns whose height is nearest its own, and: under a loose piece at rest
+/// the centre of the lattice column it falls in (at a cliff), so a cell more than half a spacing
+/// from its column's height follows the one of its four nearest columns whose height is nearest
+/// its own (ToInputGrid and the masks likewise), and: under a loose piece at rest
 /// a cell takes the piece's top plus at most half a spacing of its own offset from the column
 /// (carrying the whole offset put cells beside the fallen arch of arch-collapse 1.3 m above the
 /// terrain's top); where rock dissolved a cell goes down with its column but not more than half
@@ -57,8 +59,9 @@ Heightfield ErodedHeightfield(const Heightfield& input, const ErodedSurface& e);
 /// piece at rest, 0 where unchanged): the erosion_depth mask.
 std::vector<float> ErosionDepth(const Heightfield& input, const Heightfield& eroded);
 
-/// A per-column lattice quantity carried to the input's grid (nearest column), NaN-free:
-/// cells off the lattice or invalid get `fill`.
+/// A per-column lattice quantity carried to the input's grid (each cell's column as the
+/// heightmap takes it: its own, or at a cliff the nearest at its height), NaN-free: cells off
+/// the lattice or invalid get `fill`.
 std::vector<float> ToInputGrid(const Heightfield& input, const ErodedSurface& e,
                                const std::vector<float>& values, float fill);
 

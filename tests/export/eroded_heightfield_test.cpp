@@ -1,6 +1,8 @@
 // The eroded heightmap on the input's grid from the rock lattice's columns.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "src/export/eroded_surface.h"
 
 namespace strata {
@@ -76,6 +78,19 @@ TEST(ErodedHeightfield, ACliffCellFollowsTheColumnAtItsHeight) {
     out = ErodedHeightfield(c.input, c.e);
     EXPECT_EQ(out.z[0], 1.0f);
     for (size_t i = 1; i < 4; ++i) EXPECT_FLOAT_EQ(out.z[i], 3.1f) << i;
+    // The masks take each cell's column as the heightmap does.
+    EXPECT_EQ(ToInputGrid(c.input, c.e, {10.0f, 20.0f}, -1.0f),
+              (std::vector<float>{10.0f, 20.0f, 20.0f, 20.0f}));
+}
+
+// A closed (nodata) column never stands in for a cell beside it.
+TEST(ErodedHeightfield, AClosedColumnStandsForNoOtherCell) {
+    CliffCase c;
+    c.e.latticeSurface[1] = NAN;
+    c.e.surfaceLowering[0] = -1.5f;
+    const Heightfield out = ErodedHeightfield(c.input, c.e);
+    EXPECT_FLOAT_EQ(out.z[1], 2.75f);
+    EXPECT_EQ(ToInputGrid(c.input, c.e, {10.0f, 20.0f}, -1.0f)[1], 10.0f);
 }
 
 }  // namespace
