@@ -8,6 +8,22 @@
 
 namespace strata {
 
+namespace {
+/// R^2 of a fit's log T (`logTime` of a sample) over the samples' measured log T.
+template <typename LogTime>
+double RSquaredOfLogTime(const std::vector<DissolutionSample>& samples, LogTime logTime) {
+    double mean = 0;
+    for (const DissolutionSample& s : samples) mean += std::log(s.time) / double(samples.size());
+    double residual = 0, total = 0;
+    for (const DissolutionSample& s : samples) {
+        const double y = std::log(s.time), r = y - logTime(s);
+        residual += r * r;
+        total += (y - mean) * (y - mean);
+    }
+    return total > 0 ? 1.0 - residual / total : 1.0;
+}
+}  // namespace
+
 double DissolutionFit::Time(double activation, double surface) const {
     return std::exp(alpha * activation) / (theta * std::pow(surface, beta));
 }
@@ -57,14 +73,9 @@ DissolutionFit FitDissolutionTime(const std::vector<DissolutionSample>& samples)
     }
     const double c = my - fit.alpha * m1 + fit.beta * m2;
     fit.theta = std::exp(-c);
-    double residual = 0, total = 0;
-    for (const DissolutionSample& s : samples) {
-        const double y = std::log(s.time);
-        const double r = y - (fit.alpha * s.activation - fit.beta * std::log(s.surface) + c);
-        residual += r * r;
-        total += (y - my) * (y - my);
-    }
-    fit.r2 = total > 0 ? 1.0 - residual / total : 1.0;
+    fit.r2 = RSquaredOfLogTime(samples, [&](const DissolutionSample& s) {
+        return fit.alpha * s.activation - fit.beta * std::log(s.surface) + c;
+    });
     return fit;
 }
 
@@ -91,11 +102,10 @@ RecessionFit FitRecession(const std::vector<DissolutionSample>& samples) {
         throw Error("calibration", "the fit needs at least two different activation energies");
     // y = log(T / D) = alpha E0 + c: a straight line by least squares, c = -log w0.
     const double n = double(samples.size());
-    double mx = 0, my = 0, mt = 0;
+    double mx = 0, my = 0;
     for (const DissolutionSample& s : samples) {
         mx += s.activation / n;
         my += std::log(s.time / s.depth) / n;
-        mt += std::log(s.time) / n;
     }
     double sxx = 0, sxy = 0;
     for (const DissolutionSample& s : samples) {
@@ -106,13 +116,9 @@ RecessionFit FitRecession(const std::vector<DissolutionSample>& samples) {
     fit.samples = int(samples.size());
     fit.alpha = sxy / sxx;
     fit.speed = std::exp(fit.alpha * mx - my);
-    double residual = 0, total = 0;
-    for (const DissolutionSample& s : samples) {
-        const double r = std::log(s.time) - std::log(fit.Time(s.activation, s.depth));
-        residual += r * r;
-        total += (std::log(s.time) - mt) * (std::log(s.time) - mt);
-    }
-    fit.r2 = total > 0 ? 1.0 - residual / total : 1.0;
+    fit.r2 = RSquaredOfLogTime(samples, [&](const DissolutionSample& s) {
+        return std::log(fit.Time(s.activation, s.depth));
+    });
     return fit;
 }
 
