@@ -81,15 +81,23 @@ class StepEngine {
     virtual RockComponentCounts LabelRockComponents(const ComponentParams& params) = 0;
     /// The last labelling's labels by creation id; empty before the first.
     virtual std::vector<uint32_t> RockLabelsById() = 0;
-    /// Makes particles into rigid bodies' particles: bodyById[id] is the body of the particle of
-    /// creation id `id` (-1: none), offsetById[id] its offset in the body frame. From then on
-    /// PrepareStep also computes the fluid's force on each body particle. Until then no body
-    /// array exists and no body pass runs.
-    virtual void AttachBodies(const std::vector<int32_t>& bodyById,
-                              const std::vector<Vec4>& offsetById, int bodies) = 0;
+    /// The last labelling's body particles only (label below kTerrainLabel), ascending by id:
+    /// what leaves the device is as large as the bodies, not as the scene.
+    virtual RockBodyMembers RockBodyMembersById() = 0;
+    /// Makes the particles of creation ids `ids` rigid bodies' particles: ids[k] joins body
+    /// body[k] at offset offsets[k] in its frame; `bodies` bodies in all from then on. Particles
+    /// attached before keep their bodies. From the first call PrepareStep also computes the
+    /// fluid's force on each body particle; until then no body array exists and no body pass
+    /// runs. The host work and the transfers are as large as `ids`, not as the scene.
+    virtual void AttachBodies(const std::vector<uint32_t>& ids, const std::vector<int32_t>& body,
+                              const std::vector<Vec4>& offsets, int bodies) = 0;
     /// 1 where the particle of creation id `id` is rock still there (solute, not dissolved), 0
     /// elsewhere: one byte per particle leaves the device, not the whole state (Download).
     virtual std::vector<uint8_t> RockLeftById() = 0;
+    /// The creation ids, ascending, of the rock that was there at the last RockLeftById or
+    /// RockGoneById and is not now (dissolved since): only those leave the device. Empty before
+    /// the first RockLeftById.
+    virtual std::vector<uint32_t> RockGoneById() = 0;
     /// The positions (w: kind) of the particles of these creation ids, in their order. Throws
     /// strata::Error for an id out of range.
     virtual std::vector<Vec4> PositionsById(const std::vector<uint32_t>& ids) = 0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <iterator>
 #include <string>
 #include <utility>
 
@@ -45,6 +46,20 @@ void RunRockLeftById(Exec& ex, int n, const Vec4* pos, const float* dissolvedAt,
                      uint8_t* flags) {
     ex.For(n, [=] STRATA_HD(int i) {
         flags[id[i]] = KindOf(pos[i]) == int(ParticleKind::Solute) && dissolvedAt[i] < 0.0f;
+    });
+}
+/// Rock seen at the last look (seen[id]) that is gone now: seen[id] cleared, id appended to
+/// `gone` at a slot of the counter `count` (thread order: the caller sorts). Each id is one
+/// thread's, so seen needs no atomics.
+template <class Exec>
+void RunRockGoneById(Exec& ex, int n, const Vec4* pos, const float* dissolvedAt, const uint32_t* id,
+                     uint8_t* seen, uint32_t* gone, int* count) {
+    ex.For(n, [=] STRATA_HD(int i) {
+        const uint32_t k = id[i];
+        if (!seen[k] || (KindOf(pos[i]) == int(ParticleKind::Solute) && dissolvedAt[i] < 0.0f))
+            return;
+        seen[k] = 0;
+        gone[AtomicFetchIncrement(count)] = k;
     });
 }
 /// out[j] = pos of the particle of creation id ids[j] (indexOf: RunIndexOfId).
@@ -433,6 +448,7 @@ class EngineImpl final : public StepEngine {
         RockComponentCounts counts = labeler_.Label(ex_, View());
         counts.crowded = crowded_;
         labelled_ = true;
+        lastBodyParticles_ = counts.bodyParticles;
         return counts;
     }
 
@@ -440,42 +456,65 @@ class EngineImpl final : public StepEngine {
         return labelled_ ? labeler_.Labels() : std::vector<uint32_t>{};
     }
 
-    void AttachBodies(const std::vector<int32_t>& bodyById, const std::vector<Vec4>& offsetById,
-                      int bodies) override {
-        const std::vector<uint32_t> ids = cur_.id.Download(size_t(n_));
-        std::vector<int32_t> body(size_t(n_), -1);
-        std::vector<Vec4> offset(size_t(n_), Vec4{0.0f, 0.0f, 0.0f, 0.0f});
-        for (size_t i = 0; i < ids.size(); ++i) {
-            if (ids[i] >= bodyById.size())
-                throw Error("rigid bodies", "particle " + std::to_string(i) +
-                                                " in cell order has id " + std::to_string(ids[i]) +
-                                                " of " + std::to_string(bodyById.size()));
-            body[i] = bodyById[ids[i]];
-            offset[i] = offsetById[ids[i]];
-        }
+    RockBodyMembers RockBodyMembersById() override {
+        return labelled_ ? labeler_.BodyMembers(ex_, lastBodyParticles_) : RockBodyMembers{};
+    }
+
+    void AttachBodies(const std::vector<uint32_t>& ids, const std::vector<int32_t>& body,
+                      const std::vector<Vec4>& offsets, int bodies) override {
         const Backend b = Exec::kBackend;
-        cur_.body = DeviceBuffer<int32_t>(b, body);
-        cur_.bodyOffset = DeviceBuffer<Vec4>(b, offset);
-        bodyForce_ = DeviceBuffer<Vec4>(b, size_t(n_));
-        ex_.Fill(reinterpret_cast<uint32_t*>(bodyForce_.data()), 0u, 4 * size_t(n_));
-        poses_.assign(size_t(bodies), BodyPose{});
+        if (bodies_ == 0) {  // the body arrays, made at the first bodies: no body anywhere yet
+            cur_.body = DeviceBuffer<int32_t>(b, size_t(n_));
+            ex_.Fill(reinterpret_cast<uint32_t*>(cur_.body.data()), 0xffffffffu, size_t(n_));
+            cur_.bodyOffset = DeviceBuffer<Vec4>(b, size_t(n_));
+            ex_.Fill(reinterpret_cast<uint32_t*>(cur_.bodyOffset.data()), 0u, 4 * size_t(n_));
+            bodyForce_ = DeviceBuffer<Vec4>(b, size_t(n_));
+            ex_.Fill(reinterpret_cast<uint32_t*>(bodyForce_.data()), 0u, 4 * size_t(n_));
+        }
+        poses_.resize(size_t(bodies), BodyPose{});
         posesDevice_ = DeviceBuffer<BodyPose>(b, poses_);
         bodies_ = bodies;
-        std::vector<uint32_t> listed;  // the body particles by creation id, ascending
-        for (size_t id = 0; id < bodyById.size(); ++id)
-            if (bodyById[id] >= 0) listed.push_back(uint32_t(id));
-        bodyIds_ = DeviceBuffer<uint32_t>(b, listed);
-        loadIndex_ = DeviceBuffer<uint32_t>(b, listed.size());
-        loadBody_ = DeviceBuffer<int32_t>(b, listed.size());
-        loadForce_ = DeviceBuffer<Vec4>(b, listed.size());
-        loadPos_ = DeviceBuffer<Vec4>(b, listed.size());
+        if (!ids.empty()) {
+            const DeviceBuffer<uint32_t> idsDevice(b, ids);
+            const DeviceBuffer<int32_t> bodyDevice(b, body);
+            const DeviceBuffer<Vec4> offsetDevice(b, offsets);
+            RunUpdateBodyParticles(ex_, int(ids.size()), idsDevice.data(), IndexOfId(),
+                                   bodyDevice.data(), offsetDevice.data(), cur_.body.data(),
+                                   cur_.bodyOffset.data());
+        }
+        // The body particles by creation id, ascending: the new ones merged into the list.
+        std::vector<uint32_t> added = ids;
+        std::sort(added.begin(), added.end());
+        std::vector<uint32_t> listed;
+        listed.reserve(bodyIdList_.size() + added.size());
+        std::merge(bodyIdList_.begin(), bodyIdList_.end(), added.begin(), added.end(),
+                   std::back_inserter(listed));
+        bodyIdList_ = std::move(listed);
+        bodyIds_ = DeviceBuffer<uint32_t>(b, bodyIdList_);
+        loadIndex_ = DeviceBuffer<uint32_t>(b, bodyIdList_.size());
+        loadBody_ = DeviceBuffer<int32_t>(b, bodyIdList_.size());
+        loadForce_ = DeviceBuffer<Vec4>(b, bodyIdList_.size());
+        loadPos_ = DeviceBuffer<Vec4>(b, bodyIdList_.size());
     }
 
     std::vector<uint8_t> RockLeftById() override {
-        DeviceBuffer<uint8_t> flags(Exec::kBackend, size_t(n_));
+        if (rockSeen_.size() != size_t(n_))
+            rockSeen_ = DeviceBuffer<uint8_t>(Exec::kBackend, size_t(n_));
         RunRockLeftById(ex_, n_, cur_.pos.data(), cur_.dissolvedAt.data(), cur_.id.data(),
-                        flags.data());
-        return flags.Download();
+                        rockSeen_.data());
+        return rockSeen_.Download();
+    }
+
+    std::vector<uint32_t> RockGoneById() override {
+        if (rockSeen_.size() != size_t(n_)) return {};
+        if (gone_.size() != size_t(n_)) gone_ = DeviceBuffer<uint32_t>(Exec::kBackend, size_t(n_));
+        ex_.Fill(reinterpret_cast<uint32_t*>(scalars_.data()), 0u, 1);
+        RunRockGoneById(ex_, n_, cur_.pos.data(), cur_.dissolvedAt.data(), cur_.id.data(),
+                        rockSeen_.data(), gone_.data(), scalars_.data());
+        const int count = ex_.ReadInt(scalars_.data());
+        std::vector<uint32_t> ids = gone_.Download(size_t(count));
+        std::sort(ids.begin(), ids.end());
+        return ids;
     }
 
     std::vector<Vec4> PositionsById(const std::vector<uint32_t>& ids) override {
@@ -664,9 +703,14 @@ class EngineImpl final : public StepEngine {
     size_t fluidCount_ = 0;
     float lastDt_ = 0.0f;  ///< the step the divergence solve corrects after
     RockLabeler<Exec> labeler_;
-    bool sorted_ = false;    ///< the cell ranges index the particles (after one sort)
-    bool labelled_ = false;  ///< labeler_ holds a labelling
-    int crowded_ = 0;        ///< RockComponentCounts::crowded of the bonds found
+    bool sorted_ = false;        ///< the cell ranges index the particles (after one sort)
+    bool labelled_ = false;      ///< labeler_ holds a labelling
+    int crowded_ = 0;            ///< RockComponentCounts::crowded of the bonds found
+    int lastBodyParticles_ = 0;  ///< RockComponentCounts::bodyParticles of the last labelling
+    /// By creation id: 1 where rock was there at the last RockLeftById / RockGoneById (made at
+    /// the first RockLeftById); gone_ holds RockGoneById's list.
+    DeviceBuffer<uint8_t> rockSeen_;
+    DeviceBuffer<uint32_t> gone_;
     // Rigid bodies (all empty and bodies_ == 0 until AttachBodies): the fluid's force on each
     // body particle in cell order, and the poses (host copy and device copy).
     int bodies_ = 0;
@@ -674,6 +718,7 @@ class EngineImpl final : public StepEngine {
     std::vector<BodyPose> poses_;
     DeviceBuffer<BodyPose> posesDevice_;
     DeviceBuffer<uint32_t> bodyIds_;    ///< the body particles' creation ids, ascending
+    std::vector<uint32_t> bodyIdList_;  ///< the same on the host (AttachBodies merges into it)
     DeviceBuffer<uint32_t> indexOfId_;  ///< by creation id: the particle's index (IndexOfId)
     bool indexOfIdCurrent_ = false;     ///< indexOfId_ holds the present order
     DeviceBuffer<uint32_t> loadIndex_;  ///< per listed body particle: BodyLoads' compaction

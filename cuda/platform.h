@@ -71,4 +71,14 @@ STRATA_HD inline void AtomicIncrement(int* counter) {
 #endif
 }
 
+/// The same, returning the count before: a slot in a list the threads append to (the slots'
+/// order depends on the threads; a caller that needs a fixed order sorts the list).
+STRATA_HD inline int AtomicFetchIncrement(int* counter) {
+#if defined(__CUDA_ARCH__)
+    return atomicAdd(counter, 1);
+#else
+    return __atomic_fetch_add(counter, 1, __ATOMIC_RELAXED);
+#endif
+}
+
 }  // namespace strata

@@ -219,6 +219,11 @@ struct RockComponents {
     std::vector<RockBody> bodies;
 };
 
+/// A labelling's body particles only: creation ids ascending, each with its body's label.
+struct RockBodyMembers {
+    std::vector<uint32_t> ids, labels;
+};
+
 /// The bodies of a labelling, by increasing label.
 std::vector<RockBody> BodiesOf(const std::vector<uint32_t>& labelById);
 

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <string>
 
+#include "../src/common/error.h"
 #include "device_buffer.h"
 #include "rock_components.h"
 
@@ -31,6 +33,21 @@ template <class Exec>
 void RunComponentLabel(Exec& ex, int n, ParticleView p, const uint32_t* parent, uint32_t* label,
                        int* counts) {
     ex.For(n, [=] STRATA_HD(int i) { ComponentLabelAt(i, p, parent, label, counts); });
+}
+
+/// Appends every body particle (label below kTerrainLabel) to ids / labels at a slot of the
+/// counter `count` (thread order: the caller sorts); slots from `capacity` on are counted only.
+template <class Exec>
+void RunBodyMemberList(Exec& ex, int n, const uint32_t* labelById, int capacity, uint32_t* ids,
+                       uint32_t* labels, int* count) {
+    ex.For(n, [=] STRATA_HD(int id) {
+        const uint32_t label = labelById[id];
+        if (label >= kTerrainLabel) return;
+        const int slot = AtomicFetchIncrement(count);
+        if (slot >= capacity) return;
+        ids[slot] = uint32_t(id);
+        labels[slot] = label;
+    });
 }
 
 template <class Exec>
@@ -68,6 +85,34 @@ class RockLabeler {
 
     /// The last labelling's labels, by creation id.
     std::vector<uint32_t> Labels() const { return label_.Download(); }
+
+    /// The last labelling's body particles, `bodyParticles` of them (its count), by id.
+    RockBodyMembers BodyMembers(Exec& ex, int bodyParticles) {
+        RockBodyMembers m;
+        if (bodyParticles <= 0) return m;
+        const size_t k = size_t(bodyParticles);
+        DeviceBuffer<uint32_t> ids(Exec::kBackend, k), labels(Exec::kBackend, k);
+        ex.Fill(reinterpret_cast<uint32_t*>(counts_.data()), 0u, 1);
+        RunBodyMemberList(ex, int(label_.size()), label_.data(), bodyParticles, ids.data(),
+                          labels.data(), counts_.data());
+        if (ex.ReadInt(counts_.data()) != bodyParticles)
+            throw Error("rock components", "the labels hold " +
+                                               std::to_string(ex.ReadInt(counts_.data())) +
+                                               " body particles, the labelling counted " +
+                                               std::to_string(bodyParticles));
+        const std::vector<uint32_t> id = ids.Download(), label = labels.Download();
+        std::vector<uint32_t> order(k);
+        for (size_t j = 0; j < k; ++j) order[j] = uint32_t(j);
+        std::sort(order.begin(), order.end(),
+                  [&](uint32_t a, uint32_t b) { return id[a] < id[b]; });
+        m.ids.reserve(k);
+        m.labels.reserve(k);
+        for (const uint32_t j : order) {
+            m.ids.push_back(id[j]);
+            m.labels.push_back(label[j]);
+        }
+        return m;
+    }
 
   private:
     RockBonds Bonds() { return {lower_.data(), anchored_.data()}; }

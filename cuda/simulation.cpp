@@ -254,34 +254,38 @@ void Simulation::AdvanceTo(double time, const std::function<bool(const Simulatio
     }
 }
 
-void Simulation::AttachBodies(const std::vector<int32_t>& bodyById,
-                              const std::vector<Vec4>& offsetById, int bodies) {
+void Simulation::AttachBodies(const std::vector<uint32_t>& ids, const std::vector<int32_t>& body,
+                              const std::vector<Vec4>& offsets, int bodies) {
     if (config_.sph.solver == PressureSolver::Dfsph)
         throw Error("rigid bodies",
                     "bodies in the water need the wcsph solver: DFSPH's pressure "
                     "solves do not yet return their impulses to the bodies");
-    if (bodies < bodyCount_)
-        throw Error("rigid bodies", std::to_string(bodies) + " bodies cannot replace the " +
+    if (bodies <= bodyCount_)
+        throw Error("rigid bodies", "no new body: " + std::to_string(bodies) + " bodies, " +
                                         std::to_string(bodyCount_) + " attached");
+    if (body.size() != ids.size() || offsets.size() != ids.size())
+        throw Error("rigid bodies", "one body and one offset per particle id are needed (" +
+                                        std::to_string(ids.size()) + " ids)");
     const size_t n = totalCount();
-    if (bodyById.size() != n || offsetById.size() != n)
-        throw Error("rigid bodies", "one body index and one offset per particle are needed (" +
-                                        std::to_string(n) + " particles)");
-    if (bodies <= 0) throw Error("rigid bodies", "no bodies to attach");
-    const HostParticles now = Snapshot();
-    for (size_t id = 0; id < n; ++id) {
-        const int32_t b = bodyById[id];
-        if (b < -1 || b >= bodies)
-            throw Error("rigid bodies", "body index " + std::to_string(b) + " of particle " +
-                                            std::to_string(id) + " is outside [-1, " +
+    std::vector<uint32_t> sorted = ids;
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t k = 0; k < sorted.size(); ++k)
+        if (sorted[k] >= n || (k > 0 && sorted[k] == sorted[k - 1]))
+            throw Error("rigid bodies", "particle id " + std::to_string(sorted[k]) +
+                                            " is out of range (" + std::to_string(n) +
+                                            " particles) or listed twice");
+    const std::vector<Vec4> at = engine_->PositionsById(ids);
+    for (size_t k = 0; k < ids.size(); ++k) {
+        if (body[k] < bodyCount_ || body[k] >= bodies)
+            throw Error("rigid bodies", "body index " + std::to_string(body[k]) + " of particle " +
+                                            std::to_string(ids[k]) + " is outside the new [" +
+                                            std::to_string(bodyCount_) + ", " +
                                             std::to_string(bodies) + ")");
-        // A new body's particles must be solid; those of bodies already attached may have
-        // dissolved since (a body keeps dissolving while other pieces come loose).
-        if (b >= bodyCount_ && !IsSolid(KindOf(now.pos[id])))
-            throw Error("rigid bodies", "particle " + std::to_string(id) + " of body " +
-                                            std::to_string(b) + " is not solid");
+        if (!IsSolid(KindOf(at[k])))
+            throw Error("rigid bodies", "particle " + std::to_string(ids[k]) + " of body " +
+                                            std::to_string(body[k]) + " is not solid");
     }
-    engine_->AttachBodies(bodyById, offsetById, bodies);
+    engine_->AttachBodies(ids, body, offsets, bodies);
     bodyCount_ = bodies;
 }
 

@@ -71,6 +71,9 @@ class Simulation {
     /// By creation id: 1 where the rock is still there (solute, not dissolved). Cheaper than
     /// Snapshot by the state's size: one byte per particle leaves the device.
     std::vector<uint8_t> RockLeftById() const { return engine_->RockLeftById(); }
+    /// The creation ids, ascending, of the rock there at the last RockLeftById or RockGoneById
+    /// and dissolved since: as large as what dissolved. Empty before the first RockLeftById.
+    std::vector<uint32_t> RockGoneById() const { return engine_->RockGoneById(); }
     /// The positions (w: kind) of the particles of these creation ids, in their order.
     std::vector<Vec4> PositionsById(const std::vector<uint32_t>& ids) const {
         return engine_->PositionsById(ids);
@@ -91,16 +94,19 @@ class Simulation {
     /// True when rock dissolved since the last LabelRock (and before the first): only then can
     /// a piece have come loose, so the step loop labels only then.
     bool RockDissolvedSinceLabel() const { return rockDissolvedSinceLabel_; }
-    /// Rigid bodies moving in the water (issue 16; cuda/body_coupling.h). bodyById[id] is the
-    /// body (0 .. bodies - 1) of the particle of creation id `id`, -1 for none; offsetById[id]
-    /// its offset in the body frame. Body particles must be solid. Each step then also computes
-    /// the fluid's force on every body, read with BodyLoads. Call again, with every body, when
-    /// more come (rock cut loose during a run); bodies are never taken away. Throws
-    /// strata::Error for fewer bodies than attached, for DFSPH
-    /// (its solves' pressure impulses are not yet returned to the bodies) and for malformed
-    /// input. Scenes that never call this run no body pass and hold no body array.
-    void AttachBodies(const std::vector<int32_t>& bodyById, const std::vector<Vec4>& offsetById,
-                      int bodies);
+    /// The last LabelRock's body particles only (ascending creation ids with their labels):
+    /// as large as the bodies, not the scene. Empty before the first labelling.
+    RockBodyMembers RockBodyMembersById() { return engine_->RockBodyMembersById(); }
+    /// Rigid bodies moving in the water (issue 16; cuda/body_coupling.h): the particles of
+    /// creation ids `ids` form new bodies, ids[k] in body body[k] (bodyCount() .. bodies - 1) at
+    /// offset offsets[k] in its frame; the bodies attached before keep theirs. Body particles
+    /// must be solid. Each step then also computes the fluid's force on every body, read with
+    /// BodyLoads. Call again for the bodies that come later (rock cut loose during a run); the
+    /// cost is that of `ids`, not of the scene. Throws strata::Error for no new body, for
+    /// DFSPH (its solves' pressure impulses are not yet returned to the bodies) and for
+    /// malformed input. Scenes that never call this run no body pass and hold no body array.
+    void AttachBodies(const std::vector<uint32_t>& ids, const std::vector<int32_t>& body,
+                      const std::vector<Vec4>& offsets, int bodies);
     /// A reshaped body's particles (RigidWorld::Reshape): the particles of creation ids `ids`
     /// get the body body[k] (-1: no body any more, a dissolved one) and offset offsets[k]; call
     /// SetBodyPoses after. Throws strata::Error before AttachBodies or for ids or bodies out of

@@ -133,31 +133,41 @@ void LooseRock::Step(double timeLimit) {
 
 void LooseRock::Update(bool newPieces) {
     const auto start = std::chrono::steady_clock::now();
-    // Which rock is left, one byte per particle: a snapshot of the whole state every labelling
-    // cost a river at 20 m (1.6 M particles) more than its GPU steps.
-    const std::vector<uint8_t> left = sim_.RockLeftById();
-    // Pieces none of whose particles is a body's yet, in label order (deterministic).
+    // Which rock is left, by creation id: one byte per particle at the first update, then only
+    // the ids of the rock dissolved since. (A river labels every 10 steps; the whole scene each
+    // time, with a snapshot of the state at every new piece, cost the Jacksboro river at 14 m
+    // half of its 168 s on an H200, session 17.)
+    std::vector<uint32_t> gone;
+    if (left_.empty()) {
+        left_ = sim_.RockLeftById();
+    } else {
+        gone = sim_.RockGoneById();
+        for (const uint32_t id : gone) left_[id] = 0;
+    }
+    // Pieces none of whose particles is a body's yet, in label order (deterministic); only the
+    // body particles leave the device.
     std::map<uint32_t, std::vector<uint32_t>> pieces;
     if (newPieces) {
-        const RockComponents rock = sim_.RockLabels();
-        for (size_t id = 0; id < rock.labelById.size(); ++id)
-            if (rock.labelById[id] < kTerrainLabel && bodyOf_[id] < 0 && left[id])
-                pieces[rock.labelById[id]].push_back(uint32_t(id));
+        const RockBodyMembers members = sim_.RockBodyMembersById();
+        for (size_t k = 0; k < members.ids.size(); ++k) {
+            const uint32_t id = members.ids[k];
+            if (bodyOf_[id] < 0 && left_[id]) pieces[members.labels[k]].push_back(id);
+        }
     }
+    std::vector<uint32_t> changed = gone;  // rock the ground may lose: dissolved or come loose
     int32_t next = int32_t(world_.size());
     for (const auto& [label, ids] : pieces) {
         for (uint32_t id : ids) bodyOf_[id] = next;
+        changed.insert(changed.end(), ids.begin(), ids.end());
         ++next;
     }
-    UpdateGround(left);
-    ReshapeBodies(left, int32_t(world_.size()));
+    std::sort(changed.begin(), changed.end());
+    UpdateGround(changed);
+    ReshapeBodies(gone, int32_t(world_.size()));
     labelCost_.update += SecondsSince(start);
     if (pieces.empty()) return;
     const auto piecesStart = std::chrono::steady_clock::now();
-    const RockLattice& L = scene_.lattice;
-    double lowest = INFINITY;  // the lowest ground any piece could fall to
-    for (int j = 0; j < L.ny; ++j)
-        for (int i = 0; i < L.nx; ++i) lowest = std::min(lowest, ground_->Height(L.X(i), L.Y(j)));
+    const double lowest = ground_->LowestHeight();  // the lowest ground any piece could fall to
     const SphParams& sph = sim_.config().sph;
     const double g =
         std::sqrt(double(sph.gravity.x) * sph.gravity.x + double(sph.gravity.y) * sph.gravity.y +
@@ -196,14 +206,19 @@ void LooseRock::Update(bool newPieces) {
     labelCost_.pieces += SecondsSince(piecesStart);
 }
 
-void LooseRock::ReshapeBodies(const std::vector<uint8_t>& rockLeft, int32_t bodies) {
+void LooseRock::ReshapeBodies(const std::vector<uint32_t>& gone, int32_t bodies) {
+    std::vector<int32_t> touched;  // the bodies that lost rock, ascending
+    for (const uint32_t id : gone)
+        if (bodyOf_[id] >= 0 && bodyOf_[id] < bodies) touched.push_back(bodyOf_[id]);
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     std::vector<FluidCoupling::Cut> cuts;
     std::vector<TrackPose> before;  // each cut body's centre and frame before it
-    for (int32_t b = 0; b < bodies; ++b) {
+    for (const int32_t b : touched) {
         if (world_.retired(size_t(b))) continue;
         const std::vector<uint32_t>& ids = coupling_.particleIds(size_t(b));
         std::vector<uint8_t> keep(ids.size());
-        for (size_t k = 0; k < ids.size(); ++k) keep[k] = rockLeft[ids[k]];
+        for (size_t k = 0; k < ids.size(); ++k) keep[k] = left_[ids[k]];
         if (std::all_of(keep.begin(), keep.end(), [](uint8_t k) { return k != 0; })) continue;
         cuts.push_back({size_t(b), std::move(keep)});
         const RigidBody& body = world_.body(size_t(b));
@@ -230,27 +245,27 @@ void LooseRock::ReshapeBodies(const std::vector<uint8_t>& rockLeft, int32_t bodi
     }
 }
 
-void LooseRock::UpdateGround(const std::vector<uint8_t>& rockLeft) {
+void LooseRock::UpdateGround(const std::vector<uint32_t>& changed) {
     const std::vector<int32_t>& voxelOf = scene_.lattice.voxelOfParticle;
     auto solidInGround = [&](size_t id) {
-        return voxelOf[id] >= 0 && rockLeft[id] && !(id < bodyOf_.size() && bodyOf_[id] >= 0);
+        return voxelOf[id] >= 0 && left_[id] && !(id < bodyOf_.size() && bodyOf_[id] >= 0);
     };
-    const size_t n = std::min(rockLeft.size(), voxelOf.size());
+    const size_t n = std::min(left_.size(), voxelOf.size());
     if (!ground_) {
-        std::unique_ptr<VoxelGround> ground = TerrainGround(scene_.lattice, rockLeft, bodyOf_);
+        std::unique_ptr<VoxelGround> ground = TerrainGround(scene_.lattice, left_, bodyOf_);
         ground_ = ground.get();
         world_.SetGround(std::move(ground));
         inGround_.assign(n, 0);
         for (size_t id = 0; id < n; ++id) inGround_[id] = solidInGround(id);
         return;
     }
-    std::vector<size_t> gone;  // voxels whose rock dissolved or came loose since the last update
-    for (size_t id = 0; id < n; ++id)
-        if (inGround_[id] && !solidInGround(id)) {
+    std::vector<size_t> cleared;  // voxels whose rock dissolved or came loose since
+    for (const uint32_t id : changed)
+        if (id < n && inGround_[id] && !solidInGround(id)) {
             inGround_[id] = 0;
-            gone.push_back(size_t(voxelOf[id]));
+            cleared.push_back(size_t(voxelOf[id]));
         }
-    ground_->Clear(gone);
+    ground_->Clear(cleared);
 }
 
 std::vector<LooseBody> LooseRock::Bodies(const HostParticles& now) const {

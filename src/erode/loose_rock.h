@@ -108,15 +108,17 @@ class LooseRock {
     const LabelCost& labelCost() const { return labelCost_; }
 
   private:
-    /// New pieces into bodies (`rock` just labelled), and the ground as it is now.
+    /// New pieces into bodies (the rock just labelled), and the ground as it is now. After the
+    /// first call its cost is that of the rock dissolved since and of the bodies, not of the
+    /// scene.
     void Update(bool newPieces);
-    /// The first `bodies` bodies without their particles no longer in `rockLeft` (dissolved):
-    /// their mass, centre and inertia follow the rock they still hold (FluidCoupling::Reshape);
-    /// a body dissolved away is retired.
-    void ReshapeBodies(const std::vector<uint8_t>& rockLeft, int32_t bodies);
-    /// ground_ brought up to `rockLeft` (by id): built on the first call, cleared where rock
-    /// went after.
-    void UpdateGround(const std::vector<uint8_t>& rockLeft);
+    /// The first `bodies` bodies that lost particles (`gone`: dissolved since the last update)
+    /// without them: their mass, centre and inertia follow the rock they still hold
+    /// (FluidCoupling::Reshape); a body dissolved away is retired.
+    void ReshapeBodies(const std::vector<uint32_t>& gone, int32_t bodies);
+    /// ground_ brought up to left_: built on the first call, then cleared where the rock of
+    /// `changed` (creation ids, ascending) went.
+    void UpdateGround(const std::vector<uint32_t>& changed);
 
     Simulation& sim_;
     const BuiltScene& scene_;
@@ -124,6 +126,9 @@ class LooseRock {
     RigidWorld world_;
     FluidCoupling coupling_;
     std::vector<int32_t> bodyOf_;  ///< by creation id: the body of a particle, -1 for none
+    /// By creation id: the rock still there (Simulation::RockLeftById at the first update,
+    /// then kept by RockGoneById).
+    std::vector<uint8_t> left_;
     /// The terrain ground (owned by world_; null until the first body): built whole once, then
     /// cleared where rock dissolved or came loose. A full build costs the whole lattice (37 M
     /// voxels for the Jacksboro tile at 30 m, seconds), every labelling.

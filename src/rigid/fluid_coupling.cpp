@@ -39,23 +39,29 @@ void FluidCoupling::Attach(const std::vector<std::vector<uint32_t>>& newIds) {
         throw Error("fluid coupling", std::to_string(newIds.size()) + " particle lists for " +
                                           std::to_string(world_.size() - first) + " new bodies");
     const size_t n = bodyById_.size();
+    std::vector<uint32_t> ids;  // the new bodies' particles, body after body
+    std::vector<int32_t> body;
+    std::vector<Vec4> offsets;
     for (size_t k = 0; k < newIds.size(); ++k) {
         const size_t b = first + k;
-        const RigidBody& body = world_.body(b);
-        if (newIds[k].size() != body.size())
+        const RigidBody& rigid = world_.body(b);
+        if (newIds[k].size() != rigid.size())
             throw Error("fluid coupling", "body " + std::to_string(b) + " has " +
-                                              std::to_string(body.size()) + " particles but " +
+                                              std::to_string(rigid.size()) + " particles but " +
                                               std::to_string(newIds[k].size()) + " ids");
-        for (size_t p = 0; p < body.size(); ++p) {
+        for (size_t p = 0; p < rigid.size(); ++p) {
             const uint32_t id = newIds[k][p];
             if (id >= n || bodyById_[id] >= 0)
                 throw Error("fluid coupling", "particle id " + std::to_string(id) +
                                                   " is out of range or in two bodies");
             bodyById_[id] = int32_t(b);
-            offsetById_[id] = MakeVec4(ToVec3(body.offsets()[p]), 0.0f);
+            offsetById_[id] = MakeVec4(ToVec3(rigid.offsets()[p]), 0.0f);
+            ids.push_back(id);
+            body.push_back(int32_t(b));
+            offsets.push_back(offsetById_[id]);
         }
     }
-    sim_.AttachBodies(bodyById_, offsetById_, int(world_.size()));
+    sim_.AttachBodies(ids, body, offsets, int(world_.size()));
     fluid_.resize(world_.size());
     ids_.insert(ids_.end(), newIds.begin(), newIds.end());
     UploadPoses();

@@ -36,6 +36,7 @@ VoxelGround::VoxelGround(int nx, int ny, int nz, double x0, double y0, double z0
                     top_[size_t(j) * size_t(nx_) + size_t(i)] = k;
                     break;
                 }
+    lowestTop_ = *std::min_element(top_.begin(), top_.end());
 }
 
 bool VoxelGround::AnySolidAround(int i, int j, int k) const {
@@ -59,6 +60,7 @@ void VoxelGround::Clear(const std::vector<size_t>& voxels) {
         int& top = top_[size_t(j) * size_t(nx_) + size_t(i)];
         if (top == k)
             while (top >= 0 && !Solid(i, j, top)) --top;
+        lowestTop_ = std::min(lowestTop_, top);
         for (int c = std::max(k - 1, 0); c <= std::min(k + 1, nz_ - 1); ++c)
             for (int b = std::max(j - 1, 0); b <= std::min(j + 1, ny_ - 1); ++b)
                 for (int a = std::max(i - 1, 0); a <= std::min(i + 1, nx_ - 1); ++a)

@@ -25,6 +25,8 @@ class VoxelGround final : public ContactSurface {
     /// The top of the highest solid voxel of the column holding (x, y) (the grid's bottom for
     /// none; beside the grid, its top).
     double Height(double x, double y) const override;
+    /// The lowest Height over the grid's columns, in O(1) (kept by Clear).
+    double LowestHeight() const { return z0_ + (lowestTop_ + 1) * voxel_; }
     Eigen::Vector3d Normal(double, double) const override { return Eigen::Vector3d::UnitZ(); }
     GroundContact Touch(const Eigen::Vector3d& x, double half) const override;
     bool Solid(int i, int j, int k) const;
@@ -43,8 +45,9 @@ class VoxelGround final : public ContactSurface {
     /// Per voxel: some voxel of its 3 x 3 x 3 block is solid (else nothing in it can touch).
     std::vector<uint8_t> near_;
     /// Per column (j nx + i): its highest solid voxel's k, -1 for none (Height in O(1), kept by
-    /// Clear: the loose-rock pass asks every column's height whenever a piece comes loose).
+    /// Clear).
     std::vector<int> top_;
+    int lowestTop_ = -1;  ///< the smallest of top_ (a cleared voxel only ever lowers a column)
 };
 
 }  // namespace strata

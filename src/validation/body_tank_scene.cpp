@@ -51,13 +51,10 @@ BodyTankScene MakeBodyTankScene(float length, float width, float depth, int res,
 }
 
 void AttachBoxAsBody(Simulation& sim, const BodyTankScene& s, size_t k, Vec3 centre) {
-    std::vector<int32_t> body(s.particles.size(), -1);
-    std::vector<Vec4> offset(s.particles.size(), Vec4{0, 0, 0, 0});
-    for (uint32_t id : s.boxIds[k]) {
-        body[id] = 0;
-        offset[id] = MakeVec4(Xyz(s.particles.pos[id]) - centre, 0.0f);
-    }
-    sim.AttachBodies(body, offset, 1);
+    std::vector<Vec4> offsets;
+    for (uint32_t id : s.boxIds[k])
+        offsets.push_back(MakeVec4(Xyz(s.particles.pos[id]) - centre, 0.0f));
+    sim.AttachBodies(s.boxIds[k], std::vector<int32_t>(s.boxIds[k].size(), 0), offsets, 1);
     BodyPose pose;
     pose.centre = centre;
     sim.SetBodyPoses({pose});

@@ -359,21 +359,31 @@ TEST(BodyCoupling, DissolutionSeesTheBodysRotation) {
 
 TEST(BodyCoupling, RefusesDfsphAndMalformedBodies) {
     BodyTankScene s = SubmergedCube();
-    const size_t n = s.particles.size();
+    const std::vector<uint32_t>& cube = s.boxIds[0];
+    const std::vector<int32_t> zero(cube.size(), 0);
+    const std::vector<Vec4> offsets(cube.size());
     {
         Simulation sim(s.config, s.particles);
-        std::vector<int32_t> body(n, -1);
-        body[0] = 0;  // a fluid particle
-        test::ExpectError([&] { sim.AttachBodies(body, std::vector<Vec4>(n), 1); }, "rigid bodies",
-                          "is not solid");
-        test::ExpectError([&] { sim.AttachBodies(body, std::vector<Vec4>(n - 1), 1); },
-                          "rigid bodies", "one body index and one offset");
+        test::ExpectError([&] { sim.AttachBodies({0}, {0}, {Vec4{}}, 1); }, "rigid bodies",
+                          "is not solid");  // particle 0 is water
+        test::ExpectError([&] { sim.AttachBodies(cube, zero, {Vec4{}}, 1); }, "rigid bodies",
+                          "one body and one offset");
+        test::ExpectError([&] { sim.AttachBodies(cube, zero, offsets, 0); }, "rigid bodies",
+                          "no new body");
+        test::ExpectError(
+            [&] { sim.AttachBodies(cube, std::vector<int32_t>(cube.size(), 1), offsets, 1); },
+            "rigid bodies", "outside the new [0, 1)");
+        std::vector<uint32_t> twice = cube;
+        twice.back() = twice.front();
+        test::ExpectError([&] { sim.AttachBodies(twice, zero, offsets, 1); }, "rigid bodies",
+                          "listed twice");
+        ASSERT_NO_THROW(sim.AttachBodies(cube, zero, offsets, 1));
+        test::ExpectError([&] { sim.AttachBodies(cube, zero, offsets, 1); }, "rigid bodies",
+                          "no new body");  // a second call must bring a new body
     }
     s.config.sph.solver = PressureSolver::Dfsph;
     Simulation sim(s.config, s.particles);
-    test::ExpectError(
-        [&] { sim.AttachBodies(std::vector<int32_t>(n, -1), std::vector<Vec4>(n), 1); },
-        "rigid bodies", "wcsph");
+    test::ExpectError([&] { sim.AttachBodies(cube, zero, offsets, 1); }, "rigid bodies", "wcsph");
 }
 
 }  // namespace

@@ -292,8 +292,12 @@ void CheckPillarNeckDissolving(Backend backend) {
     config.dissolution.rate = 20.0f;
     config.backend = backend;
     Simulation sim(config, p);
+    EXPECT_TRUE(sim.RockGoneById().empty());  // nothing to compare with before RockLeftById
     EXPECT_EQ(sim.LabelRock().bodies, 0);
+    EXPECT_TRUE(sim.RockBodyMembersById().ids.empty());
     ASSERT_FALSE(sim.RockDissolvedSinceLabel());
+    const std::vector<uint8_t> leftAtStart = sim.RockLeftById();
+    EXPECT_EQ(leftAtStart[neck], 1);
     for (int s = 0; s < 400 && sim.ActiveCount() == int(p.size()); ++s) sim.Step();
     ASSERT_LT(sim.ActiveCount(), int(p.size())) << "the neck did not dissolve in 400 steps";
     EXPECT_TRUE(sim.RockDissolvedSinceLabel());
@@ -306,6 +310,12 @@ void CheckPillarNeckDissolving(Backend backend) {
     EXPECT_EQ(c.labelById[neck], kNotRock);
     EXPECT_EQ(c.labelById[neck - 1], kTerrainLabel);
     for (uint32_t id = neck + 1; id < neck + 4; ++id) EXPECT_EQ(c.labelById[id], neck + 1);
+    // The body particles alone, and the rock gone since the look at the start: the neck, once.
+    const RockBodyMembers members = sim.RockBodyMembersById();
+    EXPECT_EQ(members.ids, (std::vector<uint32_t>{neck + 1, neck + 2, neck + 3}));
+    EXPECT_EQ(members.labels, std::vector<uint32_t>(3, neck + 1));
+    EXPECT_EQ(sim.RockGoneById(), std::vector<uint32_t>{neck});
+    EXPECT_TRUE(sim.RockGoneById().empty());
     // What the loose-rock pass reads instead of a snapshot: the rock left and the positions of
     // chosen particles by id (the dissolved neck among them, sorted out of the active range).
     const HostParticles now = sim.Snapshot();

@@ -44,6 +44,12 @@ TEST(VoxelGround, ClearingVoxelsGivesTheGroundBuiltWithoutThem) {
             (first.size() <= second.size() ? first : second).push_back(v);
             solid[v] = 0;
         }
+    for (int k = 0; k < nz; ++k) {  // and one column whole: the lowest height falls to the floor
+        const size_t v = size_t(k) * nx * ny + 2 * nx + 3;
+        if (!solid[v]) continue;
+        second.push_back(v);
+        solid[v] = 0;
+    }
     cleared.Clear(first);
     cleared.Clear(second);
     const VoxelGround built(nx, ny, nz, 1.0, -2.0, 0.5, kVoxel, solid);
@@ -59,6 +65,8 @@ TEST(VoxelGround, ClearingVoxelsGivesTheGroundBuiltWithoutThem) {
         touching += a.penetration > 0.0;
     }
     EXPECT_GT(touching, 1000);  // the comparison saw contacts, not only empty space
+    EXPECT_EQ(cleared.LowestHeight(), built.LowestHeight());
+    EXPECT_DOUBLE_EQ(built.LowestHeight(), 0.5);  // the emptied column: the grid's bottom
     EXPECT_THROW(cleared.Clear({solid.size()}), Error);
 }
 
