@@ -6,6 +6,7 @@
 
 #include "src/common/error.h"
 #include "src/rigid/body_contact.h"
+#include "src/rigid/body_islands.h"
 
 namespace strata {
 
@@ -66,37 +67,15 @@ Wrench RigidWorld::OwnWrench(size_t b, double h, const std::vector<Wrench>& exte
 }
 
 std::vector<std::vector<size_t>> RigidWorld::Islands(double dt) const {
-    const size_t n = bodies_.size();
-    std::vector<size_t> root(n);
-    for (size_t b = 0; b < n; ++b) root[b] = b;
-    auto find = [&](size_t b) {
-        while (root[b] != b) b = root[b] = root[root[b]];
-        return b;
-    };
     // Within a step a body's particles stay within its radius plus what it can move in dt.
-    std::vector<double> reach(n);
-    for (size_t b = 0; b < n; ++b) {
-        if (bodies_[b].retired) continue;
+    std::vector<BodySphere> spheres(bodies_.size());
+    for (size_t b = 0; b < bodies_.size(); ++b) {
         const RigidBody& body = bodies_[b].body;
-        reach[b] = body.radius() + 0.5 * body.spacing() + FastestPointSpeed(body) * dt;
+        spheres[b] = {body.centre, bodies_[b].retired ? -1.0
+                                                      : body.radius() + 0.5 * body.spacing() +
+                                                            FastestPointSpeed(body) * dt};
     }
-    for (size_t a = 0; a < n; ++a)
-        for (size_t b = a + 1; b < n; ++b)
-            if (!bodies_[a].retired && !bodies_[b].retired &&
-                (bodies_[a].body.centre - bodies_[b].body.centre).norm() < reach[a] + reach[b])
-                root[find(b)] = find(a);
-    std::vector<std::vector<size_t>> islands;
-    std::vector<long> islandOf(n, -1);
-    for (size_t b = 0; b < n; ++b) {
-        if (bodies_[b].retired) continue;
-        const size_t r = find(b);
-        if (islandOf[r] < 0) {
-            islandOf[r] = long(islands.size());
-            islands.emplace_back();
-        }
-        islands[size_t(islandOf[r])].push_back(b);
-    }
-    return islands;
+    return BodyIslands(spheres);
 }
 
 long RigidWorld::AdvanceIsland(const std::vector<size_t>& island, double dt,
