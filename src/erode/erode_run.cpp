@@ -374,7 +374,8 @@ std::string ErodeSummary::Text() const {
           << " s for labelling the rock and the ground (" << labelCost.labellings
           << " labellings: the components " << labelCost.components
           << " s, the rock left, the ground and the bodies' reshapes " << labelCost.update
-          << " s, new pieces " << labelCost.pieces << " s)\n";
+          << " s of which the ground's first build " << labelCost.groundBuild << " s, new pieces "
+          << labelCost.pieces << " s)\n";
     for (const std::string& w : written) s << "wrote " << w << "\n";
     return s.str();
 }

@@ -252,11 +252,13 @@ void LooseRock::UpdateGround(const std::vector<uint32_t>& changed) {
     };
     const size_t n = std::min(left_.size(), voxelOf.size());
     if (!ground_) {
+        const auto start = std::chrono::steady_clock::now();
         std::unique_ptr<VoxelGround> ground = TerrainGround(scene_.lattice, left_, bodyOf_);
         ground_ = ground.get();
         world_.SetGround(std::move(ground));
         inGround_.assign(n, 0);
         for (size_t id = 0; id < n; ++id) inGround_[id] = solidInGround(id);
+        labelCost_.groundBuild += SecondsSince(start);
         return;
     }
     std::vector<size_t> cleared;  // voxels whose rock dissolved or came loose since

@@ -86,9 +86,10 @@ std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& lattice,
 /// Wall seconds of the labelling passes, by part (the run summary prints them).
 struct LabelCost {
     int labellings = 0;
-    double components = 0.0;  ///< the rock's components (on the run's device)
-    double update = 0.0;      ///< which rock is left, the ground cleared, the bodies reshaped
-    double pieces = 0.0;      ///< new pieces made bodies and attached to the water
+    double components = 0.0;   ///< the rock's components (on the run's device)
+    double update = 0.0;       ///< which rock is left, the ground cleared, the bodies reshaped
+    double groundBuild = 0.0;  ///< of `update`: the voxel ground built whole, at the first body
+    double pieces = 0.0;       ///< new pieces made bodies and attached to the water
     double Total() const { return components + update + pieces; }
 };
 

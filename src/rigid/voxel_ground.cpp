@@ -22,12 +22,7 @@ VoxelGround::VoxelGround(int nx, int ny, int nz, double x0, double y0, double z0
         throw Error("voxel ground", "needs at least one voxel of positive size");
     if (solid_.size() != size_t(nx) * size_t(ny) * size_t(nz))
         throw Error("voxel ground", "solid flags do not match the grid");
-    near_.assign(solid_.size(), 0);
-    for (int k = 0; k < nz_; ++k)
-        for (int j = 0; j < ny_; ++j)
-            for (int i = 0; i < nx_; ++i)
-                near_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)] =
-                    AnySolidAround(i, j, k);
+    BuildNear();
     top_.assign(size_t(nx_) * size_t(ny_), -1);
     for (int j = 0; j < ny_; ++j)
         for (int i = 0; i < nx_; ++i)
@@ -37,6 +32,52 @@ VoxelGround::VoxelGround(int nx, int ny, int nz, double x0, double y0, double z0
                     break;
                 }
     lowestTop_ = *std::min_element(top_.begin(), top_.end());
+}
+
+void VoxelGround::BuildNear() {
+    // AnySolidAround at every voxel, as three 1-D passes (x, then y, then z) of a 3-wide OR over
+    // the grid's voxels, then the voxels beside the domain's sides or on its floor, whose blocks
+    // reach the solid outside: 3 reads per voxel per pass where the block took 27 (the Jacksboro
+    // tile at 14 m has 0.3 G voxels, built when its first piece comes loose).
+    const size_t nx = size_t(nx_), ny = size_t(ny_), nz = size_t(nz_), layer = nx * ny;
+    near_.assign(solid_.size(), 0);
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < long(nz); ++k)
+        for (size_t j = 0; j < ny; ++j) {
+            const uint8_t* in = solid_.data() + size_t(k) * layer + j * nx;
+            uint8_t* out = near_.data() + size_t(k) * layer + j * nx;
+            for (size_t i = 0; i < nx; ++i)
+                out[i] = in[i] | (i > 0 ? in[i - 1] : 0) | (i + 1 < nx ? in[i + 1] : 0);
+        }
+    std::vector<uint8_t> line;
+#pragma omp parallel for schedule(static) private(line)
+    for (long k = 0; k < long(nz); ++k)
+        for (size_t i = 0; i < nx; ++i) {
+            uint8_t* base = near_.data() + size_t(k) * layer + i;
+            line.resize(ny);
+            for (size_t j = 0; j < ny; ++j) line[j] = base[j * nx];
+            for (size_t j = 0; j < ny; ++j)
+                base[j * nx] = line[j] | (j > 0 ? line[j - 1] : 0) | (j + 1 < ny ? line[j + 1] : 0);
+        }
+#pragma omp parallel for schedule(static) private(line)
+    for (long j = 0; j < long(ny); ++j)
+        for (size_t i = 0; i < nx; ++i) {
+            uint8_t* base = near_.data() + size_t(j) * nx + i;
+            line.resize(nz);
+            for (size_t k = 0; k < nz; ++k) line[k] = base[k * layer];
+            for (size_t k = 0; k < nz; ++k)
+                base[k * layer] =
+                    line[k] | (k > 0 ? line[k - 1] : 0) | (k + 1 < nz ? line[k + 1] : 0);
+        }
+    // Beside the sides and on the floor the block holds solid outside the grid (Solid); above
+    // the top it holds none.
+    std::fill(near_.begin(), near_.begin() + long(layer), uint8_t(1));
+    for (size_t k = 0; k < nz; ++k) {
+        uint8_t* slab = near_.data() + k * layer;
+        std::fill(slab, slab + nx, uint8_t(1));
+        std::fill(slab + (ny - 1) * nx, slab + layer, uint8_t(1));
+        for (size_t j = 0; j < ny; ++j) slab[j * nx] = slab[j * nx + nx - 1] = 1;
+    }
 }
 
 bool VoxelGround::AnySolidAround(int i, int j, int k) const {
@@ -88,7 +129,10 @@ GroundContact VoxelGround::Touch(const Eigen::Vector3d& x, double half) const {
     const bool inside = i >= 0 && j >= 0 && k >= 0 && i < nx_ && j < ny_ && k < nz_;
     if (inside && !near_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)])
         return {-1.0, Eigen::Vector3d::UnitZ()};
-    if (k >= nz_ + 1) return {-1.0, Eigen::Vector3d::UnitZ()};  // above everything
+    // Above the grid nothing is solid but the domain's sides, which reach up without end
+    // (Solid): no piece leaves the domain over them.
+    const bool besideASide = i <= 0 || j <= 0 || i >= nx_ - 1 || j >= ny_ - 1;
+    if (k >= nz_ + 1 && !besideASide) return {-1.0, Eigen::Vector3d::UnitZ()};
     const double reach = half + 0.5 * voxel_;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int c = k - 1; c <= k + 1; ++c)

@@ -38,6 +38,8 @@ class VoxelGround final : public ContactSurface {
   private:
     /// Some voxel of the 3 x 3 x 3 block around (i, j, k) is solid (the domain's sides too).
     bool AnySolidAround(int i, int j, int k) const;
+    /// near_ for the whole grid: AnySolidAround at every voxel, by separable passes.
+    void BuildNear();
 
     int nx_, ny_, nz_;
     double x0_, y0_, z0_, voxel_;

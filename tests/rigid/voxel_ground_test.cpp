@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "src/common/error.h"
@@ -29,6 +30,48 @@ TEST(VoxelGround, AParticleOnAFlatFaceTouchesAsOnAPlaneAtTheFace) {
     EXPECT_NEAR(touch.penetration, 0.1, 1e-12);
     EXPECT_NEAR(touch.normal.z(), 1.0, 1e-12);
     EXPECT_LT(ground.Touch({1.25, 1.25, 1.0 + half + 0.01}, half).penetration, 0.0);
+}
+
+/// Touch as the sum over the 27 voxels around x with no shortcut: what the ground's per-voxel
+/// "anything solid around" flags may only skip where the sum is empty.
+double EveryVoxelPenetration(const VoxelGround& g, double x0, double y0, double z0,
+                             const Eigen::Vector3d& x, double half) {
+    const int i = int(std::floor((x.x() - x0) / kVoxel)),
+              j = int(std::floor((x.y() - y0) / kVoxel));
+    const int k = int(std::floor((x.z() - z0) / kVoxel));
+    const double reach = half + 0.5 * kVoxel;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int c = k - 1; c <= k + 1; ++c)
+        for (int b = j - 1; b <= j + 1; ++b)
+            for (int a = i - 1; a <= i + 1; ++a) {
+                if (!g.Solid(a, b, c)) continue;
+                const Eigen::Vector3d r =
+                    x - Eigen::Vector3d(x0 + (a + 0.5) * kVoxel, y0 + (b + 0.5) * kVoxel,
+                                        z0 + (c + 0.5) * kVoxel);
+                if (r.norm() < reach) sum += (reach - r.norm()) / r.norm() * r;
+            }
+    return sum.norm() > 0.0 ? sum.norm() : -1.0;
+}
+
+TEST(VoxelGround, ItsShortcutNeverHidesAContact) {
+    for (int trial = 0; trial < 6; ++trial) {
+        const int nx = 5 + trial, ny = 9 - trial / 2, nz = 4 + trial;
+        std::mt19937 rng(40 + trial);
+        std::vector<uint8_t> solid(size_t(nx) * ny * nz);
+        for (uint8_t& s : solid) s = rng() % (trial + 3) == 0;  // sparse to dense
+        const VoxelGround g(nx, ny, nz, 1.0, -2.0, 0.5, kVoxel, solid);
+        std::uniform_real_distribution<double> x(0.0, 1.0 + (nx + 2) * kVoxel),
+            y(-3.0, -2.0 + (ny + 2) * kVoxel), z(0.0, 0.5 + (nz + 2) * kVoxel);
+        int touching = 0;
+        for (int p = 0; p < 20000; ++p) {
+            const Eigen::Vector3d at(x(rng), y(rng), z(rng));
+            const double every = EveryVoxelPenetration(g, 1.0, -2.0, 0.5, at, 0.5 * kVoxel);
+            ASSERT_NEAR(g.Touch(at, 0.5 * kVoxel).penetration, every, 1e-12)
+                << "trial " << trial << " at " << at.transpose();
+            touching += every > 0.0;
+        }
+        EXPECT_GT(touching, 500);
+    }
 }
 
 TEST(VoxelGround, ClearingVoxelsGivesTheGroundBuiltWithoutThem) {
