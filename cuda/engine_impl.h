@@ -474,14 +474,7 @@ class EngineImpl final : public StepEngine {
         poses_.resize(size_t(bodies), BodyPose{});
         posesDevice_ = DeviceBuffer<BodyPose>(b, poses_);
         bodies_ = bodies;
-        if (!ids.empty()) {
-            const DeviceBuffer<uint32_t> idsDevice(b, ids);
-            const DeviceBuffer<int32_t> bodyDevice(b, body);
-            const DeviceBuffer<Vec4> offsetDevice(b, offsets);
-            RunUpdateBodyParticles(ex_, int(ids.size()), idsDevice.data(), IndexOfId(),
-                                   bodyDevice.data(), offsetDevice.data(), cur_.body.data(),
-                                   cur_.bodyOffset.data());
-        }
+        WriteBodyParticles(ids, body, offsets);
         // The body particles by creation id, ascending: the new ones merged into the list.
         std::vector<uint32_t> added = ids;
         std::sort(added.begin(), added.end());
@@ -540,14 +533,7 @@ class EngineImpl final : public StepEngine {
             if (ids[j] >= uint32_t(n_) || body[j] < -1 || body[j] >= bodies_)
                 throw Error("rigid bodies", "particle id " + std::to_string(ids[j]) + " or body " +
                                                 std::to_string(body[j]) + " out of range");
-        if (ids.empty()) return;
-        const Backend b = Exec::kBackend;
-        const DeviceBuffer<uint32_t> idsDevice(b, ids);
-        const DeviceBuffer<int32_t> bodyDevice(b, body);
-        const DeviceBuffer<Vec4> offsetDevice(b, offsets);
-        RunUpdateBodyParticles(ex_, int(ids.size()), idsDevice.data(), IndexOfId(),
-                               bodyDevice.data(), offsetDevice.data(), cur_.body.data(),
-                               cur_.bodyOffset.data());
+        WriteBodyParticles(ids, body, offsets);
     }
 
     void SetBodyPoses(const std::vector<BodyPose>& poses) override {
@@ -593,6 +579,19 @@ class EngineImpl final : public StepEngine {
     }
 
   private:
+    /// The body and body-frame offset of the particles of creation ids `ids`, in place.
+    void WriteBodyParticles(const std::vector<uint32_t>& ids, const std::vector<int32_t>& body,
+                            const std::vector<Vec4>& offsets) {
+        if (ids.empty()) return;
+        const Backend b = Exec::kBackend;
+        const DeviceBuffer<uint32_t> idsDevice(b, ids);
+        const DeviceBuffer<int32_t> bodyDevice(b, body);
+        const DeviceBuffer<Vec4> offsetDevice(b, offsets);
+        RunUpdateBodyParticles(ex_, int(ids.size()), idsDevice.data(), IndexOfId(),
+                               bodyDevice.data(), offsetDevice.data(), cur_.body.data(),
+                               cur_.bodyOffset.data());
+    }
+
     struct SolveReport {
         int iterations = 0;
         bool converged = true;

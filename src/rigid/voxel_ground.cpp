@@ -34,41 +34,37 @@ VoxelGround::VoxelGround(int nx, int ny, int nz, double x0, double y0, double z0
     lowestTop_ = *std::min_element(top_.begin(), top_.end());
 }
 
+namespace {
+/// v[t stride] for t = 0 .. count - 1 becomes the OR of itself and its two neighbours on that
+/// line (`line`: scratch).
+void OrWithNeighbours(uint8_t* v, size_t count, size_t stride, std::vector<uint8_t>& line) {
+    line.resize(count);
+    for (size_t t = 0; t < count; ++t) line[t] = v[t * stride];
+    for (size_t t = 0; t < count; ++t)
+        v[t * stride] = line[t] | (t > 0 ? line[t - 1] : 0) | (t + 1 < count ? line[t + 1] : 0);
+}
+}  // namespace
+
 void VoxelGround::BuildNear() {
     // AnySolidAround at every voxel, as three 1-D passes (x, then y, then z) of a 3-wide OR over
     // the grid's voxels, then the voxels beside the domain's sides or on its floor, whose blocks
     // reach the solid outside: 3 reads per voxel per pass where the block took 27 (the Jacksboro
     // tile at 14 m has 0.3 G voxels, built when its first piece comes loose).
     const size_t nx = size_t(nx_), ny = size_t(ny_), nz = size_t(nz_), layer = nx * ny;
-    near_.assign(solid_.size(), 0);
-#pragma omp parallel for schedule(static)
-    for (long k = 0; k < long(nz); ++k)
-        for (size_t j = 0; j < ny; ++j) {
-            const uint8_t* in = solid_.data() + size_t(k) * layer + j * nx;
-            uint8_t* out = near_.data() + size_t(k) * layer + j * nx;
-            for (size_t i = 0; i < nx; ++i)
-                out[i] = in[i] | (i > 0 ? in[i - 1] : 0) | (i + 1 < nx ? in[i + 1] : 0);
-        }
+    near_ = solid_;
     std::vector<uint8_t> line;
 #pragma omp parallel for schedule(static) private(line)
     for (long k = 0; k < long(nz); ++k)
-        for (size_t i = 0; i < nx; ++i) {
-            uint8_t* base = near_.data() + size_t(k) * layer + i;
-            line.resize(ny);
-            for (size_t j = 0; j < ny; ++j) line[j] = base[j * nx];
-            for (size_t j = 0; j < ny; ++j)
-                base[j * nx] = line[j] | (j > 0 ? line[j - 1] : 0) | (j + 1 < ny ? line[j + 1] : 0);
-        }
+        for (size_t j = 0; j < ny; ++j)
+            OrWithNeighbours(&near_[size_t(k) * layer + j * nx], nx, 1, line);
+#pragma omp parallel for schedule(static) private(line)
+    for (long k = 0; k < long(nz); ++k)
+        for (size_t i = 0; i < nx; ++i)
+            OrWithNeighbours(&near_[size_t(k) * layer + i], ny, nx, line);
 #pragma omp parallel for schedule(static) private(line)
     for (long j = 0; j < long(ny); ++j)
-        for (size_t i = 0; i < nx; ++i) {
-            uint8_t* base = near_.data() + size_t(j) * nx + i;
-            line.resize(nz);
-            for (size_t k = 0; k < nz; ++k) line[k] = base[k * layer];
-            for (size_t k = 0; k < nz; ++k)
-                base[k * layer] =
-                    line[k] | (k > 0 ? line[k - 1] : 0) | (k + 1 < nz ? line[k + 1] : 0);
-        }
+        for (size_t i = 0; i < nx; ++i)
+            OrWithNeighbours(&near_[size_t(j) * nx + i], nz, layer, line);
     // Beside the sides and on the floor the block holds solid outside the grid (Solid); above
     // the top it holds none.
     std::fill(near_.begin(), near_.begin() + long(layer), uint8_t(1));
