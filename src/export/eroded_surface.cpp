@@ -145,43 +145,42 @@ long ColumnFor(const ErodedSurface& e, double x, double y, float z) {
         }
     return best;
 }
-}  // namespace
 
-std::vector<float> ToInputGrid(const Heightfield& input, const ErodedSurface& e,
-                               const std::vector<float>& values, float fill) {
-    std::vector<float> out(input.CellCount(), fill);
-    for (int row = 0; row < input.height; ++row)
-        for (int col = 0; col < input.width; ++col) {
-            if (!input.IsValid(col, row)) continue;
-            const size_t c = input.Index(col, row);
-            const long k = ColumnFor(e, col * input.cellSizeX,
-                                     (input.height - 1 - row) * input.cellSizeY, input.z[c]);
-            if (k < 0) continue;
-            const float v = values[size_t(k)];
-            if (v == v) out[c] = v;
-        }
-    return out;
-}
-
-Heightfield ErodedHeightfield(const Heightfield& input, const ErodedSurface& e) {
-    Heightfield out = input;
-    const float half = float(0.5 * e.spacing);
+/// fn(cell index, its lattice column) for every valid input cell on the lattice (ColumnFor).
+template <typename Fn>
+void ForEachCellColumn(const Heightfield& input, const ErodedSurface& e, Fn fn) {
     for (int row = 0; row < input.height; ++row)
         for (int col = 0; col < input.width; ++col) {
             const size_t c = input.Index(col, row);
             if (!input.valid[c]) continue;
             const long k = ColumnFor(e, col * input.cellSizeX,
                                      (input.height - 1 - row) * input.cellSizeY, input.z[c]);
-            if (k < 0) continue;
-            const float lowering = e.surfaceLowering[size_t(k)],
-                        column = e.latticeSurface[size_t(k)];
-            if (lowering == 0.0f || lowering != lowering) continue;
-            const float top = column - lowering;  // the column's new top
-            if (lowering < 0.0f)  // a piece at rest: its top, with the cell's detail
-                out.z[c] = top + std::clamp(input.z[c] - column, -half, half);
-            else  // eroded: the cell goes down with its column, not below its new top
-                out.z[c] = std::min(input.z[c], std::max(input.z[c] - lowering, top - half));
+            if (k >= 0) fn(c, size_t(k));
         }
+}
+}  // namespace
+
+std::vector<float> ToInputGrid(const Heightfield& input, const ErodedSurface& e,
+                               const std::vector<float>& values, float fill) {
+    std::vector<float> out(input.CellCount(), fill);
+    ForEachCellColumn(input, e, [&](size_t c, size_t k) {
+        if (values[k] == values[k]) out[c] = values[k];
+    });
+    return out;
+}
+
+Heightfield ErodedHeightfield(const Heightfield& input, const ErodedSurface& e) {
+    Heightfield out = input;
+    const float half = float(0.5 * e.spacing);
+    ForEachCellColumn(input, e, [&](size_t c, size_t k) {
+        const float lowering = e.surfaceLowering[k], column = e.latticeSurface[k];
+        if (lowering == 0.0f || lowering != lowering) return;
+        const float top = column - lowering;  // the column's new top
+        if (lowering < 0.0f)                  // a piece at rest: its top, with the cell's detail
+            out.z[c] = top + std::clamp(input.z[c] - column, -half, half);
+        else  // eroded: the cell goes down with its column, not below its new top
+            out.z[c] = std::min(input.z[c], std::max(input.z[c] - lowering, top - half));
+    });
     return out;
 }
 

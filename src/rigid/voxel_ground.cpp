@@ -127,8 +127,8 @@ GroundContact VoxelGround::Touch(const Eigen::Vector3d& x, double half) const {
         return {-1.0, Eigen::Vector3d::UnitZ()};
     // Above the grid nothing is solid but the domain's sides, which reach up without end
     // (Solid): no piece leaves the domain over them.
-    const bool besideASide = i <= 0 || j <= 0 || i >= nx_ - 1 || j >= ny_ - 1;
-    if (k >= nz_ + 1 && !besideASide) return {-1.0, Eigen::Vector3d::UnitZ()};
+    if (k >= nz_ + 1 && i > 0 && j > 0 && i < nx_ - 1 && j < ny_ - 1)
+        return {-1.0, Eigen::Vector3d::UnitZ()};
     const double reach = half + 0.5 * voxel_;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int c = k - 1; c <= k + 1; ++c)

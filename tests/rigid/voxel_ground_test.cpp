@@ -66,7 +66,7 @@ TEST(VoxelGround, ItsShortcutNeverHidesAContact) {
         for (int p = 0; p < 20000; ++p) {
             const Eigen::Vector3d at(x(rng), y(rng), z(rng));
             const double every = EveryVoxelPenetration(g, 1.0, -2.0, 0.5, at, 0.5 * kVoxel);
-            ASSERT_NEAR(g.Touch(at, 0.5 * kVoxel).penetration, every, 1e-12)
+            ASSERT_EQ(g.Touch(at, 0.5 * kVoxel).penetration, every)  // the same sums
                 << "trial " << trial << " at " << at.transpose();
             touching += every > 0.0;
         }
