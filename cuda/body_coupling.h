@@ -5,21 +5,13 @@
 // in a fixed order (no float atomics), so the same input gives the same bits.
 #pragma once
 
+#include "body_pose.h"
 #include "neighbour_grid.h"
 #include "particles.h"
 #include "sph_params.h"
 #include "step_functions.h"
 
 namespace strata {
-
-/// A body's placement and motion for one step: x_i = centre + R o_i (o_i the particle's offset in
-/// the body frame), v_i = v + omega x (R o_i). R is stored by rows.
-struct BodyPose {
-    Vec3 centre{0.0f, 0.0f, 0.0f};
-    Vec3 row0{1.0f, 0.0f, 0.0f}, row1{0.0f, 1.0f, 0.0f}, row2{0.0f, 0.0f, 1.0f};
-    Vec3 velocity{0.0f, 0.0f, 0.0f};
-    Vec3 angularVelocity{0.0f, 0.0f, 0.0f};
-};
 
 /// The body arrays that travel with the particles through the per-step sort, and the poses.
 struct BodyView {
@@ -28,10 +20,6 @@ struct BodyView {
     const BodyPose* poses;
     Vec4* force;  ///< the fluid's force on the particle (N; w unused), body particles only
 };
-
-STRATA_HD inline Vec3 Cross(Vec3 a, Vec3 b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
 
 /// Places body particle i at its body's pose and gives it the velocity of the body's material
 /// there, v + omega x r (the boundary terms read the solid's velocity).

@@ -34,8 +34,10 @@ enum class DissolutionModel {
 ///   impinging water (unit m^2/s). The paper's (m_f/rho_f)^2 would make E depend on the fluid
 ///   particle volume; the single V_f keeps the sum an SPH interpolant of v_l^2.
 /// - Eq. 4 uses the unit direction (x_s - x_f)/|x_s - x_f|, so v_l is a velocity (m/s).
-/// Both measure the water against the solid's own velocity, v_s + v_w = v + w x r for a rigid
-/// body's particles and 0 for static rock (SolidVelocityAt, cuda/step_functions.h).
+/// - Eq. 3-4 split a rotating body's motion as the paper does: Eq. 4's v_s is its linear
+///   velocity, Eq. 3 adds v_w = w x r (r to the body's centre) to v_l's vector (DissolvePaperAt).
+/// `surface` measures the water against the solid's own velocity, v + w x r for a rigid body's
+/// particles and 0 for static rock (SolidVelocityAt, cuda/step_functions.h).
 struct DissolutionParams {
     bool enabled = true;
     DissolutionModel model = DissolutionModel::Surface;

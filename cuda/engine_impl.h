@@ -148,8 +148,8 @@ void RunCellFlow(Exec& ex, int cellCount, ParticleView p, GridView g, StepConsta
 }
 template <class Exec>
 void RunDissolve(Exec& ex, int n, ParticleView p, GridView g, StepConstants c, DissolutionParams d,
-                 CellFlowView cells, float dt, float t, int* dissolvedCount) {
-    ex.For(n, [=] STRATA_HD(int i) { DissolveAt(i, p, g, c, d, cells, dt, t); });
+                 CellFlowView cells, SolidBodies bodies, float dt, float t, int* dissolvedCount) {
+    ex.For(n, [=] STRATA_HD(int i) { DissolveAt(i, p, g, c, d, cells, bodies, dt, t); });
     ex.For(n, [=] STRATA_HD(int i) { RemoveDissolvedAt(i, p, dissolvedCount); });
 }
 template <class Exec>
@@ -319,8 +319,10 @@ class EngineImpl final : public StepEngine {
             const CellFlowView cells{cellFlow_.data(), cellMoment_.data()};
             if (cellFlow_.size() > 0)
                 RunCellFlow(ex_, int(cfg_.grid.CellCount()), View(), Grid(), cfg_.constants, cells);
-            RunDissolve(ex_, active_, View(), Grid(), cfg_.constants, cfg_.dissolution, cells, dt,
-                        time, dissolvedFlag);
+            const SolidBodies bodies =
+                bodies_ > 0 ? SolidBodies{cur_.body.data(), posesDevice_.data()} : SolidBodies{};
+            RunDissolve(ex_, active_, View(), Grid(), cfg_.constants, cfg_.dissolution, cells,
+                        bodies, dt, time, dissolvedFlag);
         }
         if (cfg_.solver == PressureSolver::Dfsph) {
             RunKick(ex_, active_, View(), dt);

@@ -3,6 +3,7 @@
 // the outcome does not depend on thread scheduling: same input, same bits.
 #pragma once
 
+#include "body_pose.h"
 #include "dissolution_params.h"
 #include "neighbour_grid.h"
 #include "particles.h"
@@ -344,26 +345,43 @@ STRATA_HD inline void RemoveDissolvedAt(int i, const ParticleView& p, int* disso
     AtomicIncrement(dissolvedCount);  // an integer count: the same in any thread order
 }
 
-/// The velocity of solid particle i's material that the dissolution models measure the water
-/// against: a rigid body's particle (marked rhoP.y = 1, cuda/body_coupling.h) holds its body's
-/// v + omega x r, the paper's v_s with its angular term v_w = w x r (Sec. 3.2: "only needed
-/// when there is obvious relative rotational motion"); rock of no body is static, 0. Then
+/// The velocity of solid particle i's material: a rigid body's particle (marked rhoP.y = 1,
+/// cuda/body_coupling.h) holds its body's v + omega x r; rock of no body is static, 0. The
+/// `surface` model measures the water against it; `paper` against a non-rotating body's too
+/// (then v + omega x r is v), and splits a rotating one's as the paper does (DissolvePaperAt).
 /// v_f - 0 is v_f to the bit, so a scene without bodies computes exactly what it did without
-/// the term.
+/// them.
 STRATA_HD inline Vec3 SolidVelocityAt(int i, const ParticleView& p) {
     return p.rhoP[i].y != 0.0f ? Xyz(p.vel[i]) : Vec3{0.0f, 0.0f, 0.0f};
 }
 
 /// `paper` (Eq. 3-4): a solute particle's excitation grows at
-///   dE/dt = 1/2 phi_s sum_f V_f (v_l + eps)^2 W_poly6(x_s - x_f),
-///   v_l = max((v_f - v_s) . (x_s - x_f) / |x_s - x_f|, 0)   (unit direction: a velocity),
-/// and the particle leaves the solid once E >= E0 (v_s: SolidVelocityAt, so a spinning body's
-/// leading faces, where the rock moves into the water, are struck and its trailing ones not).
+///   dE/dt = 1/2 phi_s sum_f V_f (|v_l x_sf + v_w| + eps)^2 W_poly6(x_s - x_f),
+///   v_l = max((v_f - v_s) . x_sf, 0),  x_sf = (x_s - x_f) / |x_s - x_f|  (a velocity),
+/// and the particle leaves the solid once E >= E0. The paper's split of a rigid body's motion
+/// (Sec. 3.2): v_s is its linear velocity ("the relative linear velocity" of Eq. 4; 0 for rock
+/// of no body), and v_w = w x r, r from the particle to the body's centre, is Eq. 3's angular
+/// term, added to v_l's vector before squaring, only while the body rotates (w != 0). Where the
+/// rock turns into the water (a leading face) v_w points into the rock, along v_l; where it
+/// turns away (a trailing face) out of it, against the water that follows the face in: leading
+/// faces are struck harder however the water near them moves. Without rotation the sum is
+/// (v_l + eps)^2, the terms as they were, to the bit.
 STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridView& g,
-                                      const StepConstants& c, const DissolutionParams& d, float dt,
-                                      float t) {
+                                      const StepConstants& c, const DissolutionParams& d,
+                                      const SolidBodies& bodies, float dt, float t) {
     const Vec3 xs = Xyz(p.pos[i]);
     const Vec3 vs = SolidVelocityAt(i, p);
+    const int body = bodies.body ? bodies.body[i] : -1;
+    Vec3 vLinear = vs, vw{0.0f, 0.0f, 0.0f};
+    bool rotating = false;
+    if (body >= 0) {
+        const BodyPose q = bodies.poses[body];
+        rotating = Norm2(q.angularVelocity) > 0.0f;
+        if (rotating) {
+            vLinear = q.velocity;
+            vw = Cross(q.angularVelocity, q.centre - xs);
+        }
+    }
     float sum = 0.0f;
     ForEachNeighbourCandidate(g, xs, [&](uint32_t j, Vec3 shift) {
         const Vec4 xf4 = p.pos[j];
@@ -371,9 +389,10 @@ STRATA_HD inline void DissolvePaperAt(int i, const ParticleView& p, const GridVi
         const Vec3 rsf = xs - (Xyz(xf4) + shift);
         const float r2 = Norm2(rsf);
         if (r2 >= c.kernel.h2 || r2 <= 0.0f) return;
-        const float vn = Dot(Xyz(p.vel[j]) - vs, rsf) / sqrtf(r2);
+        const float r = sqrtf(r2);
+        const float vn = Dot(Xyz(p.vel[j]) - vLinear, rsf) / r;
         const float vl = vn > 0.0f ? vn : 0.0f;
-        const float s = vl + d.epsilon;
+        const float s = (rotating ? sqrtf(Norm2((vl / r) * rsf + vw)) : vl) + d.epsilon;
         sum += (c.mass / p.rhoP[j].x) * s * s * Poly6W(r2, c.kernel);
     });
     if (sum <= 0.0f) return;
@@ -510,10 +529,11 @@ STRATA_HD inline double SoluteVolumeAt(int i, const ParticleView& p, const Disso
 /// One solute particle's dissolution step under the configured model.
 STRATA_HD inline void DissolveAt(int i, const ParticleView& p, const GridView& g,
                                  const StepConstants& c, const DissolutionParams& d,
-                                 const CellFlowView& cells, float dt, float t) {
+                                 const CellFlowView& cells, const SolidBodies& bodies, float dt,
+                                 float t) {
     if (KindOf(p.pos[i]) != int(ParticleKind::Solute)) return;
     if (d.model == DissolutionModel::Paper)
-        DissolvePaperAt(i, p, g, c, d, dt, t);
+        DissolvePaperAt(i, p, g, c, d, bodies, dt, t);
     else
         DissolveSurfaceAt(i, p, g, c, d, cells, dt, t);
 }

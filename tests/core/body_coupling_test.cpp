@@ -308,15 +308,25 @@ TEST(BodyCoupling, BodiesAttachedLaterMoveAsThoseAttachedAtTheStart) {
                 1e-5);  // its particles follow it
 }
 
-/// The dissolution models measure the water against the body's material (SolidVelocityAt): a
-/// cube spinning about z in still water, under `paper` (Eq. 3-4), is struck hardest on the
-/// leading half of each vertical face (where its rock moves into the water);
-/// held at rest as a body it gains, in the first step, exactly the energy it gains as static
-/// rock (the water's velocity is measured against 0 both ways).
+/// Under `paper` a rotating body's motion is split as the paper's Eq. 3-4 split it
+/// (DissolvePaperAt): Eq. 4 measures the water against the body's linear velocity, and Eq. 3
+/// adds v_w = omega x r (r from the particle to the centre) to v_l's vector. A cube at rest in
+/// water streaming at U along +x onto its -x face, spinning about z: on that face the half whose
+/// rock turns into the stream (v_w along the approaching water's v_l) gains more, in the first
+/// step, than the half turning with it: per pair |v_l x_sf + v_w|^2 = v_l^2 + v_w^2 +- 2 v_l
+/// |x_sf . v_w|, the cross term's sign the half's. Measured 2.95e-5 against 1.87e-5: the v_w^2
+/// part, the same on both halves (1.3e-5 of the mean, over pairs in every direction, while v_l
+/// falls off with the pair's angle to the stream), dilutes the cross term's +-0.54e-5; a ratio
+/// above 1.25 is asserted. Without the spin the two halves gain the same. Held at rest as a body
+/// the cube gains exactly the energy it gains as static rock.
 TEST(BodyCoupling, DissolutionSeesTheBodysRotation) {
     BodyTankScene s = SubmergedCube();
     s.config.dissolution.enabled = true;
     s.config.dissolution.model = DissolutionModel::Paper;
+    const float stream = 0.2f;  // m/s along +x
+    for (size_t i = 0; i < s.particles.size(); ++i)
+        if (KindOf(s.particles.pos[i]) == int(ParticleKind::Fluid))
+            s.particles.vel[i] = {stream, 0.0f, 0.0f, 0.0f};
     auto firstStepEnergy = [&](bool attach, float omega) {
         Simulation sim(s.config, s.particles);
         if (attach) {
@@ -334,27 +344,27 @@ TEST(BodyCoupling, DissolutionSeesTheBodysRotation) {
     const std::vector<float> spun = firstStepEnergy(true, 2.0f);
     const Box& b = s.boxes[0];
     const Vec3 c = 0.5f * (b.lo + b.hi);
-    double leading = 0.0, trailing = 0.0;
+    const float a = 0.5f * (b.hi.x - b.lo.x) - 0.5f * s.spacing;
+    double leading = 0.0, trailing = 0.0, stillPlus = 0.0, stillMinus = 0.0;
     int faceParticles = 0;
     for (uint32_t id : s.boxIds[0]) {
         EXPECT_EQ(still[id], rock[id]) << "particle " << id;  // bit for bit
         const Vec3 o = Xyz(s.particles.pos[id]) - c;
-        // On the faces x = +-a: the rock moves along x at -omega o.y, into the water where that
-        // has the face's sign (o.x o.y < 0); on y = +-a at +omega o.x (o.x o.y > 0).
-        const float a = 0.5f * (b.hi.x - b.lo.x) - 0.5f * s.spacing;
-        const bool onX = std::fabs(std::fabs(o.x) - a) < 1e-4f,
-                   onY = std::fabs(std::fabs(o.y) - a) < 1e-4f;
-        if (onX == onY || std::fabs(o.x * o.y) < 1e-6f) continue;  // edges, or a face's middle
+        // The upstream face x = -a, its edges left out; there the rock moves along -x (into
+        // the stream) at omega o.y: the leading half is o.y > 0.
+        const bool upstream = std::fabs(o.x + a) < 1e-4f && std::fabs(o.y) < a - 1e-4f;
+        if (!upstream || std::fabs(o.y) < 1e-6f) continue;
         ++faceParticles;
-        const bool leads = onX ? o.x * o.y < 0.0f : o.x * o.y > 0.0f;
-        (leads ? leading : trailing) += spun[id];
+        (o.y > 0.0f ? leading : trailing) += spun[id];
+        (o.y > 0.0f ? stillPlus : stillMinus) += still[id];
     }
-    std::printf("%d face particles: energy on the leading halves %.4g, trailing %.4g\n",
-                faceParticles, leading, trailing);
+    std::printf(
+        "%d upstream face particles: spun, the leading half %.4g, the trailing %.4g; "
+        "held still %.4g and %.4g\n",
+        faceParticles, leading, trailing, stillPlus, stillMinus);
     ASSERT_GT(faceParticles, 0);
-    // The trailing halves are struck too, at the pairs whose line crosses the rock's tangential
-    // motion (v_l is per pair): measured 7.8e-6 against 2.4e-6.
-    EXPECT_GT(leading, 2.0 * trailing);
+    EXPECT_GT(leading, 1.25 * trailing);
+    EXPECT_NEAR(stillPlus, stillMinus, 1e-3 * stillMinus);
 }
 
 TEST(BodyCoupling, RefusesDfsphAndMalformedBodies) {

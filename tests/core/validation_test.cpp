@@ -79,16 +79,17 @@ TEST(Validation, BuoyancyRaftFloatsCubeSinksRegressionGuard) {
 }
 
 /// Issue 16's spinning (paper Fig. 3) at CI size, its own target: the bar held spinning at
-/// 4 rad/s loses more particles from its leading faces than from its trailing ones, and more of
-/// the earlier half. Measured at 16 particles per 0.5 m: 16 leading against 8 trailing of 24
-/// dissolved, 8 of the earliest 12; 12 s of CPU. (At 12 the bar is 32 particles, its earliest
-/// are not leading; at 24 leading and trailing tie, 7 and 7; at E0 = 0.001 trailing faces lose
-/// more: a fragile result, README.)
+/// 4 rad/s, under the paper's Eq. 3 with its angular term v_w, loses its rock where its faces
+/// move into the water before the mirror image where they move away. Measured at 16 particles
+/// per 0.5 m: of 24 mirror pairs 16 decided, all 16 leading first; 8 s of CPU (at 20, 24 and 32
+/// too: README). With v_w folded into the solid's velocity instead (as before session 19) no
+/// pair was decided: only the bar's ends, sliding along themselves, dissolved.
 TEST(Validation, SpinningBarsLeadingFacesDissolveFirst) {
     const ValidationResult r = RunValidationAtCiSize("spinning");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
     EXPECT_TRUE(r.pass) << r.Verdict();
-    EXPECT_GT(r.Figure("leading"), r.Figure("trailing"));
+    EXPECT_GT(r.Figure("leading_dissolved"), 0.0);
+    EXPECT_GE(r.Figure("leading_dissolved"), r.Figure("trailing_dissolved"));
 }
 
 TEST(Validation, SolverChoiceOnlyWhereHonoured) {
