@@ -198,6 +198,7 @@ SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& conf
         out.bodies = loose->Bodies(out.final);
         out.bodySeconds = loose->bodySeconds();
         out.labelCost = loose->labelCost();
+        out.bodyActivity = loose->activity();
     }
     return out;
 }
@@ -210,6 +211,7 @@ void ReconstructErode(ErodeSummary& summary, const BuiltScene& scene,
     summary.bodies = run.bodies;
     summary.bodySeconds = run.bodySeconds;
     summary.labelCost = run.labelCost;
+    summary.bodyActivity = run.bodyActivity;
     if (scene.sim.forces.openRiver.enabled)
         summary.river = MeasureRiverBalance(run.final, scene.counts.fluid, scene.counts.reserve,
                                             scene.sim.sph.spacing);
@@ -370,7 +372,9 @@ std::string ErodeSummary::Text() const {
     s << "detached rock: " << detached.Summary() << "\n";
     if (!bodies.empty())
         s << LooseBodiesText(bodies, steps.time) << "  their cost: " << bodySeconds
-          << " s wall for their motion and coupling, " << labelCost.Total()
+          << " s wall for their motion and coupling (" << bodyActivity.substeps
+          << " contact sub-steps; asleep " << bodyActivity.sleeps << " times, woken "
+          << bodyActivity.wakes << "), " << labelCost.Total()
           << " s for labelling the rock and the ground (" << labelCost.labellings
           << " labellings: the components " << labelCost.components
           << " s, the rock left, the ground and the bodies' reshapes " << labelCost.update

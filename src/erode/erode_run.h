@@ -63,6 +63,7 @@ struct ErodeSummary {
     std::vector<LooseBody> bodies;     ///< the loose pieces that moved (sim.rigid_bodies)
     double bodySeconds = 0.0;          ///< wall s of the bodies' motion and coupling
     LabelCost labelCost;               ///< wall s of labelling the rock as it dissolved
+    BodyActivity bodyActivity;         ///< the bodies' sub-steps and sleeps
     RiverReport river;                 ///< water.fill = river: the volume balance
     std::vector<std::string> written;  ///< every file written
     std::string Text() const;          ///< the run summary (also written beside the outputs)
@@ -90,6 +91,7 @@ struct SimulationOutcome {
     /// Wall seconds of the bodies' motion and coupling, and of labelling the rock (LooseRock).
     double bodySeconds = 0.0;
     LabelCost labelCost;
+    BodyActivity bodyActivity;
 };
 
 // The job's stages, in order (RunErode calls them; tests may call any).

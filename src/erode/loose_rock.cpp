@@ -107,7 +107,12 @@ LooseRock::LooseRock(Simulation& sim, const BuiltScene& scene, double density, d
              Eigen::Vector3d(sim.config().sph.gravity.x, sim.config().sph.gravity.y,
                              sim.config().sph.gravity.z)),
       coupling_(sim, world_, {}),
-      bodyOf_(sim.totalCount(), -1) {}
+      bodyOf_(sim.totalCount(), -1) {
+    // A piece at rest sleeps (no contact sub-steps, which dominate a GPU run once one lies on
+    // the seabed): its fastest point below kSleepSpeed spacings per second for kSleepTime.
+    const double d = scene.lattice.spacing;
+    world_.SetSleep({kSleepSpeed * d, kSleepTime, kWakeLoad});
+}
 
 void LooseRock::Step(double timeLimit) {
     coupling_.Step(timeLimit);
@@ -268,6 +273,12 @@ void LooseRock::UpdateGround(const std::vector<uint32_t>& changed) {
             cleared.push_back(size_t(voxelOf[id]));
         }
     ground_->Clear(cleared);
+    // A body asleep on rock that went wakes (its support may be gone).
+    if (cleared.empty()) return;
+    std::vector<Eigen::Vector3d> centres;
+    centres.reserve(cleared.size());
+    for (const size_t v : cleared) centres.push_back(ground_->Centre(v));
+    world_.WakeNear(centres, scene_.lattice.spacing);
 }
 
 std::vector<LooseBody> LooseRock::Bodies(const HostParticles& now) const {

@@ -25,6 +25,13 @@ constexpr double kTrackInterval = 0.05;
 /// kRestTolerance spacings from where it ends, provided that lasts kRestWindow (s) or more:
 /// creeping at d / 10 per kRestWindow is still moving, contact chatter of a micron is not.
 constexpr double kRestTolerance = 0.1;
+/// A body sleeps (RigidWorld's SleepRule) once its fastest point has moved slower than
+/// kSleepSpeed spacings per second for kSleepTime (s) while touching something: it would need
+/// two seconds to move kRestTolerance. It wakes when the water's wrench on it changes by
+/// kWakeLoad of its weight, when rock within a spacing of it goes, or a moving body nears.
+constexpr double kSleepSpeed = 0.05;
+constexpr double kSleepTime = 0.5;
+constexpr double kWakeLoad = 0.05;
 constexpr double kRestWindow = 1.0;
 
 /// Where a body was at one time: its centre of mass (local m) and orientation.
@@ -93,6 +100,11 @@ struct LabelCost {
     double Total() const { return components + update + pieces; }
 };
 
+/// The bodies' motion by counts: contact sub-steps taken, times a body fell asleep and woke.
+struct BodyActivity {
+    long substeps = 0, sleeps = 0, wakes = 0;
+};
+
 class LooseRock {
   public:
     static constexpr int kLabelEvery = 10;
@@ -107,6 +119,7 @@ class LooseRock {
     /// rock with the ground's updates.
     double bodySeconds() const { return coupling_.bodySeconds(); }
     const LabelCost& labelCost() const { return labelCost_; }
+    BodyActivity activity() const { return {world_.substeps(), world_.sleeps(), world_.wakes()}; }
 
   private:
     /// New pieces into bodies (the rock just labelled), and the ground as it is now. After the

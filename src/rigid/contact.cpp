@@ -68,8 +68,13 @@ Wrench ContactWrench(const RigidBody& body, const ContactSurface& ground, const 
         }
         xi += dt * vt;
         const Eigen::Vector3d f = fn * n + ft;
+        const Eigen::Vector3d arm = p - body.centre;
         w.force += f;
-        w.torque += (p - body.centre).cross(f);
+        w.torque += arm.cross(f);
+        r.normalForce += fn;
+        r.normalSum += fn * n;
+        r.momentSum += fn * arm;
+        r.spreadSum += fn * arm.squaredNorm();
     }
     if (report) *report = r;
     return w;

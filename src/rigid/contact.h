@@ -55,6 +55,12 @@ struct ContactState {
 struct ContactReport {
     int touching = 0;             ///< particles in contact
     double maxPenetration = 0.0;  ///< deepest particle face below the surface (m)
+    /// The patch the ground pushes on, weighted by each point's normal force fn (points p
+    /// relative to the body's centre): sum fn, sum fn n, sum fn p and sum fn |p|^2.
+    double normalForce = 0.0;
+    Eigen::Vector3d normalSum = Eigen::Vector3d::Zero();
+    Eigen::Vector3d momentSum = Eigen::Vector3d::Zero();
+    double spreadSum = 0.0;
 };
 
 /// The contact wrench on `body` at its current state, and the tangential springs advanced over

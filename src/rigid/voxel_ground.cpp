@@ -112,6 +112,13 @@ bool VoxelGround::Solid(int i, int j, int k) const {
     return solid_[(size_t(k) * size_t(ny_) + size_t(j)) * size_t(nx_) + size_t(i)] != 0;
 }
 
+Eigen::Vector3d VoxelGround::Centre(size_t voxel) const {
+    const size_t i = voxel % size_t(nx_), j = voxel / size_t(nx_) % size_t(ny_);
+    const size_t k = voxel / (size_t(nx_) * size_t(ny_));
+    return {x0_ + (double(i) + 0.5) * voxel_, y0_ + (double(j) + 0.5) * voxel_,
+            z0_ + (double(k) + 0.5) * voxel_};
+}
+
 double VoxelGround::Height(double x, double y) const {
     const int i = int(std::floor((x - x0_) / voxel_)), j = int(std::floor((y - y0_) / voxel_));
     if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return z0_ + nz_ * voxel_;  // beside: all solid

@@ -30,6 +30,8 @@ class VoxelGround final : public ContactSurface {
     Eigen::Vector3d Normal(double, double) const override { return Eigen::Vector3d::UnitZ(); }
     GroundContact Touch(const Eigen::Vector3d& x, double half) const override;
     bool Solid(int i, int j, int k) const;
+    /// The centre of the voxel of index (k ny + j) nx + i.
+    Eigen::Vector3d Centre(size_t voxel) const;
     /// Empties the voxels of these indices ((k ny + j) nx + i; as if built without them), at a
     /// cost of their 3 x 3 x 3 blocks, not of the grid: rock dissolving or coming loose during a
     /// run updates the ground where it went. Throws strata::Error for an index off the grid.

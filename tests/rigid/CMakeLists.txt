@@ -1,5 +1,5 @@
 add_executable(strata_rigid_tests mass_properties_test.cpp integrator_test.cpp contact_test.cpp
-  voxel_ground_test.cpp body_contact_test.cpp body_islands_test.cpp)
+  voxel_ground_test.cpp body_contact_test.cpp body_islands_test.cpp sleep_test.cpp)
 target_include_directories(strata_rigid_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata_rigid_tests PRIVATE strata_rigid GTest::gtest_main)
 strata_discover_tests(strata_rigid_tests)
