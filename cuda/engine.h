@@ -128,7 +128,9 @@ std::unique_ptr<StepEngine> MakeCpuEngine(const EngineConfig& config, const Host
 std::unique_ptr<StepEngine> MakeCudaEngine(const EngineConfig& config, const HostParticles& init);
 
 /// Bytes the engine allocates for n particles on a grid of `cells` cells (with `faceFilter`, the
-/// per-cell water sums of a face filter wider than the kernel).
-size_t EngineBytes(size_t particles, size_t cells, PressureSolver solver, bool faceFilter);
+/// per-cell water sums of a face filter wider than the kernel; with `rigidBodies`, the arrays
+/// made when the first body attaches).
+size_t EngineBytes(size_t particles, size_t cells, PressureSolver solver, bool faceFilter,
+                   bool rigidBodies);
 
 }  // namespace strata

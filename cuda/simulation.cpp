@@ -142,7 +142,8 @@ Simulation::Simulation(const SimulationConfig& config, const HostParticles& part
     }
     grid_ = MakeGrid(sph, particles);
     const size_t need = EngineBytes(particles.size(), grid_.CellCount(), sph.solver,
-                                    FaceFilterBeyondKernel(config_.dissolution, sph.supportRadius));
+                                    FaceFilterBeyondKernel(config_.dissolution, sph.supportRadius),
+                                    config_.rigidBodies);
     const size_t have =
         config_.memoryLimitBytes ? config_.memoryLimitBytes : AvailableMemory(config_.backend);
     if (have > 0 && need > have)

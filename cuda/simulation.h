@@ -19,6 +19,8 @@ struct SimulationConfig {
     std::vector<Vec4> riverInflowVelocity;  ///< per inflow k: its velocity (m/s; w unused)
     Backend backend = Backend::Cpu;
     size_t memoryLimitBytes = 0;  ///< 0: the backend's free memory
+    /// Rigid bodies may attach during the run (their arrays are then in the memory check).
+    bool rigidBodies = false;
 };
 
 /// Running record of the adaptive time step.

@@ -533,8 +533,8 @@ SceneEstimate Sample(const SceneConfig& config, const Classified& c, const Strat
     }
     if (out) ConfigureEngine(out->sim, out->particles, config, L, f, domain, periodic);
     const size_t cells = EngineCells(L, f.df);
-    e.bytes =
-        EngineBytes(e.Total(), cells, config.sim.solver, config.sim.faceFilterRadius > 2.0 * f.df);
+    e.bytes = EngineBytes(e.Total(), cells, config.sim.solver,
+                          config.sim.faceFilterRadius > 2.0 * f.df, BodiesMayMove(config.sim));
     return e;
 }
 
@@ -600,6 +600,7 @@ BuiltScene BuildScene(const SceneConfig& config, const Heightfield& terrain, Bac
     Sample(config, c, scene.strata, &scene);
     scene.sim.backend = backend;
     scene.sim.memoryLimitBytes = memoryLimit;
+    scene.sim.rigidBodies = BodiesMayMove(config.sim);
     return scene;
 }
 

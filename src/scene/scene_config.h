@@ -99,6 +99,12 @@ struct SimSettings {
     double rockDensity = 2500.0;  ///< density of the rock's loose pieces (kg/m^3)
 };
 
+/// Rock cut loose can move as rigid bodies in a run with these settings (src/erode/erode_run.cpp
+/// makes its LooseRock then): the bodies' arrays belong in the memory plan.
+inline bool BodiesMayMove(const SimSettings& s) {
+    return s.rigidBodies && s.dissolution && s.duration > 0.0 && s.solver != PressureSolver::Dfsph;
+}
+
 struct InputSettings {
     int band = 1;
     double verticalMin = 0.0, verticalMax = 0.0;  ///< for PNG / integer rasters (both 0 = unset)

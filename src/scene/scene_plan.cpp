@@ -307,8 +307,8 @@ ScenePlan ScenePlanner::Plan(double spacing) const {
     const double cells =
         std::ceil(sizeX / h + 2) * std::ceil(sizeY / h + 2) * std::ceil((slabTop - zLow) / h + 2);
     const PressureSolver solver = c.sim.solver;
-    p.counts.bytes =
-        EngineBytes(p.counts.Total(), size_t(cells), solver, c.sim.faceFilterRadius > h);
+    p.counts.bytes = EngineBytes(p.counts.Total(), size_t(cells), solver,
+                                 c.sim.faceFilterRadius > h, BodiesMayMove(c.sim));
     p.latticeBytes = LatticeBytes(p.columnsX, p.columnsY, p.simLayers, kept);
     p.hostBytes = p.counts.Total() * kHostBytesPerParticle + p.latticeBytes;
     p.timeStep = ExpectedTimeStep(c.sim, solver, d);

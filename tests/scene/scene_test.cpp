@@ -4,6 +4,7 @@
 
 #include <cfloat>
 
+#include "cuda/engine.h"
 #include "src/common/error.h"
 #include "src/scene/scene_builder.h"
 #include "src/scene/terrain_generators.h"
@@ -217,6 +218,29 @@ TEST(Scene, ImpossibleSceneIsRefusedBeforeAllocating) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("MiB"), std::string::npos) << e.what();
     }
+}
+
+/// A run whose loose rock may move as rigid bodies has their arrays in its memory figure (they
+/// are made mid-run, at the first body: running out of device memory there would lose the run):
+/// 65 bytes more per particle, the plan's estimate and the built scene's alike; none with
+/// sim.rigid_bodies = false (whose scene differs too: a body needs its rock whole).
+TEST(Scene, TheMemoryFigureHoldsTheBodiesArraysWhereBodiesMayMove) {
+    SceneConfig c = Headland();
+    const Heightfield terrain = GenerateTerrain(c.terrain, 1);
+    c.sim.rigidBodies = true;
+    const BuiltScene with = BuildScene(c, terrain, Backend::Cpu);
+    const SceneEstimate estimated = EstimateScene(c, terrain);
+    c.sim.rigidBodies = false;
+    const BuiltScene without = BuildScene(c, terrain, Backend::Cpu);
+    EXPECT_TRUE(with.sim.rigidBodies);
+    EXPECT_FALSE(without.sim.rigidBodies);
+    EXPECT_EQ(EngineBytes(1000, 10, PressureSolver::Wcsph, false, true) -
+                  EngineBytes(1000, 10, PressureSolver::Wcsph, false, false),
+              65000u);
+    const double perWith = double(with.counts.bytes) / double(with.counts.Total());
+    const double perWithout = double(without.counts.bytes) / double(without.counts.Total());
+    EXPECT_GT(perWith - perWithout, 60.0) << perWith << " against " << perWithout;
+    EXPECT_EQ(estimated.bytes, with.counts.bytes);
 }
 
 TEST(Scene, UnknownGeneratorNamesTheKey) {
