@@ -27,7 +27,8 @@ constexpr double kTrackInterval = 0.05;
 constexpr double kRestTolerance = 0.1;
 /// A body sleeps (RigidWorld's SleepRule) once its fastest point has moved slower than
 /// kSleepSpeed spacings per second for kSleepTime (s) while touching something: it would need
-/// two seconds to move kRestTolerance. It wakes when the water's wrench on it changes by
+/// two seconds to move kRestTolerance. It wakes when its ground could no longer hold it under
+/// the water's wrench (SleepRule), resting on another body when that wrench changes by
 /// kWakeLoad of its weight, when rock within a spacing of it goes, or a moving body nears.
 constexpr double kSleepSpeed = 0.05;
 constexpr double kSleepTime = 0.5;
