@@ -179,7 +179,7 @@ SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& conf
         out.bodiesOff = "dfsph does not move rigid bodies yet";
     std::optional<LooseRock> loose;
     if (out.bodiesOff.empty() && duration > 0)
-        loose.emplace(sim, scene, config.sim.rockDensity, kRockFriction);
+        loose.emplace(sim, scene, config.sim.rockDensity, kRockFriction, config.sim.bodiesSleep);
     while (sim.time() < duration - 1e-9) {
         if (loose)
             loose->Step(duration);

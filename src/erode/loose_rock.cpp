@@ -98,7 +98,8 @@ std::unique_ptr<VoxelGround> TerrainGround(const RockLattice& L,
                                          std::move(solid));
 }
 
-LooseRock::LooseRock(Simulation& sim, const BuiltScene& scene, double density, double friction)
+LooseRock::LooseRock(Simulation& sim, const BuiltScene& scene, double density, double friction,
+                     bool sleep)
     : sim_(sim),
       scene_(scene),
       density_(density),
@@ -111,7 +112,7 @@ LooseRock::LooseRock(Simulation& sim, const BuiltScene& scene, double density, d
     // A piece at rest sleeps (no contact sub-steps, which dominate a GPU run once one lies on
     // the seabed): its fastest point below kSleepSpeed spacings per second for kSleepTime.
     const double d = scene.lattice.spacing;
-    world_.SetSleep({kSleepSpeed * d, kSleepTime, kWakeLoad});
+    if (sleep) world_.SetSleep({kSleepSpeed * d, kSleepTime, kWakeLoad});
 }
 
 void LooseRock::Step(double timeLimit) {

@@ -110,7 +110,9 @@ class LooseRock {
   public:
     static constexpr int kLabelEvery = 10;
     /// `sim` was built from `scene`; both must outlive this.
-    LooseRock(Simulation& sim, const BuiltScene& scene, double density, double friction);
+    /// With `sleep`, pieces at rest sleep (kSleepSpeed, kSleepTime, kWakeLoad).
+    LooseRock(Simulation& sim, const BuiltScene& scene, double density, double friction,
+              bool sleep);
     /// One water step, the bodies over the same dt, and the look for new pieces when due.
     void Step(double timeLimit);
     size_t bodyCount() const { return world_.size(); }

@@ -178,6 +178,10 @@ constexpr SceneParam kSceneParams[] = {
     {"sim.rock_density", "kg/m^3", "Density of the rock's loose pieces",
      [](SceneConfig& c) -> ParamRef { return &c.sim.rockDensity; }, std::nullopt, false, false,
      kPositive},
+    {"sim.bodies_sleep", "-",
+     "A loose piece at rest sleeps: no contact sub-steps until the water's load, the ground "
+     "under it or another body would move it (false: every piece is integrated at every step)",
+     [](SceneConfig& c) -> ParamRef { return &c.sim.bodiesSleep; }},
     {"input.band", "-", "Band of the input raster (1-based)",
      [](SceneConfig& c) -> ParamRef { return &c.input.band; }},
     {"input.vertical_min", "m", "Height of value 0 in PNG / integer rasters (min = max = 0: unset)",

@@ -97,6 +97,7 @@ struct SimSettings {
     double faceFilterRadius = 0.0;  ///< surface model: radius of the face-velocity filter (m)
     bool rigidBodies = true;      ///< rock cut loose moves as rigid bodies (src/erode/loose_rock.h)
     double rockDensity = 2500.0;  ///< density of the rock's loose pieces (kg/m^3)
+    bool bodiesSleep = true;      ///< a loose piece at rest sleeps (RigidWorld::SetSleep)
 };
 
 /// Rock cut loose can move as rigid bodies in a run with these settings (src/erode/erode_run.cpp
