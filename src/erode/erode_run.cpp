@@ -177,8 +177,9 @@ SimulationOutcome SimulateErode(const BuiltScene& scene, const SceneConfig& conf
         out.bodiesOff = "sim.rigid_bodies = false";
     else if (scene.sim.sph.solver == PressureSolver::Dfsph)
         out.bodiesOff = "dfsph does not move rigid bodies yet";
+    // The memory plan counted the bodies' arrays by the same rule (BodiesMayMove).
     std::optional<LooseRock> loose;
-    if (out.bodiesOff.empty() && duration > 0)
+    if (BodiesMayMove(config.sim))
         loose.emplace(sim, scene, config.sim.rockDensity, kRockFriction, config.sim.bodiesSleep);
     while (sim.time() < duration - 1e-9) {
         if (loose)

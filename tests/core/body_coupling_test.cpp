@@ -316,8 +316,11 @@ TEST(BodyCoupling, BodiesAttachedLaterMoveAsThoseAttachedAtTheStart) {
 /// step, than the half turning with it: per pair |v_l x_sf + v_w|^2 = v_l^2 + v_w^2 +- 2 v_l
 /// |x_sf . v_w|, the cross term's sign the half's. Measured 2.95e-5 against 1.87e-5: the v_w^2
 /// part, the same on both halves (1.3e-5 of the mean, over pairs in every direction, while v_l
-/// falls off with the pair's angle to the stream), dilutes the cross term's +-0.54e-5; a ratio
-/// above 1.25 is asserted. Without the spin the two halves gain the same. Held at rest as a body
+/// falls off with the pair's angle to the stream), dilutes the cross term's +-0.54e-5. What the
+/// model fixes is the cross term's sign, so leading > trailing is the property; the ratio above
+/// 1.25 is a guard on its size, set under the measured 1.58 (the still-water form this replaced
+/// had a 2x guard on a different quantity: its first step in still water). Without the spin the
+/// two halves gain the same (mirror images, to float summation order). Held at rest as a body
 /// the cube gains exactly the energy it gains as static rock.
 TEST(BodyCoupling, DissolutionSeesTheBodysRotation) {
     BodyTankScene s = SubmergedCube();
@@ -363,7 +366,8 @@ TEST(BodyCoupling, DissolutionSeesTheBodysRotation) {
         "held still %.4g and %.4g\n",
         faceParticles, leading, trailing, stillPlus, stillMinus);
     ASSERT_GT(faceParticles, 0);
-    EXPECT_GT(leading, 1.25 * trailing);
+    EXPECT_GT(leading, trailing);         // the cross term's sign
+    EXPECT_GT(leading, 1.25 * trailing);  // a guard on its size
     EXPECT_NEAR(stillPlus, stillMinus, 1e-3 * stillMinus);
 }
 

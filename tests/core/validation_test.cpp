@@ -87,7 +87,10 @@ TEST(Validation, BuoyancyRaftFloatsCubeSinksRegressionGuard) {
 TEST(Validation, SpinningBarsLeadingFacesDissolveFirst) {
     const ValidationResult r = RunValidationAtCiSize("spinning");
     std::printf("%s%s\n", r.table.c_str(), r.Verdict().c_str());
-    EXPECT_TRUE(r.pass) << r.Verdict();
+    EXPECT_TRUE(r.pass) << r.Verdict();  // the target: the order of the mirror pairs
+    // Consistency of the counts with that order: by the run's end some leading rock has gone,
+    // and no less than trailing (16 and 16 at this size: both groups' outer layers go within
+    // the 1 s; the old per-face count's leading > trailing was a different quantity).
     EXPECT_GT(r.Figure("leading_dissolved"), 0.0);
     EXPECT_GE(r.Figure("leading_dissolved"), r.Figure("trailing_dissolved"));
 }
